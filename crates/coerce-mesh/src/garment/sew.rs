@@ -1,0 +1,273 @@
+//! Sewing triangulated panels into one garment mesh.
+
+use super::pattern::{min_angle_deg, Opening, PanelMesh, PanelOutline, SegmentKind};
+use crate::obj::ObjData;
+use crate::{MeshError, RestState, Result, Topology};
+use glam::DVec2;
+use std::collections::HashMap;
+
+/// A panel of a sewn garment.
+#[derive(Clone, Debug)]
+pub struct PanelInfo {
+    /// Panel name.
+    pub name: String,
+    /// Lower-left corner of the panel's pattern bounding box (metres).
+    pub min: [f64; 2],
+    /// Upper-right corner.
+    pub max: [f64; 2],
+}
+
+/// A garment mesh sewn from flat panels.
+#[derive(Clone, Debug)]
+pub struct Garment {
+    /// Garment name.
+    pub name: String,
+    /// Number of (sewn) vertices.
+    pub n_vertices: usize,
+    /// Triangles, oriented with outward normals.
+    pub faces: Vec<[usize; 3]>,
+    /// Panel of every face.
+    pub face_panel: Vec<usize>,
+    /// Pattern coordinates of every face corner (the rest state).
+    pub corner_uv: Vec<[[f64; 2]; 3]>,
+    /// The panels.
+    pub panels: Vec<PanelInfo>,
+    /// For every vertex, its `(panel, pattern coordinates)` in each panel it belongs to.
+    pub vertex_panels: Vec<Vec<(usize, [f64; 2])>>,
+    /// For every opening, its vertices.
+    pub openings: Vec<(Opening, Vec<usize>)>,
+    /// Smallest triangle angle in the patterns, degrees.
+    pub min_angle_deg: f64,
+}
+
+impl Garment {
+    /// Topology of the sewn mesh.
+    pub fn topology(&self) -> Result<Topology> {
+        Topology::new(self.n_vertices, &self.faces)
+    }
+
+    /// Rest state from the flat patterns (hinges unfolded flat, also across seams).
+    pub fn rest_state(&self, topo: &Topology) -> Result<RestState> {
+        RestState::from_pattern(topo, &self.faces, &self.corner_uv)
+    }
+
+    /// Total pattern area (m²).
+    pub fn area(&self) -> f64 {
+        self.corner_uv
+            .iter()
+            .map(|t| {
+                let [a, b, c] = t.map(DVec2::from);
+                0.5 * (b - a).perp_dot(c - a).abs()
+            })
+            .sum()
+    }
+
+    /// Positions of the garment "pressed flat": every vertex at its pattern coordinates of its
+    /// first panel, `z = 0`. Edge lengths equal the rest lengths exactly when all panels share
+    /// one pattern frame (as the T-shirt's do), so this file can serve as a rest mesh.
+    pub fn pressed_flat_positions(&self) -> Vec<f64> {
+        self.vertex_panels
+            .iter()
+            .flat_map(|p| [p[0].1[0], p[0].1[1], 0.0])
+            .collect()
+    }
+
+    /// OBJ data with the given positions, the pattern as texture coordinates (one per face
+    /// corner) and one group per panel.
+    pub fn obj_data(&self, positions: &[f64]) -> ObjData {
+        let mut uvs = Vec::new();
+        let mut uv_index: HashMap<(usize, usize), usize> = HashMap::new();
+        let mut face_uvs = Vec::with_capacity(self.faces.len());
+        for (f, t) in self.faces.iter().enumerate() {
+            let p = self.face_panel[f];
+            let mut fu = [0; 3];
+            for k in 0..3 {
+                fu[k] = *uv_index.entry((t[k], p)).or_insert_with(|| {
+                    uvs.push(self.corner_uv[f][k]);
+                    uvs.len() - 1
+                });
+            }
+            face_uvs.push(fu);
+        }
+        ObjData {
+            positions: positions.to_vec(),
+            uvs,
+            faces: self.faces.clone(),
+            face_uvs: Some(face_uvs),
+            groups: self.panels.iter().map(|p| p.name.clone()).collect(),
+            face_groups: self.face_panel.iter().map(|&p| Some(p)).collect(),
+        }
+    }
+
+    /// Vertices on any seam (those in more than one panel).
+    pub fn seam_vertices(&self) -> Vec<usize> {
+        (0..self.n_vertices)
+            .filter(|&v| self.vertex_panels[v].len() > 1)
+            .collect()
+    }
+}
+
+/// Triangulates every panel at edge length `h` and sews seams of the same name together.
+pub fn sew_panels(
+    name: &str,
+    outlines: &[PanelOutline],
+    h: f64,
+    min_angle: f64,
+) -> Result<Garment> {
+    let meshes: Vec<PanelMesh> = outlines
+        .iter()
+        .map(|o| o.triangulate(h, min_angle))
+        .collect::<Result<_>>()?;
+    // Union–find over (panel, local vertex).
+    let offsets: Vec<usize> = meshes
+        .iter()
+        .scan(0, |acc, m| {
+            let o = *acc;
+            *acc += m.points.len();
+            Some(o)
+        })
+        .collect();
+    let total: usize = meshes.iter().map(|m| m.points.len()).sum();
+    let mut parent: Vec<usize> = (0..total).collect();
+    fn find(p: &mut [usize], mut x: usize) -> usize {
+        while p[x] != x {
+            p[x] = p[p[x]];
+            x = p[x];
+        }
+        x
+    }
+    let mut seams: HashMap<&str, Vec<(usize, usize)>> = HashMap::new();
+    for (pi, o) in outlines.iter().enumerate() {
+        for (si, s) in o.segments.iter().enumerate() {
+            if let SegmentKind::Seam(id) = &s.kind {
+                seams.entry(id.as_str()).or_default().push((pi, si));
+            }
+        }
+    }
+    let mut seam_names: Vec<&&str> = seams.keys().collect();
+    seam_names.sort();
+    for id in seam_names {
+        let sides = &seams[*id];
+        if sides.len() != 2 {
+            return Err(MeshError::Pattern(format!(
+                "seam `{id}` appears on {} segments, expected 2",
+                sides.len()
+            )));
+        }
+        let (pa, sa) = sides[0];
+        let (pb, sb) = sides[1];
+        let va = &meshes[pa].segment_vertices[sa];
+        let vb = &meshes[pb].segment_vertices[sb];
+        if va.len() != vb.len() {
+            return Err(MeshError::Pattern(format!(
+                "seam `{id}`: {} points on {} but {} on {}",
+                va.len(),
+                outlines[pa].name,
+                vb.len(),
+                outlines[pb].name
+            )));
+        }
+        let lens = |m: &PanelMesh, v: &[usize]| -> Vec<f64> {
+            v.windows(2)
+                .map(|w| (m.points[w[0]] - m.points[w[1]]).length())
+                .collect()
+        };
+        let la = lens(&meshes[pa], va);
+        let lb = lens(&meshes[pb], vb);
+        let mismatch = |rev: bool| -> f64 {
+            la.iter()
+                .enumerate()
+                .map(|(k, l)| (l - if rev { lb[lb.len() - 1 - k] } else { lb[k] }).abs())
+                .fold(0.0, f64::max)
+        };
+        let rev = mismatch(true) < mismatch(false);
+        let m = mismatch(rev);
+        if m > 1e-9 {
+            return Err(MeshError::Pattern(format!(
+                "seam `{id}`: piece lengths differ by {m:.3e} between its two sides"
+            )));
+        }
+        for k in 0..va.len() {
+            let kb = if rev { vb.len() - 1 - k } else { k };
+            let (x, y) = (
+                find(&mut parent, offsets[pa] + va[k]),
+                find(&mut parent, offsets[pb] + vb[kb]),
+            );
+            if x != y {
+                parent[x.max(y)] = x.min(y);
+            }
+        }
+    }
+    let mut global = vec![usize::MAX; total];
+    let mut n = 0;
+    for i in 0..total {
+        let r = find(&mut parent, i);
+        if global[r] == usize::MAX {
+            global[r] = n;
+            n += 1;
+        }
+        global[i] = global[r];
+    }
+    let mut faces = Vec::new();
+    let mut face_panel = Vec::new();
+    let mut corner_uv = Vec::new();
+    let mut vertex_panels: Vec<Vec<(usize, [f64; 2])>> = vec![Vec::new(); n];
+    let mut panels = Vec::new();
+    let mut min_angle_seen = 180.0f64;
+    for (pi, (m, o)) in meshes.iter().zip(outlines).enumerate() {
+        min_angle_seen = min_angle_seen.min(min_angle_deg(&m.points, &m.triangles));
+        for (li, p) in m.points.iter().enumerate() {
+            let g = global[offsets[pi] + li];
+            if !vertex_panels[g].iter().any(|(q, _)| *q == pi) {
+                vertex_panels[g].push((pi, [p.x, p.y]));
+            }
+        }
+        for t in &m.triangles {
+            let t = if o.flip { [t[0], t[2], t[1]] } else { *t };
+            faces.push(t.map(|v| global[offsets[pi] + v]));
+            corner_uv.push(t.map(|v| [m.points[v].x, m.points[v].y]));
+            face_panel.push(pi);
+        }
+        let (lo, hi) = m.points.iter().fold(
+            (DVec2::splat(f64::INFINITY), DVec2::splat(f64::NEG_INFINITY)),
+            |(lo, hi), p| (lo.min(*p), hi.max(*p)),
+        );
+        panels.push(PanelInfo {
+            name: o.name.clone(),
+            min: lo.into(),
+            max: hi.into(),
+        });
+    }
+    let mut openings: Vec<(Opening, Vec<usize>)> = Vec::new();
+    for (pi, o) in outlines.iter().enumerate() {
+        for (si, s) in o.segments.iter().enumerate() {
+            if let SegmentKind::Opening(op) = s.kind {
+                let vs: Vec<usize> = meshes[pi].segment_vertices[si]
+                    .iter()
+                    .map(|&v| global[offsets[pi] + v])
+                    .collect();
+                match openings.iter_mut().find(|(q, _)| *q == op) {
+                    Some((_, list)) => {
+                        for v in vs {
+                            if !list.contains(&v) {
+                                list.push(v);
+                            }
+                        }
+                    }
+                    None => openings.push((op, vs)),
+                }
+            }
+        }
+    }
+    Ok(Garment {
+        name: name.to_string(),
+        n_vertices: n,
+        faces,
+        face_panel,
+        corner_uv,
+        panels,
+        vertex_panels,
+        openings,
+        min_angle_deg: min_angle_seen,
+    })
+}

@@ -1,0 +1,280 @@
+//! Wavefront OBJ: `v`, `vt`, `f` (in the forms `a`, `a/b`, `a/b/c`, `a//c`, negative indices
+//! allowed; polygons are fan-triangulated) and `g`/`o` groups. Other statements are skipped.
+//! Every error names the line and the problem.
+
+use crate::{MeshError, Result, TriMesh};
+use std::fmt::Write as _;
+use std::path::Path;
+
+/// The contents of an OBJ file.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct ObjData {
+    /// Vertex positions, flat.
+    pub positions: Vec<f64>,
+    /// Texture coordinates `(u, v)`.
+    pub uvs: Vec<[f64; 2]>,
+    /// Triangles (vertex indices).
+    pub faces: Vec<[usize; 3]>,
+    /// Texture-coordinate indices of every triangle's corners, when the file gives them for every
+    /// face.
+    pub face_uvs: Option<Vec<[usize; 3]>>,
+    /// Group (or object) names, in order of first appearance.
+    pub groups: Vec<String>,
+    /// Group index of every face (`None` before the first `g`/`o`).
+    pub face_groups: Vec<Option<usize>>,
+}
+
+impl ObjData {
+    /// The triangle mesh, checked.
+    pub fn mesh(&self) -> Result<TriMesh> {
+        TriMesh::new(self.positions.clone(), self.faces.clone())
+    }
+}
+
+/// Reads an OBJ file.
+pub fn read_obj(path: impl AsRef<Path>) -> Result<ObjData> {
+    let p = path.as_ref();
+    let text = std::fs::read_to_string(p).map_err(|e| MeshError::Io {
+        path: p.display().to_string(),
+        source: e,
+    })?;
+    parse_obj(&text, &p.display().to_string())
+}
+
+/// Parses OBJ text; `name` is used in error messages.
+pub fn parse_obj(text: &str, name: &str) -> Result<ObjData> {
+    let err = |line: usize, msg: String| MeshError::Parse {
+        path: name.to_string(),
+        line,
+        msg,
+    };
+    let mut d = ObjData::default();
+    let mut face_uvs: Vec<[usize; 3]> = Vec::new();
+    let mut all_have_uv = true;
+    let mut group: Option<usize> = None;
+    // Faces are resolved at the end so that forward references are reported cleanly.
+    let mut raw_faces: Vec<(usize, Vec<(i64, Option<i64>)>)> = Vec::new();
+    for (k, raw) in text.lines().enumerate() {
+        let ln = k + 1;
+        let line = raw.split('#').next().unwrap_or("").trim();
+        if line.is_empty() {
+            continue;
+        }
+        let mut it = line.split_whitespace();
+        let tag = it.next().unwrap_or("");
+        let rest: Vec<&str> = it.collect();
+        let num = |s: &str| -> Result<f64> {
+            let v: f64 = s
+                .parse()
+                .map_err(|_| err(ln, format!("`{s}` is not a number")))?;
+            if !v.is_finite() {
+                return Err(err(ln, format!("non-finite value `{s}`")));
+            }
+            Ok(v)
+        };
+        match tag {
+            "v" => {
+                if rest.len() < 3 {
+                    return Err(err(
+                        ln,
+                        format!("vertex needs 3 coordinates, got {}", rest.len()),
+                    ));
+                }
+                for s in &rest[..3] {
+                    d.positions.push(num(s)?);
+                }
+                for s in &rest[3..] {
+                    num(s)?; // w or colour: checked, ignored
+                }
+            }
+            "vt" => {
+                if rest.is_empty() {
+                    return Err(err(ln, "texture coordinate needs at least 1 value".into()));
+                }
+                let u = num(rest[0])?;
+                let v = if rest.len() > 1 { num(rest[1])? } else { 0.0 };
+                d.uvs.push([u, v]);
+            }
+            "f" => {
+                if rest.len() < 3 {
+                    return Err(err(
+                        ln,
+                        format!("face needs at least 3 vertices, got {}", rest.len()),
+                    ));
+                }
+                let mut corners = Vec::with_capacity(rest.len());
+                for s in &rest {
+                    let mut parts = s.split('/');
+                    let vi: i64 = parts
+                        .next()
+                        .unwrap_or("")
+                        .parse()
+                        .map_err(|_| err(ln, format!("bad face vertex `{s}`")))?;
+                    let ti = match parts.next() {
+                        Some("") | None => None,
+                        Some(t) => Some(
+                            t.parse::<i64>()
+                                .map_err(|_| err(ln, format!("bad texture index in `{s}`")))?,
+                        ),
+                    };
+                    corners.push((vi, ti));
+                }
+                // Resolve relative indices against the counts so far.
+                let nv = (d.positions.len() / 3) as i64;
+                let nt = d.uvs.len() as i64;
+                let mut resolved = Vec::with_capacity(corners.len());
+                for (vi, ti) in corners {
+                    let v = resolve(vi, nv).ok_or_else(|| {
+                        err(
+                            ln,
+                            format!("vertex index {vi} out of range (1..={nv} so far)"),
+                        )
+                    })?;
+                    let t = match ti {
+                        Some(t) => Some(resolve(t, nt).ok_or_else(|| {
+                            err(
+                                ln,
+                                format!("texture index {t} out of range (1..={nt} so far)"),
+                            )
+                        })?),
+                        None => None,
+                    };
+                    resolved.push((v as i64, t.map(|t| t as i64)));
+                }
+                raw_faces.push((ln, resolved));
+                d.face_groups
+                    .extend(std::iter::repeat_n(group, rest.len() - 2));
+            }
+            "g" | "o" => {
+                let gname = rest.join(" ");
+                let idx = match d.groups.iter().position(|g| *g == gname) {
+                    Some(i) => i,
+                    None => {
+                        d.groups.push(gname);
+                        d.groups.len() - 1
+                    }
+                };
+                group = Some(idx);
+            }
+            _ => {}
+        }
+    }
+    for (ln, corners) in raw_faces {
+        for k in 1..corners.len() - 1 {
+            let tri = [corners[0], corners[k], corners[k + 1]];
+            let f = [tri[0].0 as usize, tri[1].0 as usize, tri[2].0 as usize];
+            if f[0] == f[1] || f[1] == f[2] || f[0] == f[2] {
+                return Err(err(
+                    ln,
+                    format!("face repeats a vertex: {:?}", f.map(|v| v + 1)),
+                ));
+            }
+            d.faces.push(f);
+            match (tri[0].1, tri[1].1, tri[2].1) {
+                (Some(a), Some(b), Some(c)) => face_uvs.push([a as usize, b as usize, c as usize]),
+                _ => all_have_uv = false,
+            }
+        }
+    }
+    if d.positions.is_empty() {
+        return Err(err(0, "empty mesh: no vertices".into()));
+    }
+    if d.faces.is_empty() {
+        return Err(err(0, "empty mesh: no faces".into()));
+    }
+    if all_have_uv && !face_uvs.is_empty() {
+        d.face_uvs = Some(face_uvs);
+    }
+    Ok(d)
+}
+
+fn resolve(i: i64, n: i64) -> Option<usize> {
+    let r = if i > 0 {
+        i - 1
+    } else if i < 0 {
+        n + i
+    } else {
+        return None;
+    };
+    (r >= 0 && r < n).then_some(r as usize)
+}
+
+/// Writes `data` as OBJ text. Numbers are written in Rust's shortest round-trip form, so reading
+/// the file back gives the same bits.
+pub fn obj_string(data: &ObjData) -> String {
+    let mut s = String::with_capacity(data.positions.len() * 12 + data.faces.len() * 20);
+    s.push_str("# written by coerce\n");
+    for p in data.positions.chunks_exact(3) {
+        let _ = writeln!(s, "v {} {} {}", p[0], p[1], p[2]);
+    }
+    for t in &data.uvs {
+        let _ = writeln!(s, "vt {} {}", t[0], t[1]);
+    }
+    let mut cur: Option<usize> = None;
+    for (f, tri) in data.faces.iter().enumerate() {
+        let g = data.face_groups.get(f).copied().flatten();
+        if g != cur {
+            if let Some(gi) = g {
+                let _ = writeln!(s, "g {}", data.groups[gi]);
+            }
+            cur = g;
+        }
+        match &data.face_uvs {
+            Some(fu) => {
+                let t = fu[f];
+                let _ = writeln!(
+                    s,
+                    "f {}/{} {}/{} {}/{}",
+                    tri[0] + 1,
+                    t[0] + 1,
+                    tri[1] + 1,
+                    t[1] + 1,
+                    tri[2] + 1,
+                    t[2] + 1
+                );
+            }
+            None => {
+                let _ = writeln!(s, "f {} {} {}", tri[0] + 1, tri[1] + 1, tri[2] + 1);
+            }
+        }
+    }
+    s
+}
+
+/// Writes an OBJ file atomically (to a temporary file beside it, then renamed).
+pub fn write_obj(path: impl AsRef<Path>, data: &ObjData) -> Result<()> {
+    write_atomic(path.as_ref(), obj_string(data).as_bytes())
+}
+
+/// Writes a plain mesh (positions and faces only) as OBJ, atomically.
+pub fn write_mesh_obj(
+    path: impl AsRef<Path>,
+    positions: &[f64],
+    faces: &[[usize; 3]],
+) -> Result<()> {
+    let d = ObjData {
+        positions: positions.to_vec(),
+        faces: faces.to_vec(),
+        face_groups: vec![None; faces.len()],
+        ..Default::default()
+    };
+    write_obj(path, &d)
+}
+
+/// Writes `bytes` to `path` atomically: a temporary file in the same folder, then a rename.
+pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
+    let io = |e| MeshError::Io {
+        path: path.display().to_string(),
+        source: e,
+    };
+    if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
+        std::fs::create_dir_all(dir).map_err(io)?;
+    }
+    let fname = path
+        .file_name()
+        .map(|f| f.to_string_lossy().to_string())
+        .unwrap_or_default();
+    let tmp = path.with_file_name(format!(".{fname}.tmp{}", std::process::id()));
+    std::fs::write(&tmp, bytes).map_err(io)?;
+    std::fs::rename(&tmp, path).map_err(io)
+}
