@@ -1,0 +1,341 @@
+//! Our primal–dual interior-point method for Eq. 1, specialized to its structure.
+//!
+//! In scaled units (lengths by the mean edge bound, masses by the mean mass, positions centred),
+//! the problem is the quadratic cone program
+//!
+//! ```text
+//! min_x ½ (x − r̂)ᵀ P (x − r̂)   s.t.  s_e = b_e − A_e x ∈ Q⁴  for every edge e,
+//! b_e = (l_e^max, 0, 0, 0),  A_e x = (0, −(x_i − x_j)),
+//! ```
+//!
+//! with `P = diag(k^z) ⊗ I₃`. Each iteration is a Mehrotra predictor–corrector step with
+//! Nesterov–Todd scaling ([`super::cone::Nt`]). Eliminating `Δs` and `Δz` from the Newton
+//! system leaves one SPD system over the `3n` position unknowns,
+//!
+//! ```text
+//! M Δx = −r_x − Aᵀ W⁻² (r_z + W (λ \ d_s)),   M = P + Σ_e G_eᵀ (W_e⁻²)₁₁ G_e,
+//! ```
+//!
+//! (`G_e x = x_i − x_j`), the matrix `M` of the paper's Appendix A. It has the sparsity of the
+//! mesh edges in 3×3 blocks, so the symbolic Cholesky analysis is done once per mesh.
+
+use super::cone::{self, Nt, V4};
+use super::InextensibilityLayer;
+use crate::linalg::Mat3;
+use crate::{PhysicsError, Result};
+
+/// The converged state of the interior-point method (scaled units).
+#[derive(Clone, Debug)]
+pub(crate) struct IpmState {
+    pub x: Vec<f64>,
+    pub s: Vec<V4>,
+    pub z: Vec<V4>,
+    pub iterations: usize,
+    pub primal_residual: f64,
+    pub dual_residual: f64,
+    pub gap: f64,
+}
+
+struct Residuals {
+    rx: Vec<f64>,
+    rz: Vec<V4>,
+    pres: f64,
+    dres: f64,
+    mu: f64,
+}
+
+impl InextensibilityLayer {
+    fn residuals(&self, xh: &[f64], x: &[f64], s: &[V4], z: &[V4]) -> Residuals {
+        let n = self.n;
+        let mut rx = vec![0.0; 3 * n];
+        let mut px_max: f64 = 0.0;
+        for i in 0..n {
+            for a in 0..3 {
+                let v = self.k[i] * (x[3 * i + a] - xh[3 * i + a]);
+                rx[3 * i + a] = v;
+                px_max = px_max.max(v.abs());
+            }
+        }
+        let mut rz = vec![[0.0; 4]; self.edges.len()];
+        let mut gap = 0.0;
+        for (e, &[i, j]) in self.edges.iter().enumerate() {
+            let ze = &z[e];
+            for a in 0..3 {
+                // (Aᵀ z)_i = −z₁, (Aᵀ z)_j = +z₁
+                rx[3 * i + a] -= ze[1 + a];
+                rx[3 * j + a] += ze[1 + a];
+            }
+            let se = &s[e];
+            rz[e] = [
+                se[0] - self.lmax[e],
+                se[1] - (x[3 * i] - x[3 * j]),
+                se[2] - (x[3 * i + 1] - x[3 * j + 1]),
+                se[3] - (x[3 * i + 2] - x[3 * j + 2]),
+            ];
+            gap += se[0] * ze[0] + se[1] * ze[1] + se[2] * ze[2] + se[3] * ze[3];
+        }
+        let pres = rz.iter().flatten().fold(0.0f64, |m, v| m.max(v.abs()));
+        let dres = rx.iter().fold(0.0f64, |m, v| m.max(v.abs())) / (1.0 + px_max);
+        Residuals {
+            rx,
+            rz,
+            pres,
+            dres,
+            mu: gap / self.edges.len() as f64,
+        }
+    }
+
+    /// Assembles `M = P + Σ G_eᵀ (W_e⁻²)₁₁ G_e` and factors it.
+    pub(crate) fn factor_reduced(&self, nt: &[Nt]) -> Result<crate::linalg::Llt> {
+        Ok(self.assemble_and_factor(nt)?.1)
+    }
+
+    /// Assembles `M` (returning its values too, for iterative refinement) and factors it.
+    pub(crate) fn assemble_and_factor(&self, nt: &[Nt]) -> Result<(Vec<f64>, crate::linalg::Llt)> {
+        let mut vals = vec![0.0; self.pattern.nnz()];
+        for i in 0..self.n {
+            self.pattern.add_diag_scalar(&mut vals, i, self.k[i]);
+        }
+        for (e, w) in nt.iter().enumerate() {
+            let b: Mat3 = w.inv_sq_block();
+            self.pattern.add_edge_block(&mut vals, e, &b);
+        }
+        let llt = self.symbolic.factor(&vals)?;
+        Ok((vals, llt))
+    }
+
+    /// Solves `M y = rhs` in place with two steps of iterative refinement.
+    pub(crate) fn refined_solve(&self, vals: &[f64], llt: &crate::linalg::Llt, rhs: &mut [f64]) {
+        let b = rhs.to_vec();
+        self.symbolic.solve_in_place(llt, rhs);
+        let mut r = vec![0.0; b.len()];
+        for _ in 0..2 {
+            self.pattern.mul(vals, rhs, &mut r);
+            for (ri, bi) in r.iter_mut().zip(&b) {
+                *ri = bi - *ri;
+            }
+            self.symbolic.solve_in_place(llt, &mut r);
+            for (x, d) in rhs.iter_mut().zip(&r) {
+                *x += d;
+            }
+        }
+    }
+
+    /// Solves the eliminated Newton system for the given `d_s` and residuals, returning
+    /// `(Δx, Δs, Δz)`.
+    fn newton_direction(
+        &self,
+        (vals, llt): (&[f64], &crate::linalg::Llt),
+        nt: &[Nt],
+        lambda: &[V4],
+        ds: &[V4],
+        res: &Residuals,
+    ) -> (Vec<f64>, Vec<V4>, Vec<V4>) {
+        let m = self.edges.len();
+        // t_e = r_z + W (λ \ d_s);  u_e = W⁻² t_e
+        let mut wl = Vec::with_capacity(m);
+        let mut u = Vec::with_capacity(m);
+        for e in 0..m {
+            let y = nt[e].apply(&cone::inv_circ(&lambda[e], &ds[e]));
+            let t = [
+                res.rz[e][0] + y[0],
+                res.rz[e][1] + y[1],
+                res.rz[e][2] + y[2],
+                res.rz[e][3] + y[3],
+            ];
+            u.push(nt[e].apply_inv_sq(&t));
+            wl.push(y);
+        }
+        let mut dx: Vec<f64> = res.rx.iter().map(|v| -v).collect();
+        for (e, &[i, j]) in self.edges.iter().enumerate() {
+            for a in 0..3 {
+                // −Aᵀ u: +u₁ on i, −u₁ on j
+                dx[3 * i + a] += u[e][1 + a];
+                dx[3 * j + a] -= u[e][1 + a];
+            }
+        }
+        self.refined_solve(vals, llt, &mut dx);
+        let mut dz = Vec::with_capacity(m);
+        let mut dsv = Vec::with_capacity(m);
+        for (e, &[i, j]) in self.edges.iter().enumerate() {
+            // Δz = W⁻² (A Δx + r_z + W(λ\d_s)),  A Δx = (0, −(Δx_i − Δx_j))
+            let adx = [
+                0.0,
+                -(dx[3 * i] - dx[3 * j]),
+                -(dx[3 * i + 1] - dx[3 * j + 1]),
+                -(dx[3 * i + 2] - dx[3 * j + 2]),
+            ];
+            let t = [
+                adx[0] + res.rz[e][0] + wl[e][0],
+                adx[1] + res.rz[e][1] + wl[e][1],
+                adx[2] + res.rz[e][2] + wl[e][2],
+                adx[3] + res.rz[e][3] + wl[e][3],
+            ];
+            dz.push(nt[e].apply_inv_sq(&t));
+            // Δs = W(λ\d_s) − W²Δz = −r_z − AΔx, taken in the form that keeps the primal
+            // equation exact instead of cancelling W² against W⁻².
+            dsv.push([
+                -res.rz[e][0] - adx[0],
+                -res.rz[e][1] - adx[1],
+                -res.rz[e][2] - adx[2],
+                -res.rz[e][3] - adx[3],
+            ]);
+        }
+        (dx, dsv, dz)
+    }
+
+    /// Runs the interior-point method from the scaled prediction `xh`.
+    pub(crate) fn ipm(&self, xh: &[f64]) -> Result<IpmState> {
+        let m = self.edges.len();
+        let p = &self.params;
+        let mut x = xh.to_vec();
+        let mut s: Vec<V4> = Vec::with_capacity(m);
+        let mut z: Vec<V4> = Vec::with_capacity(m);
+        for (e, &[i, j]) in self.edges.iter().enumerate() {
+            let d = [
+                x[3 * i] - x[3 * j],
+                x[3 * i + 1] - x[3 * j + 1],
+                x[3 * i + 2] - x[3 * j + 2],
+            ];
+            let l = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
+            s.push([l + self.lmax[e], d[0], d[1], d[2]]);
+            z.push([1.0, 0.0, 0.0, 0.0]);
+        }
+        let mut last = (f64::NAN, f64::NAN, f64::NAN);
+        #[allow(clippy::type_complexity)]
+        let mut best: Option<(f64, Vec<f64>, Vec<V4>, Vec<V4>, usize, f64, f64, f64)> = None;
+        // On a breakdown, the best iterate is good enough for the polish if its merit is small.
+        let fallback = |best: Option<(f64, Vec<f64>, Vec<V4>, Vec<V4>, usize, f64, f64, f64)>,
+                        err: PhysicsError| {
+            match best {
+                Some((m, x, s, z, iterations, pres, dres, gap)) if m <= 1e-5 => Ok(IpmState {
+                    x,
+                    s,
+                    z,
+                    iterations,
+                    primal_residual: pres,
+                    dual_residual: dres,
+                    gap,
+                }),
+                _ => Err(err),
+            }
+        };
+        for it in 0..p.max_iterations {
+            let res = self.residuals(xh, &x, &s, &z);
+            last = (res.pres, res.dres, res.mu);
+            let merit = res.pres.max(res.dres).max(res.mu);
+            if merit < best.as_ref().map_or(f64::INFINITY, |b| b.0) {
+                best = Some((
+                    merit,
+                    x.clone(),
+                    s.clone(),
+                    z.clone(),
+                    it,
+                    res.pres,
+                    res.dres,
+                    res.mu,
+                ));
+            }
+            // The dual residual has a floor near 1e-9..1e-7 in this normal-equation form; the
+            // active-set polish restores stationarity, so it is only bounded loosely here.
+            if res.pres <= p.tolerance && res.dres <= 1e3 * p.tolerance && res.mu <= p.gap_tolerance
+            {
+                return Ok(IpmState {
+                    x,
+                    s,
+                    z,
+                    iterations: it,
+                    primal_residual: res.pres,
+                    dual_residual: res.dres,
+                    gap: res.mu,
+                });
+            }
+            if std::env::var_os("COERCE_IPM_TRACE").is_some() {
+                let minm = s
+                    .iter()
+                    .chain(&z)
+                    .map(cone::margin)
+                    .fold(f64::INFINITY, f64::min);
+                eprintln!(
+                    "it {it:2} pres {:.2e} dres {:.2e} mu {:.2e} min-margin {minm:.2e}",
+                    res.pres, res.dres, res.mu
+                );
+            }
+            let nt: Vec<Nt> = s.iter().zip(&z).map(|(s, z)| Nt::new(s, z)).collect();
+            let lambda: Vec<V4> = nt.iter().zip(&z).map(|(w, z)| w.apply(z)).collect();
+            let (vals, llt) = match self.assemble_and_factor(&nt) {
+                Ok(v) => v,
+                Err(e) => return fallback(best, e),
+            };
+            // predictor (affine scaling)
+            let ds_aff: Vec<V4> = lambda
+                .iter()
+                .map(|l| cone::circ(l, l).map(|v| -v))
+                .collect();
+            let (_, dsa, dza) = self.newton_direction((&vals, &llt), &nt, &lambda, &ds_aff, &res);
+            let mut alpha_a: f64 = 1.0;
+            for e in 0..m {
+                alpha_a = cone::max_step(&s[e], &dsa[e], alpha_a);
+                alpha_a = cone::max_step(&z[e], &dza[e], alpha_a);
+            }
+            let mut gap_a = 0.0;
+            let mut gap = 0.0;
+            for e in 0..m {
+                for k in 0..4 {
+                    gap_a += (s[e][k] + alpha_a * dsa[e][k]) * (z[e][k] + alpha_a * dza[e][k]);
+                    gap += s[e][k] * z[e][k];
+                }
+            }
+            let sigma = (gap_a / gap).clamp(0.0, 1.0).powi(3);
+            // corrector: d_s = −λ∘λ − (W⁻¹Δs_a)∘(WΔz_a) + σμe
+            let ds_c: Vec<V4> = (0..m)
+                .map(|e| {
+                    let ll = cone::circ(&lambda[e], &lambda[e]);
+                    let cc = cone::circ(&nt[e].apply_inv(&dsa[e]), &nt[e].apply(&dza[e]));
+                    [
+                        -ll[0] - cc[0] + sigma * res.mu,
+                        -ll[1] - cc[1],
+                        -ll[2] - cc[2],
+                        -ll[3] - cc[3],
+                    ]
+                })
+                .collect();
+            let (dx, dsv, dz) = self.newton_direction((&vals, &llt), &nt, &lambda, &ds_c, &res);
+            let mut alpha: f64 = 1.0 / 0.99;
+            for e in 0..m {
+                alpha = cone::max_step(&s[e], &dsv[e], alpha);
+                alpha = cone::max_step(&z[e], &dz[e], alpha);
+            }
+            alpha = (0.99 * alpha).min(1.0);
+            if !(alpha > 1e-12) {
+                return fallback(
+                    best,
+                    PhysicsError::NotConverged {
+                        solver: "coerce-ipm",
+                        iterations: it,
+                        residual: res.pres.max(res.dres),
+                        reason: format!("step length {alpha:.2e} (gap {:.2e})", res.mu),
+                    },
+                );
+            }
+            for (xi, d) in x.iter_mut().zip(&dx) {
+                *xi += alpha * d;
+            }
+            for e in 0..m {
+                for k in 0..4 {
+                    s[e][k] += alpha * dsv[e][k];
+                    z[e][k] += alpha * dz[e][k];
+                }
+            }
+        }
+        fallback(
+            best,
+            PhysicsError::NotConverged {
+                solver: "coerce-ipm",
+                iterations: p.max_iterations,
+                residual: last.0.max(last.1),
+                reason: format!("iteration limit (gap {:.2e})", last.2),
+            },
+        )
+    }
+}

@@ -1,0 +1,484 @@
+//! The inextensibility layer (Sections 3–4): the projection of Eq. 1,
+//!
+//! ```text
+//! r* = argmin_r Σ_i ½ k_i^z ‖r_i − r̂_i‖²   s.t.  ‖r_i − r_j‖ ≤ (1 + ε) L_ij  for every edge,
+//! ```
+//!
+//! with `k_i^z` the lumped vertex mass, solved by our interior-point method ([`ipm`]), and its
+//! exact derivative (Eq. 7–11) by one solve with the reduced SPD matrix `M` of Appendix A
+//! ([`InextensibleSolution::vjp`]). A Clarabel reference ([`reference`]) solves the same problem
+//! in the quadratic conic form and in the paper's epigraph form (Eq. 3–4).
+//!
+//! Everything is done in scaled units (positions centred and divided by the mean edge bound,
+//! `k^z` divided by its mean), so the answer does not depend on the units of length or on a
+//! global scaling of `k^z`.
+
+pub mod cone;
+mod ipm;
+mod polish;
+pub mod reference;
+
+use crate::error::check_input;
+use crate::linalg::{BlockPattern, Llt, SymbolicLlt};
+use crate::{PhysicsError, Result};
+use coerce_mesh::{RestState, Topology};
+use rayon::prelude::*;
+use std::sync::OnceLock;
+use std::time::Instant;
+
+/// Parameters of the inextensibility projection.
+#[derive(Clone, Debug)]
+pub struct InextensibleParams {
+    /// Allowed stretch ε: edges may reach `(1 + ε)` times their rest length.
+    pub eps: f64,
+    /// Primal residual tolerance of the interior-point phase (scaled units; the dual residual
+    /// is allowed 10×). The active-set polish then takes the solution to machine precision.
+    pub tolerance: f64,
+    /// Tolerance on the mean complementarity `sᵀz / m` of the interior-point phase.
+    pub gap_tolerance: f64,
+    /// Iteration limit of the interior-point method.
+    pub max_iterations: usize,
+}
+
+impl Default for InextensibleParams {
+    fn default() -> Self {
+        InextensibleParams {
+            eps: 0.1,
+            tolerance: 1e-9,
+            gap_tolerance: 1e-8,
+            max_iterations: 80,
+        }
+    }
+}
+
+/// The inextensibility projection for one mesh: built once (rest state, masses, symbolic
+/// factorization), applied to many predictions, shareable across threads.
+pub struct InextensibilityLayer {
+    pub(crate) n: usize,
+    pub(crate) edges: Vec<[usize; 2]>,
+    /// Scaled edge bounds `(1 + ε) L_e / ℓ`.
+    pub(crate) lmax: Vec<f64>,
+    /// Scaled zero-length spring stiffnesses `k_i / k̄`.
+    pub(crate) k: Vec<f64>,
+    /// Length scale ℓ (mean edge bound, input units).
+    pub(crate) length_scale: f64,
+    /// Stiffness scale k̄ (mean positive `k`, input units).
+    pub(crate) kbar: f64,
+    pub(crate) pattern: BlockPattern,
+    pub(crate) symbolic: SymbolicLlt,
+    pub(crate) params: InextensibleParams,
+    lmax_input: Vec<f64>,
+}
+
+/// Figures of one forward (and backward) solve.
+#[derive(Clone, Debug, Default)]
+pub struct InextensibleStats {
+    /// Interior-point iterations.
+    pub iterations: usize,
+    /// Final primal residual (scaled, relative to the mean edge bound).
+    pub primal_residual: f64,
+    /// Final dual residual (relative).
+    pub dual_residual: f64,
+    /// Final mean complementarity of the interior-point phase.
+    pub gap: f64,
+    /// True when the active-set polish converged and passed the KKT check (the usual case);
+    /// false when the interior-point solution is returned as it is.
+    pub polished: bool,
+    /// Augmented-Lagrangian rounds of the polish.
+    pub polish_iterations: usize,
+    /// Largest KKT residual after the polish: constraint violation on the active set and
+    /// relative stationarity, scaled units.
+    pub kkt_residual: f64,
+    /// Edges whose constraint is tight at the solution (within 1e-7 relative).
+    pub active_constraints: usize,
+    /// `max_e (‖r*_i − r*_j‖ / l_e^max − 1)`, positive when a constraint is violated.
+    pub max_violation: f64,
+    /// Largest relative stretch violation of the input, `max_e (‖r̂_i − r̂_j‖ / l_e^max − 1)`.
+    pub input_max_violation: f64,
+    /// `Σ ½ k_i ‖r*_i − r̂_i‖²` in input units.
+    pub objective: f64,
+    /// Wall time of the forward solve, seconds.
+    pub forward_seconds: f64,
+}
+
+/// The result of [`InextensibilityLayer::forward`]; keeps what the backward pass needs.
+pub struct InextensibleSolution<'a> {
+    layer: &'a InextensibilityLayer,
+    /// The projected positions r* (flat, input units).
+    pub r_star: Vec<f64>,
+    /// Solver figures.
+    pub stats: InextensibleStats,
+    /// How the derivative is taken.
+    deriv: Derivative,
+    factor: OnceLock<Result<Llt>>,
+}
+
+/// What the backward pass differentiates.
+enum Derivative {
+    /// Input already feasible: r* = r̂, the Jacobian is the identity.
+    Identity,
+    /// Polished solution: exact derivative on the active set (scaled x and multipliers).
+    Active {
+        x: Vec<f64>,
+        active: Vec<(usize, f64)>,
+    },
+    /// Interior-point solution only: the reduced Newton matrix at the final iterate, and the
+    /// duals `z_e₀` (scaled multipliers).
+    Interior(Vec<cone::Nt>, Vec<f64>),
+}
+
+impl InextensibilityLayer {
+    /// Builds the layer from a topology, a rest state and the zero-length spring stiffnesses
+    /// `k` (normally the lumped masses; zero entries, e.g. isolated vertices, are replaced by
+    /// the mean, which does not change r*).
+    pub fn new(
+        topo: &Topology,
+        rest: &RestState,
+        k: &[f64],
+        params: InextensibleParams,
+    ) -> Result<Self> {
+        let n = topo.n_vertices;
+        check_input("k", k, n)?;
+        if !(params.eps >= 0.0 && params.eps.is_finite()) {
+            return Err(PhysicsError::Param(format!(
+                "eps = {} must be ≥ 0",
+                params.eps
+            )));
+        }
+        if k.iter().any(|&v| v < 0.0) {
+            return Err(PhysicsError::Param("negative zero-length stiffness".into()));
+        }
+        let kbar = k.iter().sum::<f64>() / k.iter().filter(|&&v| v > 0.0).count().max(1) as f64;
+        if !(kbar > 0.0) {
+            return Err(PhysicsError::Param(
+                "all zero-length stiffnesses are zero".into(),
+            ));
+        }
+        let lmax_input: Vec<f64> = rest
+            .edge_lengths
+            .iter()
+            .map(|l| (1.0 + params.eps) * l)
+            .collect();
+        let length_scale = lmax_input.iter().sum::<f64>() / lmax_input.len().max(1) as f64;
+        if !(length_scale > 0.0) {
+            return Err(PhysicsError::Param("mesh has no edges".into()));
+        }
+        let pattern = BlockPattern::new(n, &topo.edges);
+        let symbolic = SymbolicLlt::new(&pattern)?;
+        Ok(InextensibilityLayer {
+            n,
+            edges: topo.edges.clone(),
+            lmax: lmax_input.iter().map(|l| l / length_scale).collect(),
+            k: k.iter()
+                .map(|&v| if v > 0.0 { v / kbar } else { 1.0 })
+                .collect(),
+            length_scale,
+            kbar,
+            pattern,
+            symbolic,
+            params,
+            lmax_input,
+        })
+    }
+
+    /// Builds the layer for a mesh in its rest positions, with `k^z` the lumped masses
+    /// (`density` × one third of the adjacent rest triangle areas).
+    pub fn from_rest_mesh(
+        rest_positions: &[f64],
+        faces: &[[usize; 3]],
+        density: f64,
+        params: InextensibleParams,
+    ) -> Result<Self> {
+        let topo = Topology::new(rest_positions.len() / 3, faces)?;
+        let rest = RestState::from_positions(&topo, faces, rest_positions)?;
+        let m = rest.masses(&topo, faces, density);
+        Self::new(&topo, &rest, &m, params)
+    }
+
+    /// Number of vertices.
+    pub fn n_vertices(&self) -> usize {
+        self.n
+    }
+    /// The constrained edges.
+    pub fn edges(&self) -> &[[usize; 2]] {
+        &self.edges
+    }
+    /// Edge bounds `(1 + ε) L_e` in input units.
+    pub fn edge_bounds(&self) -> &[f64] {
+        &self.lmax_input
+    }
+    /// The parameters.
+    pub fn params(&self) -> &InextensibleParams {
+        &self.params
+    }
+
+    /// Largest relative violation `max_e (‖x_i − x_j‖ / l_e^max − 1)` of positions `x`.
+    pub fn max_violation(&self, x: &[f64]) -> f64 {
+        self.edges
+            .iter()
+            .zip(&self.lmax_input)
+            .map(|(&[i, j], l)| {
+                let d = (0..3)
+                    .map(|a| (x[3 * i + a] - x[3 * j + a]).powi(2))
+                    .sum::<f64>()
+                    .sqrt();
+                d / l - 1.0
+            })
+            .fold(f64::NEG_INFINITY, f64::max)
+    }
+
+    /// `Σ ½ k_i ‖x_i − r̂_i‖²` in input units.
+    pub fn objective(&self, x: &[f64], r_hat: &[f64]) -> f64 {
+        (0..self.n)
+            .map(|i| {
+                0.5 * self.kbar
+                    * self.k[i]
+                    * (0..3)
+                        .map(|a| (x[3 * i + a] - r_hat[3 * i + a]).powi(2))
+                        .sum::<f64>()
+            })
+            .sum()
+    }
+
+    /// The zero-length spring stiffnesses `k_i` used (input units).
+    pub fn stiffnesses(&self) -> Vec<f64> {
+        self.k.iter().map(|v| v * self.kbar).collect()
+    }
+
+    pub(crate) fn to_scaled(&self, r: &[f64]) -> (Vec<f64>, [f64; 3]) {
+        let mut c = [0.0; 3];
+        for i in 0..self.n {
+            for a in 0..3 {
+                c[a] += r[3 * i + a] / self.n as f64;
+            }
+        }
+        let x = r
+            .iter()
+            .enumerate()
+            .map(|(k, v)| (v - c[k % 3]) / self.length_scale)
+            .collect();
+        (x, c)
+    }
+
+    pub(crate) fn from_scaled(&self, x: &[f64], c: [f64; 3]) -> Vec<f64> {
+        x.iter()
+            .enumerate()
+            .map(|(k, v)| v * self.length_scale + c[k % 3])
+            .collect()
+    }
+
+    /// Projects the prediction `r_hat` (flat, `3n`) onto the inextensible set (Eq. 1).
+    ///
+    /// An input that already satisfies every constraint (within 1e-12 relative) comes back
+    /// unchanged. A solver failure is an error value.
+    pub fn forward(&self, r_hat: &[f64]) -> Result<InextensibleSolution<'_>> {
+        check_input("r_hat", r_hat, 3 * self.n)?;
+        let t0 = Instant::now();
+        let input_violation = self.max_violation(r_hat);
+        let mut stats = InextensibleStats {
+            input_max_violation: input_violation,
+            ..Default::default()
+        };
+        if input_violation <= 1e-12 {
+            stats.max_violation = input_violation;
+            stats.active_constraints = self.count_active(r_hat);
+            stats.forward_seconds = t0.elapsed().as_secs_f64();
+            return Ok(InextensibleSolution {
+                layer: self,
+                r_star: r_hat.to_vec(),
+                stats,
+                deriv: Derivative::Identity,
+                factor: OnceLock::new(),
+            });
+        }
+        let (xh, c) = self.to_scaled(r_hat);
+        let st = self.ipm(&xh)?;
+        stats.iterations = st.iterations;
+        stats.primal_residual = st.primal_residual;
+        stats.dual_residual = st.dual_residual;
+        stats.gap = st.gap;
+        // Active set: the dual exceeds the slack's distance to the cone boundary.
+        let active: Vec<(usize, f64)> = (0..self.edges.len())
+            .filter(|&e| st.z[e][0] > cone::margin(&st.s[e]))
+            .map(|e| (e, st.z[e][0]))
+            .collect();
+        let (x, deriv) = match self.polish_checked(&xh, &st.x, active) {
+            Some(p) => {
+                stats.polished = true;
+                stats.polish_iterations = p.iterations;
+                stats.kkt_residual = p.constraint_residual.max(p.stationarity);
+                (
+                    p.x.clone(),
+                    Derivative::Active {
+                        x: p.x,
+                        active: p.active,
+                    },
+                )
+            }
+            None => {
+                let nt =
+                    st.s.iter()
+                        .zip(&st.z)
+                        .map(|(s, z)| cone::Nt::new(s, z))
+                        .collect();
+                let z0 = st.z.iter().map(|z| z[0]).collect();
+                (st.x, Derivative::Interior(nt, z0))
+            }
+        };
+        let r_star = self.from_scaled(&x, c);
+        stats.max_violation = self.max_violation(&r_star);
+        stats.active_constraints = self.count_active(&r_star);
+        stats.objective = self.objective(&r_star, r_hat);
+        stats.forward_seconds = t0.elapsed().as_secs_f64();
+        Ok(InextensibleSolution {
+            layer: self,
+            r_star,
+            stats,
+            deriv,
+            factor: OnceLock::new(),
+        })
+    }
+
+    /// Polishes and checks the KKT conditions of the full problem, adjusting the active set up
+    /// to three times (dropping negative multipliers, adding violated edges). `None` when the
+    /// check does not pass.
+    fn polish_checked(
+        &self,
+        xh: &[f64],
+        x0: &[f64],
+        mut active: Vec<(usize, f64)>,
+    ) -> Option<polish::Polished> {
+        for _ in 0..4 {
+            let p = self.polish(xh, x0, active.clone()).ok()?;
+            let lam_min = p.active.iter().map(|a| a.1).fold(f64::INFINITY, f64::min);
+            let in_set: std::collections::HashSet<usize> = p.active.iter().map(|a| a.0).collect();
+            let violated: Vec<usize> = (0..self.edges.len())
+                .filter(|e| !in_set.contains(e))
+                .filter(|&e| {
+                    let [i, j] = self.edges[e];
+                    let l = (0..3)
+                        .map(|a| (p.x[3 * i + a] - p.x[3 * j + a]).powi(2))
+                        .sum::<f64>()
+                        .sqrt();
+                    l > self.lmax[e] * (1.0 + 1e-13)
+                })
+                .collect();
+            let converged = p.constraint_residual <= 1e-12 && p.stationarity <= 1e-10;
+            if converged && violated.is_empty() && !(lam_min < -1e-12) {
+                return Some(p);
+            }
+            active = p.active.iter().copied().filter(|a| a.1 >= 0.0).collect();
+            active.extend(violated.into_iter().map(|e| (e, 0.0)));
+        }
+        None
+    }
+
+    /// [`InextensibilityLayer::forward`] over many predictions, in parallel.
+    pub fn forward_batch(&self, r_hats: &[Vec<f64>]) -> Vec<Result<InextensibleSolution<'_>>> {
+        r_hats.par_iter().map(|r| self.forward(r)).collect()
+    }
+
+    fn count_active(&self, x: &[f64]) -> usize {
+        self.edges
+            .iter()
+            .zip(&self.lmax_input)
+            .filter(|(&[i, j], l)| {
+                let d = (0..3)
+                    .map(|a| (x[3 * i + a] - x[3 * j + a]).powi(2))
+                    .sum::<f64>()
+                    .sqrt();
+                d >= (1.0 - 1e-7) * **l
+            })
+            .count()
+    }
+}
+
+impl InextensibleSolution<'_> {
+    fn factor(&self) -> Result<&Llt> {
+        let l = self.layer;
+        let f = self.factor.get_or_init(|| match &self.deriv {
+            Derivative::Identity => unreachable!("identity needs no factorization"),
+            Derivative::Active { x, active } => l.factor_active(x, active, polish::RHO),
+            Derivative::Interior(nt, _) => l.factor_reduced(nt),
+        });
+        f.as_ref()
+            .map_err(|e| PhysicsError::Factorization(e.to_string()))
+    }
+
+    /// `K v` with `K = dx/d(P x̂)` in scaled units: the tangent-space inverse on the active set,
+    /// or `M⁻¹` of the interior-point matrix.
+    fn apply_k(&self, v: &[f64]) -> Result<Vec<f64>> {
+        let l = self.layer;
+        match &self.deriv {
+            Derivative::Identity => unreachable!(),
+            Derivative::Active { x, active } => Ok(l.tangent_solve(x, active, self.factor()?, v)),
+            Derivative::Interior(..) => {
+                let mut y = v.to_vec();
+                l.symbolic.solve_in_place(self.factor()?, &mut y);
+                Ok(y)
+            }
+        }
+    }
+
+    /// The Lagrange multipliers λ_e of Eq. 2 (input units: force), one per edge; zero for
+    /// inactive edges.
+    pub fn multipliers(&self) -> Vec<f64> {
+        let l = self.layer;
+        let mut lam = vec![0.0; l.edges.len()];
+        match &self.deriv {
+            Derivative::Identity => {}
+            Derivative::Active { active, .. } => {
+                for &(e, v) in active {
+                    lam[e] = v * l.kbar * l.length_scale;
+                }
+            }
+            Derivative::Interior(_, z0) => {
+                for (e, v) in z0.iter().enumerate() {
+                    lam[e] = v * l.kbar * l.length_scale;
+                }
+            }
+        }
+        lam
+    }
+
+    /// Whether r* = r̂ (input already feasible).
+    pub fn is_identity(&self) -> bool {
+        matches!(self.deriv, Derivative::Identity)
+    }
+
+    /// Vector–Jacobian product: given `g = ∂E/∂r*`, returns `∂E/∂r̂ = P K g` (Eq. 11).
+    ///
+    /// `K` is the derivative of the solution with respect to `P r̂`. At a polished solution it
+    /// is the exact `Z (Zᵀ H Z)⁻¹ Zᵀ` of the active set (see [`polish`](self)); this is the
+    /// limit of the Schur complement `M⁻¹ = (P + Aᵀ S⁻¹Z A)⁻¹` of the symmetrized KKT system of
+    /// Eq. 8 as the interior-point iterates reach the optimum, without its conditioning. The
+    /// factorization is made on the first call and reused. The null space of Appendix A lives
+    /// in the multipliers only: the answer for r̂ is unique and never NaN.
+    pub fn vjp(&self, g: &[f64]) -> Result<Vec<f64>> {
+        let l = self.layer;
+        check_input("dE/dr*", g, 3 * l.n)?;
+        if self.is_identity() {
+            return Ok(g.to_vec());
+        }
+        let mut y = self.apply_k(g)?;
+        for (k, v) in y.iter_mut().enumerate() {
+            *v *= l.k[k / 3];
+        }
+        Ok(y)
+    }
+
+    /// Jacobian–vector product: `dr* = K P dr̂`.
+    pub fn jvp(&self, dr_hat: &[f64]) -> Result<Vec<f64>> {
+        let l = self.layer;
+        check_input("dr_hat", dr_hat, 3 * l.n)?;
+        if self.is_identity() {
+            return Ok(dr_hat.to_vec());
+        }
+        let y: Vec<f64> = dr_hat
+            .iter()
+            .enumerate()
+            .map(|(k, v)| v * l.k[k / 3])
+            .collect();
+        self.apply_k(&y)
+    }
+}

@@ -1,0 +1,201 @@
+//! Polishing the interior-point solution on its active set, and the exact derivative there.
+//!
+//! The interior-point method stops once it has identified the active set (edges whose dual
+//! `z_e₀` exceeds their slack margin), at a gap of about 1e-9, where normal-equation methods
+//! reach their accuracy floor. Polishing then solves the equality-constrained problem
+//!
+//! ```text
+//! min ½ (x − x̂)ᵀ P (x − x̂)   s.t.  c_e(x) = ‖x_i − x_j‖ − l_e^max = 0,  e ∈ A,
+//! ```
+//!
+//! by an augmented Lagrangian (`λ_e ← λ_e + ρ c_e`) whose inner Newton matrix
+//! `H_ρ = P + Σ_A (λ_e + ρ c_e) ∇²c_e + ρ ∇c_e ∇c_eᵀ` has the mesh's 3×3 block pattern, so the
+//! same symbolic factorization serves. The result is checked against the KKT conditions of the
+//! full problem (Eq. 2): every inactive edge feasible, every multiplier non-negative.
+//!
+//! At the polished point the derivative of Eq. 1 is the derivative of the equality-constrained
+//! problem: `dx = Z (Zᵀ H Z)⁻¹ Zᵀ P dr̂` with `H = P + Σ_A λ_e ∇²c_e` and `Z` a basis of the null
+//! space of `C = [∇c_eᵀ]`. It is computed, without forming `Z`, by the same augmented-Lagrangian
+//! iteration on `[H Cᵀ; C 0] [y; ν] = [g; 0]`, with one factorization of `H + ρ CᵀC`. When the
+//! active constraints are degenerate (Fig. 11, `C` rank deficient), `ν` is not unique but `y`
+//! is, and the iteration still converges to it.
+
+use super::InextensibilityLayer;
+use crate::linalg::{Llt, Mat3};
+use crate::Result;
+
+/// Penalty of the augmented Lagrangian, in scaled units (k̄ = 1, mean edge bound = 1).
+pub(crate) const RHO: f64 = 1e4;
+
+/// The polished solution.
+#[derive(Clone, Debug)]
+pub(crate) struct Polished {
+    pub x: Vec<f64>,
+    /// Active edges and their multipliers λ_e ≥ 0.
+    pub active: Vec<(usize, f64)>,
+    pub iterations: usize,
+    /// max |c_e| over active edges (scaled).
+    pub constraint_residual: f64,
+    /// ‖P (x − x̂) + Σ λ_e ∇c_e‖∞ / (1 + ‖P(x − x̂)‖∞).
+    pub stationarity: f64,
+}
+
+impl InextensibilityLayer {
+    fn edge_dir(&self, x: &[f64], e: usize) -> ([f64; 3], f64) {
+        let [i, j] = self.edges[e];
+        let d = [
+            x[3 * i] - x[3 * j],
+            x[3 * i + 1] - x[3 * j + 1],
+            x[3 * i + 2] - x[3 * j + 2],
+        ];
+        let l = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
+        (d.map(|v| v / l), l)
+    }
+
+    /// Factors `P + Σ_A (w_e ∇²c_e + ρ ∇c_e∇c_eᵀ)` at `x`, with `w_e = max(λ_e + ρ c_e, 0)`.
+    pub(crate) fn factor_active(
+        &self,
+        x: &[f64],
+        active: &[(usize, f64)],
+        rho: f64,
+    ) -> Result<Llt> {
+        let mut vals = vec![0.0; self.pattern.nnz()];
+        for i in 0..self.n {
+            self.pattern.add_diag_scalar(&mut vals, i, self.k[i]);
+        }
+        for &(e, lam) in active {
+            let (nv, l) = self.edge_dir(x, e);
+            let c = l - self.lmax[e];
+            let w = (lam + rho * c).max(0.0) / l;
+            let mut b: Mat3 = [[0.0; 3]; 3];
+            for a in 0..3 {
+                for bb in 0..3 {
+                    let id = if a == bb { 1.0 } else { 0.0 };
+                    b[a][bb] = w * (id - nv[a] * nv[bb]) + rho * nv[a] * nv[bb];
+                }
+            }
+            self.pattern.add_edge_block(&mut vals, e, &b);
+        }
+        self.symbolic.factor(&vals)
+    }
+
+    /// Gradient of the augmented Lagrangian, and the constraint values.
+    fn al_gradient(
+        &self,
+        xh: &[f64],
+        x: &[f64],
+        active: &[(usize, f64)],
+        rho: f64,
+    ) -> (Vec<f64>, Vec<f64>, f64) {
+        let mut g: Vec<f64> = (0..3 * self.n)
+            .map(|k| self.k[k / 3] * (x[k] - xh[k]))
+            .collect();
+        let pmax = g.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        let mut cs = Vec::with_capacity(active.len());
+        for &(e, lam) in active {
+            let [i, j] = self.edges[e];
+            let (nv, l) = self.edge_dir(x, e);
+            let c = l - self.lmax[e];
+            cs.push(c);
+            let f = lam + rho * c;
+            for a in 0..3 {
+                g[3 * i + a] += f * nv[a];
+                g[3 * j + a] -= f * nv[a];
+            }
+        }
+        (g, cs, pmax)
+    }
+
+    /// Polishes `x` on the active set `active` (edge, initial multiplier).
+    pub(crate) fn polish(
+        &self,
+        xh: &[f64],
+        x0: &[f64],
+        mut active: Vec<(usize, f64)>,
+    ) -> Result<Polished> {
+        let mut x = x0.to_vec();
+        let mut llt = self.factor_active(&x, &active, RHO)?;
+        let mut iterations = 0;
+        let mut best = (f64::INFINITY, f64::INFINITY);
+        for outer in 0..40 {
+            iterations = outer + 1;
+            // inner: modified Newton steps with the held factorization
+            for _ in 0..3 {
+                let (mut g, _, _) = self.al_gradient(xh, &x, &active, RHO);
+                self.symbolic.solve_in_place(&llt, &mut g);
+                for (xi, d) in x.iter_mut().zip(&g) {
+                    *xi -= d;
+                }
+            }
+            let (_, cs, _) = self.al_gradient(xh, &x, &active, RHO);
+            for ((_, lam), c) in active.iter_mut().zip(&cs) {
+                *lam += RHO * c;
+            }
+            let cres = cs.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+            // stationarity of the plain Lagrangian with the updated multipliers
+            let (g, _, pmax) = self.al_gradient(xh, &x, &active, 0.0);
+            let stat = g.iter().fold(0.0f64, |m, v| m.max(v.abs())) / (1.0 + pmax);
+            best = (cres, stat);
+            if std::env::var_os("COERCE_IPM_TRACE").is_some() {
+                eprintln!(
+                    "polish {outer}: |c| {cres:.2e} stationarity {stat:.2e} active {}",
+                    active.len()
+                );
+            }
+            if cres <= 1e-13 && stat <= 1e-10 {
+                break;
+            }
+            if outer % 8 == 7 {
+                llt = self.factor_active(&x, &active, RHO)?;
+            }
+        }
+        Ok(Polished {
+            x,
+            active,
+            iterations,
+            constraint_residual: best.0,
+            stationarity: best.1,
+        })
+    }
+
+    /// `y = Z (Zᵀ H Z)⁻¹ Zᵀ g` at a polished point, by augmented-Lagrangian iterations with
+    /// the factorization `llt` of `H + ρ CᵀC` (from [`InextensibilityLayer::factor_active`] at
+    /// the polished point, where `c_e = 0`).
+    pub(crate) fn tangent_solve(
+        &self,
+        x: &[f64],
+        active: &[(usize, f64)],
+        llt: &Llt,
+        g: &[f64],
+    ) -> Vec<f64> {
+        let dirs: Vec<([f64; 3], f64)> = active.iter().map(|&(e, _)| self.edge_dir(x, e)).collect();
+        let mut nu = vec![0.0; active.len()];
+        let mut y = vec![0.0; g.len()];
+        for _ in 0..30 {
+            let mut rhs = g.to_vec();
+            for (k, &(e, _)) in active.iter().enumerate() {
+                let [i, j] = self.edges[e];
+                for a in 0..3 {
+                    rhs[3 * i + a] -= nu[k] * dirs[k].0[a];
+                    rhs[3 * j + a] += nu[k] * dirs[k].0[a];
+                }
+            }
+            self.symbolic.solve_in_place(llt, &mut rhs);
+            y = rhs;
+            let mut cmax: f64 = 0.0;
+            for (k, &(e, _)) in active.iter().enumerate() {
+                let [i, j] = self.edges[e];
+                let cy: f64 = (0..3)
+                    .map(|a| dirs[k].0[a] * (y[3 * i + a] - y[3 * j + a]))
+                    .sum();
+                nu[k] += RHO * cy;
+                cmax = cmax.max(cy.abs());
+            }
+            let ymax = y.iter().fold(0.0f64, |m, v| m.max(v.abs())).max(1e-300);
+            if cmax <= 1e-15 * ymax {
+                break;
+            }
+        }
+        y
+    }
+}

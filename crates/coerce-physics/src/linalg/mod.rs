@@ -1,0 +1,9 @@
+//! Sparse symmetric linear algebra over 3×3 vertex blocks: the pattern of a mesh's stiffness-like
+//! matrices ([`BlockPattern`]) and its Cholesky factorization with the symbolic analysis done
+//! once ([`SymbolicLlt`], [`Llt`]).
+
+mod cholesky;
+mod pattern;
+
+pub use cholesky::{Llt, SymbolicLlt};
+pub use pattern::{BlockPattern, Mat3};

@@ -1,0 +1,323 @@
+//! Tests of the inextensibility layer (Sections 3–4): optimality (Eq. 2), agreement of our
+//! interior-point method with Clarabel in both conic forms (Eq. 1 and Eq. 3–4), exact
+//! derivatives against central finite differences, the degenerate active set of Fig. 11,
+//! invariances and bad input.
+mod common;
+use coerce_mesh::garment::{tshirt, TShirtPreset};
+use coerce_mesh::{RestState, Topology};
+use coerce_physics::inextensible::reference::ConicForm;
+use coerce_physics::{InextensibilityLayer, InextensibleParams, PhysicsError};
+use common::*;
+
+fn layer_for(x: &[f64], f: &[[usize; 3]]) -> InextensibilityLayer {
+    InextensibilityLayer::from_rest_mesh(x, f, 1.0, InextensibleParams::default()).unwrap()
+}
+
+fn shirt_case(seed: u64) -> (InextensibilityLayer, Vec<f64>) {
+    let g = tshirt(TShirtPreset::Coarse).unwrap();
+    let topo = g.topology().unwrap();
+    let rest = g.rest_state(&topo).unwrap();
+    let m = rest.masses(&topo, &g.faces, 0.15);
+    let layer = InextensibilityLayer::new(&topo, &rest, &m, InextensibleParams::default()).unwrap();
+    let x = g.pressed_flat_positions();
+    (layer, smooth_displacement(&x, 0.6, 0.25, seed))
+}
+
+/// Checks Eq. 2 from the public outputs: feasibility, λ ≥ 0, complementary slackness and
+/// stationarity k_i (r_i − r̂_i) + Σ λ_e n_e = 0. Returns the relative stationarity residual.
+fn kkt_residual(layer: &InextensibilityLayer, rh: &[f64], r: &[f64], lam: &[f64]) -> f64 {
+    let k = layer.stiffnesses();
+    let bounds = layer.edge_bounds();
+    let mut res: Vec<f64> = (0..rh.len()).map(|q| k[q / 3] * (r[q] - rh[q])).collect();
+    let fmax = res.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    for (e, &[i, j]) in layer.edges().iter().enumerate() {
+        let d: Vec<f64> = (0..3).map(|a| r[3 * i + a] - r[3 * j + a]).collect();
+        let l = d.iter().map(|v| v * v).sum::<f64>().sqrt();
+        assert!(
+            l <= bounds[e] * (1.0 + 1e-9),
+            "edge {e} violated: {} > {}",
+            l,
+            bounds[e]
+        );
+        assert!(lam[e] >= -1e-12 * fmax, "negative multiplier {}", lam[e]);
+        if lam[e] > 1e-9 * fmax {
+            assert!(
+                l >= bounds[e] * (1.0 - 1e-9),
+                "slack edge {e} carries force {}",
+                lam[e]
+            );
+        }
+        for a in 0..3 {
+            res[3 * i + a] += lam[e] * d[a] / l;
+            res[3 * j + a] -= lam[e] * d[a] / l;
+        }
+    }
+    res.iter().fold(0.0f64, |m, v| m.max(v.abs())) / fmax
+}
+
+#[test]
+fn solution_satisfies_kkt_conditions() {
+    let (layer, rh) = shirt_case(3);
+    let sol = layer.forward(&rh).unwrap();
+    let st = &sol.stats;
+    println!("{st:?}");
+    assert!(st.polished);
+    assert!(st.input_max_violation > 0.1);
+    assert!(st.max_violation <= 1e-9, "violation {}", st.max_violation);
+    assert!(st.active_constraints > 50);
+    let r = kkt_residual(&layer, &rh, &sol.r_star, &sol.multipliers());
+    println!("relative stationarity residual {r:.3e}");
+    assert!(r < 1e-9);
+}
+
+#[test]
+fn our_solver_agrees_with_clarabel_in_both_conic_forms() {
+    for (name, (layer, rh)) in [
+        ("grid", {
+            let (x, f) = grid(14, 12, 0.02);
+            let l = layer_for(&x, &f);
+            (l, smooth_displacement(&x, 0.28, 0.3, 11))
+        }),
+        ("coarse shirt", shirt_case(5)),
+    ] {
+        let ours = layer.forward(&rh).unwrap();
+        let quad = layer.solve_clarabel(&rh, ConicForm::Quadratic).unwrap();
+        let epi = layer.solve_clarabel(&rh, ConicForm::Epigraph).unwrap();
+        let o = ours.stats.objective;
+        let dq = (o - quad.objective).abs() / o;
+        let de = (o - epi.objective).abs() / o;
+        let dx = ours
+            .r_star
+            .iter()
+            .zip(&epi.r_star)
+            .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()))
+            / layer.edge_bounds()[0];
+        println!(
+            "{name}: ours {o:.12e} ({} it + {} polish), clarabel quadratic {:.12e} ({} it), epigraph {:.12e} ({} it); rel diff {dq:.2e} / {de:.2e}, max |Δr|/l {dx:.2e}",
+            ours.stats.iterations, ours.stats.polish_iterations, quad.objective, quad.iterations, epi.objective, epi.iterations
+        );
+        assert!(dq < 1e-8 && de < 1e-8);
+        // our optimum is never worse than the reference's (up to its feasibility tolerance)
+        assert!(o <= epi.objective * (1.0 + 1e-9));
+        assert!(dx < 1e-5);
+    }
+}
+
+/// Central finite differences of E(r̂) = ½‖r*(r̂) − t‖² along random directions, against the
+/// vector–Jacobian product; and of r* itself against the Jacobian–vector product.
+fn check_gradients(layer: &InextensibilityLayer, rh: &[f64], seed: u64, label: &str) -> f64 {
+    let n3 = rh.len();
+    let sol = layer.forward(rh).unwrap();
+    let target: Vec<f64> = sol
+        .r_star
+        .iter()
+        .zip(random_vec(n3, seed))
+        .map(|(r, n)| r + 0.01 * n)
+        .collect();
+    let energy = |r: &[f64]| -> f64 {
+        0.5 * r
+            .iter()
+            .zip(&target)
+            .map(|(a, b)| (a - b).powi(2))
+            .sum::<f64>()
+    };
+    let g_star: Vec<f64> = sol.r_star.iter().zip(&target).map(|(a, b)| a - b).collect();
+    let grad = sol.vjp(&g_star).unwrap();
+    assert!(grad.iter().all(|v| v.is_finite()));
+    let h = 1e-6 * layer.edge_bounds()[0];
+    let mut worst: f64 = 0.0;
+    for d in 0..4 {
+        let v = random_vec(n3, seed * 100 + d);
+        let plus: Vec<f64> = rh.iter().zip(&v).map(|(a, b)| a + h * b).collect();
+        let minus: Vec<f64> = rh.iter().zip(&v).map(|(a, b)| a - h * b).collect();
+        let sp = layer.forward(&plus).unwrap();
+        let sm = layer.forward(&minus).unwrap();
+        let fd = (energy(&sp.r_star) - energy(&sm.r_star)) / (2.0 * h);
+        let an = dot(&grad, &v);
+        let rel = (fd - an).abs() / an.abs().max(1e-300);
+        // jvp against the finite difference of r*
+        let jv = sol.jvp(&v).unwrap();
+        let jrel = sp
+            .r_star
+            .iter()
+            .zip(&sm.r_star)
+            .zip(&jv)
+            .map(|((p, m), j)| ((p - m) / (2.0 * h) - j).abs())
+            .fold(0.0f64, f64::max)
+            / jv.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+        println!(
+            "{label} dir {d}: fd {fd:.10e} vjp {an:.10e} rel err {rel:.2e}; jvp rel err {jrel:.2e}"
+        );
+        worst = worst.max(rel).max(jrel);
+    }
+    worst
+}
+
+#[test]
+fn gradients_match_central_finite_differences_on_the_coarse_shirt() {
+    let (layer, rh) = shirt_case(7);
+    let worst = check_gradients(&layer, &rh, 1, "coarse shirt");
+    assert!(worst <= 1e-5, "worst relative error {worst:.2e}");
+}
+
+#[test]
+fn gradients_match_central_finite_differences_on_random_meshes() {
+    for seed in 0..3u64 {
+        // a grid with randomly jittered rest vertices: irregular triangles
+        let (mut x, f) = grid(9 + seed as usize, 8, 0.05);
+        let jit = random_vec(x.len(), 900 + seed);
+        for (k, v) in x.iter_mut().enumerate() {
+            if k % 3 != 2 {
+                *v += 0.012 * jit[k];
+            }
+        }
+        let layer = layer_for(&x, &f);
+        let rh = smooth_displacement(&x, 0.45, 0.35, 40 + seed);
+        let worst = check_gradients(&layer, &rh, 50 + seed, &format!("random mesh {seed}"));
+        assert!(worst <= 1e-5, "worst relative error {worst:.2e}");
+    }
+}
+
+/// Fig. 11: a triangle whose three edges are all maximally stretched in a line. The constraint
+/// forces have a null space (λ₁₂, λ₂₃, λ₁₃ can trade off); the answer for r̂ must still be unique
+/// and finite.
+#[test]
+fn fig11_degenerate_collinear_triangle() {
+    let faces = [[0usize, 1, 2]];
+    let topo = Topology::new(3, &faces).unwrap();
+    // rest lengths 1, 1, 2 (a flat triangle), built directly
+    let mut rest =
+        RestState::from_positions(&topo, &faces, &[0., 0., 0., 1., 0.1, 0., 2., 0., 0.]).unwrap();
+    for (e, &[i, j]) in topo.edges.iter().enumerate() {
+        rest.edge_lengths[e] = if i == 0 && j == 2 { 2.0 } else { 1.0 };
+    }
+    let k = [1.0, 1.0, 1.0];
+    let layer = InextensibilityLayer::new(&topo, &rest, &k, InextensibleParams::default()).unwrap();
+    let rh = [-1.5, 0.0, 0.0, 0.0, 0.0, 0.0, 1.5, 0.0, 0.0];
+    let sol = layer.forward(&rh).unwrap();
+    println!(
+        "{:?}\nr* = {:?}, λ = {:?}",
+        sol.stats,
+        sol.r_star,
+        sol.multipliers()
+    );
+    let expect = [-1.1, 0.0, 0.0, 0.0, 0.0, 0.0, 1.1, 0.0, 0.0];
+    for (a, b) in sol.r_star.iter().zip(&expect) {
+        assert!((a - b).abs() < 1e-9, "{a} vs {b}");
+    }
+    assert_eq!(sol.stats.active_constraints, 3);
+    // gradient: finite, and the projection is non-expansive in the k-norm
+    let g = [0.3, -0.2, 0.5, 1.0, 0.7, -0.4, -0.6, 0.1, 0.2];
+    let grad = sol.vjp(&g).unwrap();
+    println!("dE/dr̂ = {grad:?}");
+    assert!(grad.iter().all(|v| v.is_finite()));
+    assert!(dot(&grad, &grad) <= dot(&g, &g) * (1.0 + 1e-9));
+    // along the line, the map is smooth: compare with finite differences
+    let v = [0.3, 0.0, 0.0, 0.1, 0.0, 0.0, 0.5, 0.0, 0.0];
+    let h = 1e-6;
+    let f = |s: f64| {
+        let r: Vec<f64> = rh.iter().zip(&v).map(|(a, b)| a + s * b).collect();
+        let rs = layer.forward(&r).unwrap().r_star;
+        dot(&rs, &g)
+    };
+    let fd = (f(h) - f(-h)) / (2.0 * h);
+    let an = dot(&grad, &v);
+    println!("fig 11 along the line: fd {fd:.10e} vjp {an:.10e}");
+    assert!((fd - an).abs() <= 1e-6 * an.abs().max(1e-3));
+}
+
+#[test]
+fn invariant_to_units_and_to_scaling_of_k() {
+    let (x, f) = grid(10, 10, 0.03);
+    let rh = smooth_displacement(&x, 0.3, 0.3, 21);
+    let base =
+        InextensibilityLayer::from_rest_mesh(&x, &f, 1.0, InextensibleParams::default()).unwrap();
+    let r0 = base.forward(&rh).unwrap().r_star;
+    // millimetres
+    let xs: Vec<f64> = x.iter().map(|v| v * 1000.0).collect();
+    let rhs: Vec<f64> = rh.iter().map(|v| v * 1000.0).collect();
+    let mm =
+        InextensibilityLayer::from_rest_mesh(&xs, &f, 1.0, InextensibleParams::default()).unwrap();
+    let r1 = mm.forward(&rhs).unwrap().r_star;
+    let du = r0
+        .iter()
+        .zip(&r1)
+        .fold(0.0f64, |m, (a, b)| m.max((a * 1000.0 - b).abs()))
+        / 30.0;
+    // heavier cloth (k scaled by 37)
+    let heavy =
+        InextensibilityLayer::from_rest_mesh(&x, &f, 37.0, InextensibleParams::default()).unwrap();
+    let r2 = heavy.forward(&rh).unwrap().r_star;
+    let dk = r0
+        .iter()
+        .zip(&r2)
+        .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()))
+        / 0.03;
+    println!("unit change: {du:.2e} edge lengths; k scaling: {dk:.2e} edge lengths");
+    assert!(du < 1e-10 && dk < 1e-10);
+}
+
+#[test]
+fn feasible_input_is_unchanged_and_projection_is_idempotent() {
+    let (layer, rh) = shirt_case(9);
+    let sol = layer.forward(&rh).unwrap();
+    let again = layer.forward(&sol.r_star).unwrap();
+    assert_eq!(again.r_star, sol.r_star);
+    assert!(again.is_identity());
+    assert_eq!(again.stats.iterations, 0);
+    let g = random_vec(rh.len(), 4);
+    assert_eq!(again.vjp(&g).unwrap(), g);
+    // a shrunk input satisfies every constraint
+    let g0 = tshirt(TShirtPreset::Coarse).unwrap();
+    let flat: Vec<f64> = g0
+        .pressed_flat_positions()
+        .iter()
+        .map(|v| 0.9 * v)
+        .collect();
+    assert_eq!(layer.forward(&flat).unwrap().r_star, flat);
+}
+
+#[test]
+fn batch_equals_sequential() {
+    let (layer, rh) = shirt_case(2);
+    let inputs: Vec<Vec<f64>> = (0..3)
+        .map(|s| rh.iter().map(|v| v * (1.0 + 0.05 * s as f64)).collect())
+        .collect();
+    let batch = layer.forward_batch(&inputs);
+    for (b, r) in batch.into_iter().zip(&inputs) {
+        assert_eq!(b.unwrap().r_star, layer.forward(r).unwrap().r_star);
+    }
+}
+
+#[test]
+fn bad_input_is_an_error() {
+    let (layer, mut rh) = shirt_case(1);
+    assert!(matches!(
+        layer.forward(&rh[..rh.len() - 3]),
+        Err(PhysicsError::Size(_))
+    ));
+    rh[7] = f64::NAN;
+    assert!(matches!(
+        layer.forward(&rh),
+        Err(PhysicsError::NonFinite(_))
+    ));
+    rh[7] = f64::INFINITY;
+    assert!(matches!(
+        layer.forward(&rh),
+        Err(PhysicsError::NonFinite(_))
+    ));
+    let (x, f) = grid(4, 4, 0.1);
+    let bad = InextensibleParams {
+        eps: -0.5,
+        ..Default::default()
+    };
+    assert!(matches!(
+        InextensibilityLayer::from_rest_mesh(&x, &f, 1.0, bad),
+        Err(PhysicsError::Param(_))
+    ));
+    // an absurd stretch (100×) still converges to a feasible answer
+    let l = layer_for(&x, &f);
+    let big: Vec<f64> = x.iter().map(|v| v * 100.0).collect();
+    let s = l.forward(&big).unwrap();
+    assert!(s.stats.max_violation <= 1e-9, "{:?}", s.stats);
+}
