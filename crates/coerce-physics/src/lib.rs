@@ -11,6 +11,7 @@
 //! Positions are flat `[f64]` slices of length `3n`. Layers are built once per mesh and are
 //! `Sync`: apply them to many predictions in parallel.
 
+pub mod bench;
 pub mod error;
 pub mod inextensible;
 pub mod linalg;

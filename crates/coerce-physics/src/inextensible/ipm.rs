@@ -104,10 +104,20 @@ impl InextensibilityLayer {
         Ok((vals, llt))
     }
 
-    /// Solves `M y = rhs` in place with two steps of iterative refinement.
-    pub(crate) fn refined_solve(&self, vals: &[f64], llt: &crate::linalg::Llt, rhs: &mut [f64]) {
+    /// Solves `M y = rhs` in place, with two steps of iterative refinement when `refine`
+    /// (late iterations, where `M` is ill-conditioned).
+    pub(crate) fn refined_solve(
+        &self,
+        vals: &[f64],
+        llt: &crate::linalg::Llt,
+        rhs: &mut [f64],
+        refine: bool,
+    ) {
         let b = rhs.to_vec();
         self.symbolic.solve_in_place(llt, rhs);
+        if !refine {
+            return;
+        }
         let mut r = vec![0.0; b.len()];
         for _ in 0..2 {
             self.pattern.mul(vals, rhs, &mut r);
@@ -154,7 +164,7 @@ impl InextensibilityLayer {
                 dx[3 * j + a] -= u[e][1 + a];
             }
         }
-        self.refined_solve(vals, llt, &mut dx);
+        self.refined_solve(vals, llt, &mut dx, res.mu < 1e-6);
         let mut dz = Vec::with_capacity(m);
         let mut dsv = Vec::with_capacity(m);
         for (e, &[i, j]) in self.edges.iter().enumerate() {

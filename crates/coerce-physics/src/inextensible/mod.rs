@@ -44,8 +44,8 @@ impl Default for InextensibleParams {
     fn default() -> Self {
         InextensibleParams {
             eps: 0.1,
-            tolerance: 1e-9,
-            gap_tolerance: 1e-8,
+            tolerance: 1e-6,
+            gap_tolerance: 1e-6,
             max_iterations: 80,
         }
     }

@@ -27,15 +27,66 @@ pub struct Llt {
     l_values: Vec<f64>,
 }
 
+/// AMD ordering of the vertex graph of `p`, expanded to its `3n` unknowns.
+fn block_amd(p: &BlockPattern) -> Result<(Vec<usize>, Vec<usize>)> {
+    let nv = p.n_vertices();
+    // vertex adjacency (both triangles) from the scalar pattern's first column of each block
+    let mut adj: Vec<Vec<usize>> = vec![Vec::new(); nv];
+    for i in 0..nv {
+        let c = 3 * i;
+        for &r in &p.row_idx()[p.col_ptr()[c]..p.col_ptr()[c + 1]] {
+            let j = r / 3;
+            if j != i && adj[i].last() != Some(&j) {
+                adj[i].push(j);
+                adj[j].push(i);
+            }
+        }
+    }
+    let mut col_ptr = vec![0usize; nv + 1];
+    let mut row_idx = Vec::new();
+    for i in 0..nv {
+        adj[i].sort_unstable();
+        adj[i].dedup();
+        row_idx.extend_from_slice(&adj[i]);
+        col_ptr[i + 1] = row_idx.len();
+    }
+    let g = SymbolicSparseColMatRef::new_checked(nv, nv, &col_ptr, None, &row_idx);
+    let mut perm = vec![0usize; nv];
+    let mut perm_inv = vec![0usize; nv];
+    let req = faer::sparse::linalg::amd::order_scratch::<usize>(nv, row_idx.len());
+    let mut buf = MemBuffer::new(req);
+    faer::sparse::linalg::amd::order(
+        &mut perm,
+        &mut perm_inv,
+        g,
+        Default::default(),
+        MemStack::new(&mut buf),
+    )
+    .map_err(|e| PhysicsError::Factorization(format!("ordering: {e:?}")))?;
+    let fwd: Vec<usize> = perm
+        .iter()
+        .flat_map(|&v| [3 * v, 3 * v + 1, 3 * v + 2])
+        .collect();
+    let mut inv = vec![0usize; 3 * nv];
+    for (k, &f) in fwd.iter().enumerate() {
+        inv[f] = k;
+    }
+    Ok((fwd, inv))
+}
+
 impl SymbolicLlt {
-    /// Analyses the pattern.
+    /// Analyses the pattern. The fill-reducing ordering is approximate minimum degree on the
+    /// vertex graph, expanded to the 3×3 blocks (each vertex's three unknowns stay together,
+    /// which suits supernodes).
     pub fn new(p: &BlockPattern) -> Result<Self> {
         let n = 3 * p.n_vertices();
+        let (fwd, inv) = block_amd(p)?;
         let sym = SymbolicSparseColMatRef::new_checked(n, n, p.col_ptr(), None, p.row_idx());
+        let perm = faer::perm::PermRef::new_checked(&fwd, &inv, n);
         let symbolic = factorize_symbolic_cholesky(
             sym,
             Side::Lower,
-            SymmetricOrdering::Amd,
+            SymmetricOrdering::Custom(perm),
             CholeskySymbolicParams::default(),
         )
         .map_err(|e| PhysicsError::Factorization(format!("symbolic analysis: {e:?}")))?;
