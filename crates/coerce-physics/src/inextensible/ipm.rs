@@ -194,23 +194,36 @@ impl InextensibilityLayer {
         (dx, dsv, dz)
     }
 
-    /// Runs the interior-point method from the scaled prediction `xh`.
-    pub(crate) fn ipm(&self, xh: &[f64]) -> Result<IpmState> {
+    /// Runs the interior-point method from the scaled prediction `xh` until the primal
+    /// residual is below `tol` and the mean complementarity below `gap_tol`, either from the
+    /// standard starting point or resuming from `start`.
+    pub(crate) fn ipm(
+        &self,
+        xh: &[f64],
+        tol: f64,
+        gap_tol: f64,
+        start: Option<IpmState>,
+    ) -> Result<IpmState> {
         let m = self.edges.len();
         let p = &self.params;
-        let mut x = xh.to_vec();
-        let mut s: Vec<V4> = Vec::with_capacity(m);
-        let mut z: Vec<V4> = Vec::with_capacity(m);
-        for (e, &[i, j]) in self.edges.iter().enumerate() {
-            let d = [
-                x[3 * i] - x[3 * j],
-                x[3 * i + 1] - x[3 * j + 1],
-                x[3 * i + 2] - x[3 * j + 2],
-            ];
-            let l = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
-            s.push([l + self.lmax[e], d[0], d[1], d[2]]);
-            z.push([1.0, 0.0, 0.0, 0.0]);
-        }
+        let (mut x, mut s, mut z, it0) = match start {
+            Some(st) => (st.x, st.s, st.z, st.iterations),
+            None => {
+                let mut s: Vec<V4> = Vec::with_capacity(m);
+                let mut z: Vec<V4> = Vec::with_capacity(m);
+                for (e, &[i, j]) in self.edges.iter().enumerate() {
+                    let d = [
+                        xh[3 * i] - xh[3 * j],
+                        xh[3 * i + 1] - xh[3 * j + 1],
+                        xh[3 * i + 2] - xh[3 * j + 2],
+                    ];
+                    let l = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
+                    s.push([l + self.lmax[e], d[0], d[1], d[2]]);
+                    z.push([1.0, 0.0, 0.0, 0.0]);
+                }
+                (xh.to_vec(), s, z, 0)
+            }
+        };
         let mut last = (f64::NAN, f64::NAN, f64::NAN);
         #[allow(clippy::type_complexity)]
         let mut best: Option<(f64, Vec<f64>, Vec<V4>, Vec<V4>, usize, f64, f64, f64)> = None;
@@ -230,7 +243,7 @@ impl InextensibilityLayer {
                 _ => Err(err),
             }
         };
-        for it in 0..p.max_iterations {
+        for it in it0..p.max_iterations {
             let res = self.residuals(xh, &x, &s, &z);
             last = (res.pres, res.dres, res.mu);
             let merit = res.pres.max(res.dres).max(res.mu);

@@ -44,8 +44,8 @@ impl Default for InextensibleParams {
     fn default() -> Self {
         InextensibleParams {
             eps: 0.1,
-            tolerance: 1e-6,
-            gap_tolerance: 1e-6,
+            tolerance: 1e-8,
+            gap_tolerance: 1e-8,
             max_iterations: 80,
         }
     }
@@ -292,39 +292,45 @@ impl InextensibilityLayer {
             });
         }
         let (xh, c) = self.to_scaled(r_hat);
-        let st = self.ipm(&xh)?;
-        stats.iterations = st.iterations;
-        stats.primal_residual = st.primal_residual;
-        stats.dual_residual = st.dual_residual;
-        stats.gap = st.gap;
-        // Active set: the dual exceeds the slack's distance to the cone boundary.
-        let active: Vec<(usize, f64)> = (0..self.edges.len())
-            .filter(|&e| st.z[e][0] > cone::margin(&st.s[e]))
-            .map(|e| (e, st.z[e][0]))
-            .collect();
-        let (x, deriv) = match self.polish_checked(&xh, &st.x, active) {
-            Some(p) => {
+        // Interior point to a moderate tolerance, then the active-set polish; if the polish
+        // cannot certify the KKT conditions, resume the interior point 100× tighter and retry.
+        let (mut tol, mut gap_tol) = (self.params.tolerance, self.params.gap_tolerance);
+        let mut st = self.ipm(&xh, tol, gap_tol, None)?;
+        let (x, deriv) = loop {
+            // Active set: the dual exceeds the slack's distance to the cone boundary.
+            let active: Vec<(usize, f64)> = (0..self.edges.len())
+                .filter(|&e| st.z[e][0] > cone::margin(&st.s[e]))
+                .map(|e| (e, st.z[e][0]))
+                .collect();
+            if let Some(p) = self.polish_checked(&xh, &st.x, active) {
                 stats.polished = true;
                 stats.polish_iterations = p.iterations;
                 stats.kkt_residual = p.constraint_residual.max(p.stationarity);
-                (
+                break (
                     p.x.clone(),
                     Derivative::Active {
                         x: p.x,
                         active: p.active,
                     },
-                )
+                );
             }
-            None => {
+            if tol <= 1e-10 {
                 let nt =
                     st.s.iter()
                         .zip(&st.z)
                         .map(|(s, z)| cone::Nt::new(s, z))
                         .collect();
                 let z0 = st.z.iter().map(|z| z[0]).collect();
-                (st.x, Derivative::Interior(nt, z0))
+                break (st.x, Derivative::Interior(nt, z0));
             }
+            tol *= 1e-2;
+            gap_tol *= 1e-2;
+            st = self.ipm(&xh, tol, gap_tol, Some(st))?;
         };
+        stats.iterations = st.iterations;
+        stats.primal_residual = st.primal_residual;
+        stats.dual_residual = st.dual_residual;
+        stats.gap = st.gap;
         let r_star = self.from_scaled(&x, c);
         stats.max_violation = self.max_violation(&r_star);
         stats.active_constraints = self.count_active(&r_star);
@@ -364,6 +370,14 @@ impl InextensibilityLayer {
                 })
                 .collect();
             let converged = p.constraint_residual <= 1e-12 && p.stationarity <= 1e-10;
+            if std::env::var_os("COERCE_IPM_TRACE").is_some() {
+                eprintln!(
+                    "polish check: converged {converged} ({:.1e}, {:.1e}), {} violated, min λ {lam_min:.2e}",
+                    p.constraint_residual,
+                    p.stationarity,
+                    violated.len()
+                );
+            }
             if converged && violated.is_empty() && !(lam_min < -1e-12) {
                 return Some(p);
             }

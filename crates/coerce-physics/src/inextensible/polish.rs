@@ -106,7 +106,23 @@ impl InextensibilityLayer {
         (g, cs, pmax)
     }
 
+    /// The augmented Lagrangian `Φ(x) = ½ (x − x̂)ᵀP(x − x̂) + Σ_A (λ_e c_e + ρ/2 c_e²)`.
+    fn al_value(&self, xh: &[f64], x: &[f64], active: &[(usize, f64)], rho: f64) -> f64 {
+        let mut v: f64 = (0..3 * self.n)
+            .map(|k| 0.5 * self.k[k / 3] * (x[k] - xh[k]).powi(2))
+            .sum();
+        for &(e, lam) in active {
+            let c = self.edge_dir(x, e).1 - self.lmax[e];
+            v += lam * c + 0.5 * rho * c * c;
+        }
+        v
+    }
+
     /// Polishes `x` on the active set `active` (edge, initial multiplier).
+    ///
+    /// Each round minimizes `Φ` for the current multipliers by Newton steps with a backtracking
+    /// line search (the factorization is kept while full steps succeed and renewed when one
+    /// does not), then updates `λ_e ← λ_e + ρ c_e`.
     pub(crate) fn polish(
         &self,
         xh: &[f64],
@@ -115,16 +131,42 @@ impl InextensibilityLayer {
     ) -> Result<Polished> {
         let mut x = x0.to_vec();
         let mut llt = self.factor_active(&x, &active, RHO)?;
+        let mut fresh = true;
         let mut iterations = 0;
         let mut best = (f64::INFINITY, f64::INFINITY);
-        for outer in 0..40 {
+        let trace = std::env::var_os("COERCE_IPM_TRACE").is_some();
+        for outer in 0..30 {
             iterations = outer + 1;
-            // inner: modified Newton steps with the held factorization
-            for _ in 0..3 {
-                let (mut g, _, _) = self.al_gradient(xh, &x, &active, RHO);
-                self.symbolic.solve_in_place(&llt, &mut g);
-                for (xi, d) in x.iter_mut().zip(&g) {
-                    *xi -= d;
+            for _ in 0..8 {
+                let (g, _, pmax) = self.al_gradient(xh, &x, &active, RHO);
+                let gmax = g.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+                if gmax <= 1e-14 * (1.0 + pmax) {
+                    break;
+                }
+                let mut d = g;
+                self.symbolic.solve_in_place(&llt, &mut d);
+                let phi0 = self.al_value(xh, &x, &active, RHO);
+                let mut alpha = 1.0;
+                let mut accepted = false;
+                for _ in 0..30 {
+                    let trial: Vec<f64> = x.iter().zip(&d).map(|(a, b)| a - alpha * b).collect();
+                    if self.al_value(xh, &trial, &active, RHO)
+                        <= phi0 + 1e-14 * phi0.abs().max(1e-300)
+                    {
+                        x = trial;
+                        accepted = true;
+                        break;
+                    }
+                    alpha *= 0.5;
+                }
+                if !accepted || alpha < 1.0 {
+                    if !accepted && fresh {
+                        break; // no descent even with a fresh Hessian: at the floor
+                    }
+                    llt = self.factor_active(&x, &active, RHO)?;
+                    fresh = true;
+                } else {
+                    fresh = false;
                 }
             }
             let (_, cs, _) = self.al_gradient(xh, &x, &active, RHO);
@@ -136,17 +178,17 @@ impl InextensibilityLayer {
             let (g, _, pmax) = self.al_gradient(xh, &x, &active, 0.0);
             let stat = g.iter().fold(0.0f64, |m, v| m.max(v.abs())) / (1.0 + pmax);
             best = (cres, stat);
-            if std::env::var_os("COERCE_IPM_TRACE").is_some() {
+            if trace {
                 eprintln!(
                     "polish {outer}: |c| {cres:.2e} stationarity {stat:.2e} active {}",
                     active.len()
                 );
             }
-            if cres <= 1e-13 && stat <= 1e-10 {
+            if !(cres.is_finite() && stat.is_finite()) {
                 break;
             }
-            if outer % 8 == 7 {
-                llt = self.factor_active(&x, &active, RHO)?;
+            if cres <= 1e-13 && stat <= 1e-10 {
+                break;
             }
         }
         Ok(Polished {
