@@ -72,6 +72,41 @@ impl Garment {
             .collect()
     }
 
+    /// A simple 3D shape without a body: the pressed-flat garment inflated like a pillow,
+    /// each panel pushed out along its normal (+z for unflipped panels, −z for flipped ones) by
+    /// `depth · (1 − exp(−d²/σ²))`, with `d` the pattern distance to the nearest seam vertex and
+    /// `σ = 0.1 m`. Seams stay at `z = 0`; every hinge is far from folded. For tests and
+    /// benchmarks of the physics layers.
+    pub fn pillow_positions(&self, depth: f64) -> Vec<f64> {
+        let seam: Vec<[f64; 2]> = self
+            .seam_vertices()
+            .iter()
+            .map(|&v| self.vertex_panels[v][0].1)
+            .collect();
+        let mut face_sign = vec![0.0f64; self.n_vertices];
+        for (f, t) in self.faces.iter().enumerate() {
+            // winding in pattern space tells the panel's side
+            let [a, b, c] = self.corner_uv[f].map(DVec2::from);
+            let s = (b - a).perp_dot(c - a).signum();
+            for &v in t {
+                face_sign[v] = s;
+            }
+        }
+        let mut x = self.pressed_flat_positions();
+        for v in 0..self.n_vertices {
+            if self.vertex_panels[v].len() > 1 {
+                continue;
+            }
+            let p = self.vertex_panels[v][0].1;
+            let d2 = seam
+                .iter()
+                .map(|q| (q[0] - p[0]).powi(2) + (q[1] - p[1]).powi(2))
+                .fold(f64::INFINITY, f64::min);
+            x[3 * v + 2] = face_sign[v] * depth * (1.0 - (-d2 / 0.01).exp());
+        }
+        x
+    }
+
     /// OBJ data with the given positions, the pattern as texture coordinates (one per face
     /// corner) and one group per panel.
     pub fn obj_data(&self, positions: &[f64]) -> ObjData {

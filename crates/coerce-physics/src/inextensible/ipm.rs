@@ -261,8 +261,7 @@ impl InextensibilityLayer {
             }
             // The dual residual has a floor near 1e-9..1e-7 in this normal-equation form; the
             // active-set polish restores stationarity, so it is only bounded loosely here.
-            if res.pres <= p.tolerance && res.dres <= 1e3 * p.tolerance && res.mu <= p.gap_tolerance
-            {
+            if res.pres <= tol && res.dres <= 1e3 * tol && res.mu <= gap_tol {
                 return Ok(IpmState {
                     x,
                     s,

@@ -4,6 +4,8 @@
 
 mod cholesky;
 mod pattern;
+mod pcg;
 
 pub use cholesky::{Llt, SymbolicLlt};
 pub use pattern::{BlockPattern, Mat3};
+pub use pcg::{pcg, PcgInfo};

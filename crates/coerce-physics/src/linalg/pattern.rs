@@ -157,6 +157,19 @@ impl BlockPattern {
         }
     }
 
+    /// The 3×3 diagonal block of vertex `i`.
+    pub fn diag_block(&self, values: &[f64], i: usize) -> Mat3 {
+        let mut m = [[0.0; 3]; 3];
+        for a in 0..3 {
+            let base = self.diag[3 * i + a] - a;
+            for b in a..3 {
+                m[b][a] = values[base + b];
+                m[a][b] = values[base + b];
+            }
+        }
+        m
+    }
+
     /// The diagonal of the matrix.
     pub fn diagonal(&self, values: &[f64]) -> Vec<f64> {
         self.diag.iter().map(|&k| values[k]).collect()

@@ -1,0 +1,108 @@
+//! Conjugate gradients with a block-Jacobi (3×3) preconditioner on a [`BlockPattern`] matrix.
+
+use super::BlockPattern;
+
+/// Outcome of a PCG solve.
+#[derive(Clone, Copy, Debug)]
+pub struct PcgInfo {
+    /// Iterations done.
+    pub iterations: usize,
+    /// Final relative residual `‖b − A x‖₂ / ‖b‖₂`.
+    pub residual: f64,
+}
+
+fn inv3(m: [[f64; 3]; 3]) -> [[f64; 3]; 3] {
+    let det = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1])
+        - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
+        + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+    let d = 1.0 / det;
+    [
+        [
+            (m[1][1] * m[2][2] - m[1][2] * m[2][1]) * d,
+            (m[0][2] * m[2][1] - m[0][1] * m[2][2]) * d,
+            (m[0][1] * m[1][2] - m[0][2] * m[1][1]) * d,
+        ],
+        [
+            (m[1][2] * m[2][0] - m[1][0] * m[2][2]) * d,
+            (m[0][0] * m[2][2] - m[0][2] * m[2][0]) * d,
+            (m[0][2] * m[1][0] - m[0][0] * m[1][2]) * d,
+        ],
+        [
+            (m[1][0] * m[2][1] - m[1][1] * m[2][0]) * d,
+            (m[0][1] * m[2][0] - m[0][0] * m[2][1]) * d,
+            (m[0][0] * m[1][1] - m[0][1] * m[1][0]) * d,
+        ],
+    ]
+}
+
+/// Solves `A x = b` (A SPD, lower-triangle `values` in `p`'s layout) to relative residual
+/// `tol`, starting from `x` = 0.
+pub fn pcg(
+    p: &BlockPattern,
+    values: &[f64],
+    b: &[f64],
+    tol: f64,
+    max_iter: usize,
+) -> (Vec<f64>, PcgInfo) {
+    let n = p.n_vertices();
+    let blocks: Vec<[[f64; 3]; 3]> = (0..n).map(|i| inv3(p.diag_block(values, i))).collect();
+    let prec = |r: &[f64], z: &mut [f64]| {
+        for i in 0..n {
+            let m = &blocks[i];
+            for a in 0..3 {
+                z[3 * i + a] = m[a][0] * r[3 * i] + m[a][1] * r[3 * i + 1] + m[a][2] * r[3 * i + 2];
+            }
+        }
+    };
+    let dot = |a: &[f64], b: &[f64]| a.iter().zip(b).map(|(x, y)| x * y).sum::<f64>();
+    let bnorm = dot(b, b).sqrt();
+    let mut x = vec![0.0; b.len()];
+    if bnorm == 0.0 {
+        return (
+            x,
+            PcgInfo {
+                iterations: 0,
+                residual: 0.0,
+            },
+        );
+    }
+    let mut r = b.to_vec();
+    let mut z = vec![0.0; b.len()];
+    prec(&r, &mut z);
+    let mut d = z.clone();
+    let mut rz = dot(&r, &z);
+    let mut q = vec![0.0; b.len()];
+    let mut res = 1.0;
+    for it in 0..max_iter {
+        p.mul(values, &d, &mut q);
+        let alpha = rz / dot(&d, &q);
+        for k in 0..x.len() {
+            x[k] += alpha * d[k];
+            r[k] -= alpha * q[k];
+        }
+        res = dot(&r, &r).sqrt() / bnorm;
+        if res <= tol {
+            return (
+                x,
+                PcgInfo {
+                    iterations: it + 1,
+                    residual: res,
+                },
+            );
+        }
+        prec(&r, &mut z);
+        let rz_new = dot(&r, &z);
+        let beta = rz_new / rz;
+        rz = rz_new;
+        for k in 0..d.len() {
+            d[k] = z[k] + beta * d[k];
+        }
+    }
+    (
+        x,
+        PcgInfo {
+            iterations: max_iter,
+            residual: res,
+        },
+    )
+}

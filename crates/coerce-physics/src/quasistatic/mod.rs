@@ -1,0 +1,345 @@
+//! The quasistatic layer (Sections 5–6.2): the cloth equilibrium
+//!
+//! ```text
+//! r* = argmin_r E(r),  E = Σ_edges ½ k_L (l − l̄)² + Σ_bending ½ k_B (l − l̄)²
+//!                        + Σ_axial ½ k_A ‖(1−u) r_a + u r_b − (1−v) r_c − v r_d‖²
+//!                        + Σ_i ½ μ_i m_i ‖r_i − r̂_i‖²,
+//! ```
+//!
+//! found by Newton's method with a line search ([`newton`]), and its adjoint (Eq. 12–16):
+//! with `η = H⁻¹ ∂E_loss/∂r*` (H the Hessian of E at r*),
+//! `∂E_loss/∂r̂_i = μ_i m_i η_i`, `∂E_loss/∂μ_i = −m_i (r*_i − r̂_i)·η_i` and
+//! `∂E_loss/∂μ = Σ_i ∂E_loss/∂μ_i` for a global μ.
+//!
+//! The backward pass uses the **exact** Hessian at the solution, which gives exact gradients
+//! at a minimum; it falls back to the definiteness-fixed Hessian (an approximation, flagged in
+//! [`QuasistaticGrad::exact_hessian`]) only if the exact one is not positive definite there.
+
+mod newton;
+
+use crate::error::check_input;
+use crate::linalg::{Llt, SymbolicLlt};
+use crate::springs::SpringModel;
+pub use crate::springs::{EnergyTerms, Material, Stiffness};
+use crate::{PhysicsError, Result};
+use coerce_mesh::{RestState, Topology};
+use rayon::prelude::*;
+use std::sync::OnceLock;
+
+/// Which linear solver the Newton iterations use.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum LinearSolver {
+    /// Sparse Cholesky (faer), symbolic analysis once per mesh.
+    Cholesky,
+    /// Block-Jacobi preconditioned conjugate gradients with inexact Newton tolerances.
+    Pcg,
+}
+
+/// Parameters of the quasistatic solve.
+#[derive(Clone, Debug)]
+pub struct QuasistaticParams {
+    /// Spring stiffnesses.
+    pub material: Material,
+    /// Convergence: `‖∇E‖∞ ≤ tolerance · F`, with `F` the force scale (largest per-vertex
+    /// stiffness × mean rest edge length).
+    pub tolerance: f64,
+    /// Newton iteration limit.
+    pub max_iterations: usize,
+    /// Linear solver.
+    pub solver: LinearSolver,
+}
+
+impl Default for QuasistaticParams {
+    fn default() -> Self {
+        QuasistaticParams {
+            material: Material::default(),
+            tolerance: 1e-10,
+            max_iterations: 200,
+            solver: LinearSolver::Cholesky,
+        }
+    }
+}
+
+/// The zero-length spring scalings.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Mu {
+    /// One μ for every vertex.
+    Global(f64),
+    /// One μ_i per vertex.
+    PerVertex(Vec<f64>),
+}
+
+/// Figures of one solve.
+#[derive(Clone, Debug, Default)]
+pub struct QuasistaticStats {
+    /// Newton iterations.
+    pub newton_iterations: usize,
+    /// Of which with the definiteness-fixed Hessian.
+    pub fixed_hessian_iterations: usize,
+    /// Numeric factorizations done (Cholesky) or total CG iterations (PCG).
+    pub factorizations: usize,
+    /// Total CG iterations (PCG solver).
+    pub cg_iterations: usize,
+    /// Final relative force residual `‖∇E‖∞ / F`.
+    pub residual: f64,
+    /// Energy terms at the solution (the zero-length term included).
+    pub energy: EnergyTerms,
+    /// Wall time, seconds.
+    pub forward_seconds: f64,
+}
+
+/// The quasistatic layer of one mesh: built once, applied to many predictions.
+pub struct QuasistaticLayer {
+    pub(crate) model: SpringModel,
+    pub(crate) masses: Vec<f64>,
+    pub(crate) symbolic: SymbolicLlt,
+    pub(crate) params: QuasistaticParams,
+    /// Mean rest edge length.
+    pub(crate) length_scale: f64,
+    /// Per-vertex material stiffness sum (for the force scale).
+    pub(crate) vertex_stiffness: Vec<f64>,
+}
+
+/// The result of [`QuasistaticLayer::forward`]; keeps what the adjoint needs.
+pub struct QuasistaticSolution<'a> {
+    layer: &'a QuasistaticLayer,
+    /// The equilibrium r* (flat).
+    pub r_star: Vec<f64>,
+    /// Solver figures.
+    pub stats: QuasistaticStats,
+    r_hat: Vec<f64>,
+    mu: Vec<f64>,
+    /// Exact-Hessian factorization from the last Newton step, when it was taken close enough
+    /// to r* to serve the adjoint.
+    last_exact: Option<Llt>,
+    factor: OnceLock<Result<(Llt, bool)>>,
+}
+
+/// Gradients returned by [`QuasistaticSolution::vjp`].
+#[derive(Clone, Debug)]
+pub struct QuasistaticGrad {
+    /// `∂E/∂r̂` (flat).
+    pub r_hat: Vec<f64>,
+    /// `∂E/∂μ` for a global μ (the sum of the per-vertex terms).
+    pub mu: f64,
+    /// `∂E/∂μ_i` per vertex.
+    pub mu_i: Vec<f64>,
+    /// True when the exact Hessian at r* was used (exact gradients).
+    pub exact_hessian: bool,
+}
+
+impl QuasistaticLayer {
+    /// Builds the layer from a topology, rest state and lumped masses.
+    pub fn new(
+        topo: &Topology,
+        rest: &RestState,
+        masses: &[f64],
+        params: QuasistaticParams,
+    ) -> Result<Self> {
+        check_input("masses", masses, topo.n_vertices)?;
+        if masses.iter().any(|&m| m < 0.0) {
+            return Err(PhysicsError::Param("negative vertex mass".into()));
+        }
+        if !(params.tolerance > 0.0) {
+            return Err(PhysicsError::Param("tolerance must be > 0".into()));
+        }
+        let model = SpringModel::new(topo, rest, masses, &params.material)?;
+        let symbolic = SymbolicLlt::new(&model.pattern)?;
+        let length_scale =
+            rest.edge_lengths.iter().sum::<f64>() / rest.edge_lengths.len().max(1) as f64;
+        let mut vertex_stiffness = vec![0.0; topo.n_vertices];
+        for s in model.edges.iter().chain(&model.bends) {
+            vertex_stiffness[s.i] += s.k;
+            vertex_stiffness[s.j] += s.k;
+        }
+        for s in &model.axials {
+            for q in 0..4 {
+                vertex_stiffness[s.v[q]] += s.k * s.w[q].abs();
+            }
+        }
+        Ok(QuasistaticLayer {
+            model,
+            masses: masses.to_vec(),
+            symbolic,
+            params,
+            length_scale,
+            vertex_stiffness,
+        })
+    }
+
+    /// Builds the layer for a mesh in its rest positions (masses lumped with `density`).
+    pub fn from_rest_mesh(
+        rest_positions: &[f64],
+        faces: &[[usize; 3]],
+        density: f64,
+        params: QuasistaticParams,
+    ) -> Result<Self> {
+        let topo = Topology::new(rest_positions.len() / 3, faces)?;
+        let rest = RestState::from_positions(&topo, faces, rest_positions)?;
+        let m = rest.masses(&topo, faces, density);
+        Self::new(&topo, &rest, &m, params)
+    }
+
+    /// Number of vertices.
+    pub fn n_vertices(&self) -> usize {
+        self.model.n
+    }
+    /// The lumped masses.
+    pub fn masses(&self) -> &[f64] {
+        &self.masses
+    }
+    /// The spring model.
+    pub fn model(&self) -> &SpringModel {
+        &self.model
+    }
+
+    /// Expands `mu` to one value per vertex, checking it.
+    pub fn mu_per_vertex(&self, mu: &Mu) -> Result<Vec<f64>> {
+        let v = match mu {
+            Mu::Global(m) => vec![*m; self.model.n],
+            Mu::PerVertex(v) => {
+                check_input("mu_i", v, self.model.n)?;
+                v.clone()
+            }
+        };
+        if let Some(k) = v.iter().position(|m| !(*m > 0.0 && m.is_finite())) {
+            return Err(PhysicsError::Param(format!(
+                "mu[{k}] = {} must be finite and > 0",
+                v[k]
+            )));
+        }
+        Ok(v)
+    }
+
+    /// All energy terms of positions `x` for prediction `r_hat` and scalings `mu_i`.
+    pub fn energy_terms(&self, x: &[f64], r_hat: &[f64], mu_i: &[f64]) -> EnergyTerms {
+        let mut t = self.model.energy_terms(x);
+        t.zero_length = (0..self.model.n)
+            .map(|i| {
+                0.5 * mu_i[i]
+                    * self.masses[i]
+                    * (0..3)
+                        .map(|a| (x[3 * i + a] - r_hat[3 * i + a]).powi(2))
+                        .sum::<f64>()
+            })
+            .sum();
+        t
+    }
+
+    /// ∇E at `x` (all terms), for prediction `r_hat` and per-vertex `mu_i`.
+    pub fn gradient_at(&self, x: &[f64], r_hat: &[f64], mu_i: &[f64]) -> Vec<f64> {
+        self.gradient(x, r_hat, mu_i)
+    }
+
+    /// `H v` with the Hessian of E at `x` (exact, or definiteness-fixed with `fix`).
+    pub fn hessian_times(&self, x: &[f64], mu_i: &[f64], fix: bool, v: &[f64]) -> Vec<f64> {
+        let vals = self.hessian_values(x, mu_i, fix);
+        let mut y = vec![0.0; v.len()];
+        self.model.pattern.mul(&vals, v, &mut y);
+        y
+    }
+
+    /// Solves for the equilibrium starting from the prediction itself.
+    pub fn forward(&self, r_hat: &[f64], mu: &Mu) -> Result<QuasistaticSolution<'_>> {
+        self.forward_from(r_hat, mu, r_hat)
+    }
+
+    /// Solves for the equilibrium starting from `init`.
+    pub fn forward_from(
+        &self,
+        r_hat: &[f64],
+        mu: &Mu,
+        init: &[f64],
+    ) -> Result<QuasistaticSolution<'_>> {
+        let n3 = 3 * self.model.n;
+        check_input("r_hat", r_hat, n3)?;
+        check_input("init", init, n3)?;
+        let mu = self.mu_per_vertex(mu)?;
+        let out = self.newton(r_hat, &mu, init)?;
+        Ok(QuasistaticSolution {
+            layer: self,
+            r_star: out.x,
+            stats: out.stats,
+            r_hat: r_hat.to_vec(),
+            mu,
+            last_exact: out.last_exact,
+            factor: OnceLock::new(),
+        })
+    }
+
+    /// [`QuasistaticLayer::forward`] over many predictions in parallel.
+    pub fn forward_batch(
+        &self,
+        r_hats: &[Vec<f64>],
+        mu: &Mu,
+    ) -> Vec<Result<QuasistaticSolution<'_>>> {
+        r_hats.par_iter().map(|r| self.forward(r, mu)).collect()
+    }
+}
+
+impl QuasistaticSolution<'_> {
+    /// The μ_i used.
+    pub fn mu(&self) -> &[f64] {
+        &self.mu
+    }
+
+    fn hessian_factor(&self) -> Result<&(Llt, bool)> {
+        let l = self.layer;
+        let f = self.factor.get_or_init(|| {
+            if let Some(f) = &self.last_exact {
+                return Ok((f.clone(), true));
+            }
+            match l.factor_hessian(&self.r_star, &self.mu, false) {
+                Ok(f) => Ok((f, true)),
+                Err(_) => Ok((l.factor_hessian(&self.r_star, &self.mu, true)?, false)),
+            }
+        });
+        f.as_ref()
+            .map_err(|e| PhysicsError::Factorization(e.to_string()))
+    }
+
+    /// The adjoint (Eq. 14–16): one solve `H η = g` with the Hessian at r*, then the
+    /// gradients for r̂, the global μ and every μ_i.
+    pub fn vjp(&self, g: &[f64]) -> Result<QuasistaticGrad> {
+        let l = self.layer;
+        check_input("dE/dr*", g, 3 * l.model.n)?;
+        let (f, exact) = self.hessian_factor()?;
+        let mut eta = g.to_vec();
+        l.symbolic.solve_in_place(f, &mut eta);
+        let mut r_hat = vec![0.0; eta.len()];
+        let mut mu_i = vec![0.0; l.model.n];
+        for i in 0..l.model.n {
+            let m = l.masses[i];
+            let mut d = 0.0;
+            for a in 0..3 {
+                let k = 3 * i + a;
+                r_hat[k] = self.mu[i] * m * eta[k];
+                d += (self.r_star[k] - self.r_hat[k]) * eta[k];
+            }
+            mu_i[i] = -m * d;
+        }
+        Ok(QuasistaticGrad {
+            mu: mu_i.iter().sum(),
+            r_hat,
+            mu_i,
+            exact_hessian: *exact,
+        })
+    }
+
+    /// Jacobian–vector product: `dr* = H⁻¹ (diag(μ m) dr̂ − diag(m (r* − r̂)) dμ)` for
+    /// perturbations `dr_hat` (flat) and `dmu` (per vertex).
+    pub fn jvp(&self, dr_hat: &[f64], dmu: &[f64]) -> Result<Vec<f64>> {
+        let l = self.layer;
+        check_input("dr_hat", dr_hat, 3 * l.model.n)?;
+        check_input("dmu", dmu, l.model.n)?;
+        let (f, _) = self.hessian_factor()?;
+        let mut y: Vec<f64> = (0..dr_hat.len())
+            .map(|k| {
+                let i = k / 3;
+                l.masses[i] * (self.mu[i] * dr_hat[k] - dmu[i] * (self.r_star[k] - self.r_hat[k]))
+            })
+            .collect();
+        l.symbolic.solve_in_place(f, &mut y);
+        Ok(y)
+    }
+}

@@ -1,0 +1,229 @@
+//! Newton–Raphson with a backtracking line search on E.
+//!
+//! Far from the solution the Newton matrix is the definiteness-fixed Hessian (Teran et al.
+//! 2005: compressed springs lose their negative transverse stiffness), which is always SPD
+//! thanks to the zero-length springs. Close to it (relative residual below 1e-4) the exact
+//! Hessian is tried, for quadratic convergence; if it is not positive definite the fixed one
+//! is used again.
+
+use super::{LinearSolver, QuasistaticLayer, QuasistaticStats};
+use crate::linalg::{pcg, Llt};
+use crate::{PhysicsError, Result};
+use std::time::Instant;
+
+pub(crate) struct NewtonOutcome {
+    pub x: Vec<f64>,
+    pub stats: QuasistaticStats,
+    pub last_exact: Option<Llt>,
+}
+
+impl QuasistaticLayer {
+    /// Total energy E(x).
+    pub(crate) fn total_energy(&self, x: &[f64], r_hat: &[f64], mu: &[f64]) -> f64 {
+        self.energy_terms(x, r_hat, mu).total()
+    }
+
+    /// ∇E(x).
+    pub(crate) fn gradient(&self, x: &[f64], r_hat: &[f64], mu: &[f64]) -> Vec<f64> {
+        let mut g: Vec<f64> = (0..x.len())
+            .map(|k| mu[k / 3] * self.masses[k / 3] * (x[k] - r_hat[k]))
+            .collect();
+        self.model.add_gradient(x, &mut g);
+        g
+    }
+
+    /// Lower-triangle values of the Hessian (exact, or definiteness-fixed).
+    pub(crate) fn hessian_values(&self, x: &[f64], mu: &[f64], fix: bool) -> Vec<f64> {
+        let mut v = vec![0.0; self.model.pattern.nnz()];
+        for i in 0..self.model.n {
+            self.model
+                .pattern
+                .add_diag_scalar(&mut v, i, mu[i] * self.masses[i]);
+        }
+        self.model.add_hessian(x, fix, &mut v);
+        v
+    }
+
+    pub(crate) fn factor_hessian(&self, x: &[f64], mu: &[f64], fix: bool) -> Result<Llt> {
+        self.symbolic.factor(&self.hessian_values(x, mu, fix))
+    }
+
+    /// Force scale F: largest per-vertex stiffness times the mean rest edge length.
+    fn force_scale(&self, mu: &[f64]) -> f64 {
+        (0..self.model.n)
+            .map(|i| mu[i] * self.masses[i] + self.vertex_stiffness[i])
+            .fold(0.0, f64::max)
+            * self.length_scale
+    }
+
+    /// Moves the vertices of zero-length material springs apart by a deterministic offset of
+    /// 1e-3 of the mean rest length: a fully collapsed input is a stationary point of E by
+    /// symmetry, and Newton's method would stop there.
+    fn nudge_degenerate(&self, x: &mut [f64]) {
+        let tiny = 1e-9 * self.length_scale;
+        let mut hit = vec![false; self.model.n];
+        for s in self.model.edges.iter().chain(&self.model.bends) {
+            if s.geometry(x).1 <= tiny {
+                hit[s.i] = true;
+                hit[s.j] = true;
+            }
+        }
+        for (i, h) in hit.iter().enumerate() {
+            if *h {
+                for a in 0..3 {
+                    // a fixed irrational sequence: no randomness, no symmetry
+                    let t = ((3 * i + a) as f64 * 0.754_877_666_246_692_7).fract() - 0.5;
+                    x[3 * i + a] += 2e-3 * self.length_scale * t;
+                }
+            }
+        }
+    }
+
+    pub(crate) fn newton(&self, r_hat: &[f64], mu: &[f64], init: &[f64]) -> Result<NewtonOutcome> {
+        let t0 = Instant::now();
+        let p = &self.params;
+        let fscale = self.force_scale(mu).max(f64::MIN_POSITIVE);
+        let mut x = init.to_vec();
+        self.nudge_degenerate(&mut x);
+        let mut e = self.total_energy(&x, r_hat, mu);
+        let mut stats = QuasistaticStats::default();
+        let mut last_exact: Option<Llt> = None;
+        // iteration at which the exact Hessian may be tried again after it failed
+        let mut exact_after = 0usize;
+        for it in 0..p.max_iterations {
+            let g = self.gradient(&x, r_hat, mu);
+            let res = g.iter().fold(0.0f64, |m, v| m.max(v.abs())) / fscale;
+            stats.residual = res;
+            if !res.is_finite() {
+                return Err(PhysicsError::NonFinite(format!(
+                    "force residual at Newton iteration {it}"
+                )));
+            }
+            if res <= p.tolerance {
+                stats.newton_iterations = it;
+                stats.energy = self.energy_terms(&x, r_hat, mu);
+                stats.forward_seconds = t0.elapsed().as_secs_f64();
+                return Ok(NewtonOutcome {
+                    x,
+                    stats,
+                    last_exact,
+                });
+            }
+            let try_exact = it >= exact_after && res < 1e-3;
+            // Newton direction d = −H⁻¹ g
+            let mut d: Vec<f64>;
+            let mut exact_used = false;
+            match p.solver {
+                LinearSolver::Cholesky => {
+                    let mut llt = None;
+                    if try_exact {
+                        stats.factorizations += 1;
+                        if let Ok(f) = self.factor_hessian(&x, mu, false) {
+                            llt = Some(f);
+                            exact_used = true;
+                        } else {
+                            exact_after = it + 3;
+                        }
+                    }
+                    let f = match llt {
+                        Some(f) => f,
+                        None => {
+                            stats.factorizations += 1;
+                            self.factor_hessian(&x, mu, true)?
+                        }
+                    };
+                    d = g.iter().map(|v| -v).collect();
+                    self.symbolic.solve_in_place(&f, &mut d);
+                    last_exact = if exact_used && res <= 1e-6 {
+                        Some(f)
+                    } else {
+                        None
+                    };
+                }
+                LinearSolver::Pcg => {
+                    let vals = self.hessian_values(&x, mu, !try_exact);
+                    exact_used = try_exact;
+                    let rhs: Vec<f64> = g.iter().map(|v| -v).collect();
+                    let tol = (0.5f64).min(res.sqrt()).max(1e-12);
+                    let (sol, info) = pcg(&self.model.pattern, &vals, &rhs, tol, 2000);
+                    stats.cg_iterations += info.iterations;
+                    d = sol;
+                    last_exact = None;
+                }
+            }
+            if !exact_used {
+                stats.fixed_hessian_iterations += 1;
+            }
+            // backtracking line search (Armijo)
+            let slope: f64 = g.iter().zip(&d).map(|(a, b)| a * b).sum();
+            if !(slope < 0.0) {
+                if exact_used {
+                    exact_after = it + 3; // the exact Hessian was indefinite along d
+                    continue;
+                }
+                return Err(PhysicsError::NotConverged {
+                    solver: "quasistatic-newton",
+                    iterations: it,
+                    residual: res,
+                    reason: "no descent direction".into(),
+                });
+            }
+            let mut alpha = 1.0;
+            let mut accepted = false;
+            for _ in 0..40 {
+                let trial: Vec<f64> = x.iter().zip(&d).map(|(a, b)| a + alpha * b).collect();
+                let et = self.total_energy(&trial, r_hat, mu);
+                // Close to the minimum, energy differences drop below the round-off of E; there
+                // the step is judged by the force residual instead.
+                let roundoff = (et - e).abs() <= 1e-12 * e.abs().max(f64::MIN_POSITIVE);
+                let ok = if roundoff {
+                    let gt = self.gradient(&trial, r_hat, mu);
+                    let rt = gt.iter().fold(0.0f64, |m, v| m.max(v.abs())) / fscale;
+                    rt < (1.0 - 1e-4 * alpha) * res
+                } else {
+                    et <= e + 1e-4 * alpha * slope
+                };
+                if ok {
+                    x = trial;
+                    e = et;
+                    accepted = true;
+                    break;
+                }
+                alpha *= 0.5;
+            }
+            if !accepted {
+                // at round-off level the energy cannot decrease any more
+                if res <= 1e3 * p.tolerance {
+                    stats.newton_iterations = it + 1;
+                    stats.energy = self.energy_terms(&x, r_hat, mu);
+                    stats.forward_seconds = t0.elapsed().as_secs_f64();
+                    return Ok(NewtonOutcome {
+                        x,
+                        stats,
+                        last_exact,
+                    });
+                }
+                return Err(PhysicsError::NotConverged {
+                    solver: "quasistatic-newton",
+                    iterations: it,
+                    residual: res,
+                    reason: "line search failed".into(),
+                });
+            }
+            if std::env::var_os("COERCE_NEWTON_TRACE").is_some() {
+                eprintln!(
+                    "newton {it}: res {res:.3e} alpha {alpha:.3e} exact {exact_used} E {e:.12e}"
+                );
+            }
+            if alpha < 1.0 {
+                last_exact = None;
+            }
+        }
+        Err(PhysicsError::NotConverged {
+            solver: "quasistatic-newton",
+            iterations: p.max_iterations,
+            residual: stats.residual,
+            reason: "iteration limit".into(),
+        })
+    }
+}

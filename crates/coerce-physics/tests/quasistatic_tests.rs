@@ -1,0 +1,323 @@
+//! Tests of the quasistatic layer (Sections 5–6.2): energy, forces and Hessian against finite
+//! differences, stationarity, adjoint gradients for r̂, μ and μ_i against central finite
+//! differences, robustness to what networks output, and the exact use of uniform constants.
+mod common;
+use coerce_mesh::garment::{tshirt, TShirtPreset};
+use coerce_physics::quasistatic::{LinearSolver, Material, Stiffness};
+use coerce_physics::{Mu, QuasistaticLayer, QuasistaticParams};
+use common::*;
+
+fn shirt_layer(params: QuasistaticParams) -> (QuasistaticLayer, Vec<f64>) {
+    let g = tshirt(TShirtPreset::Coarse).unwrap();
+    let topo = g.topology().unwrap();
+    let rest = g.rest_state(&topo).unwrap();
+    let m = rest.masses(&topo, &g.faces, 0.15);
+    (
+        QuasistaticLayer::new(&topo, &rest, &m, params).unwrap(),
+        g.pillow_positions(0.1),
+    )
+}
+
+/// A network-like prediction: smooth distortion plus out-of-plane waves.
+fn prediction(x: &[f64], seed: u64) -> Vec<f64> {
+    let mut r = smooth_displacement(x, 0.6, 0.25, seed);
+    for i in 0..x.len() / 3 {
+        r[3 * i + 2] += 0.01 * (x[3 * i] * 20.0).sin() * (x[3 * i + 1] * 15.0).cos();
+    }
+    r
+}
+
+#[test]
+fn energy_forces_and_hessian_match_finite_differences() {
+    let (layer, x) = shirt_layer(QuasistaticParams::default());
+    let rh = prediction(&x, 1);
+    let xr = prediction(&x, 2); // an evaluation point with stretched and compressed springs
+    let mu = layer.mu_per_vertex(&Mu::Global(0.1)).unwrap();
+    let terms = layer.energy_terms(&xr, &rh, &mu);
+    println!("{terms:?}");
+    assert!(
+        terms.stretching > 0.0
+            && terms.compression > 0.0
+            && terms.bending > 0.0
+            && terms.axial > 0.0
+    );
+    let e = |y: &[f64]| layer.energy_terms(y, &rh, &mu).total();
+    let g = layer.gradient_at(&xr, &rh, &mu);
+    let h = 1e-6;
+    for s in 0..3 {
+        let v = random_vec(xr.len(), 10 + s);
+        let p: Vec<f64> = xr.iter().zip(&v).map(|(a, b)| a + h * b).collect();
+        let m: Vec<f64> = xr.iter().zip(&v).map(|(a, b)| a - h * b).collect();
+        let fd = (e(&p) - e(&m)) / (2.0 * h);
+        let an = dot(&g, &v);
+        let rel = (fd - an).abs() / an.abs();
+        // Hessian: H v against the difference of gradients
+        let hv = layer.hessian_times(&xr, &mu, false, &v);
+        let gp = layer.gradient_at(&p, &rh, &mu);
+        let gm = layer.gradient_at(&m, &rh, &mu);
+        let hrel = gp
+            .iter()
+            .zip(&gm)
+            .zip(&hv)
+            .map(|((a, b), c)| ((a - b) / (2.0 * h) - c).abs())
+            .fold(0.0f64, f64::max)
+            / hv.iter().fold(0.0f64, |mx, c| mx.max(c.abs()));
+        println!("dir {s}: energy/force rel err {rel:.2e}, hessian rel err {hrel:.2e}");
+        assert!(rel < 1e-7 && hrel < 1e-6);
+    }
+    // the definiteness fix only ever removes stiffness: vᵀ(H − H_fix)v ≤ 0 is wrong sign; H_fix ⪰ H
+    let v = random_vec(xr.len(), 99);
+    let hv = layer.hessian_times(&xr, &mu, false, &v);
+    let hfv = layer.hessian_times(&xr, &mu, true, &v);
+    assert!(dot(&v, &hfv) >= dot(&v, &hv));
+    assert!(dot(&v, &hfv) > 0.0);
+}
+
+#[test]
+fn solution_is_stationary_and_solvers_agree() {
+    let (layer, x) = shirt_layer(QuasistaticParams::default());
+    let rh = prediction(&x, 3);
+    for mu in [1.0, 0.1, 0.01] {
+        let sol = layer.forward(&rh, &Mu::Global(mu)).unwrap();
+        let mui = layer.mu_per_vertex(&Mu::Global(mu)).unwrap();
+        let g = layer.gradient_at(&sol.r_star, &rh, &mui);
+        let gmax = g.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        println!("mu {mu}: {:?}; max |∇E| {gmax:.2e}", sol.stats);
+        assert!(sol.stats.residual <= 1e-10);
+        assert!(sol.stats.energy.total() < layer.energy_terms(&rh, &rh, &mui).total());
+    }
+    let pcg = QuasistaticLayer::new(
+        &tshirt(TShirtPreset::Coarse).unwrap().topology().unwrap(),
+        &{
+            let g = tshirt(TShirtPreset::Coarse).unwrap();
+            g.rest_state(&g.topology().unwrap()).unwrap()
+        },
+        layer.masses(),
+        QuasistaticParams {
+            solver: LinearSolver::Pcg,
+            ..Default::default()
+        },
+    )
+    .unwrap();
+    let a = layer.forward(&rh, &Mu::Global(0.1)).unwrap();
+    let b = pcg.forward(&rh, &Mu::Global(0.1)).unwrap();
+    let d = a
+        .r_star
+        .iter()
+        .zip(&b.r_star)
+        .fold(0.0f64, |m, (p, q)| m.max((p - q).abs()));
+    println!("cholesky vs pcg max |Δr| {d:.2e} m; pcg {:?}", b.stats);
+    assert!(d < 1e-7);
+}
+
+#[test]
+fn adjoint_gradients_match_central_finite_differences() {
+    let (layer, x) = shirt_layer(QuasistaticParams::default());
+    let rh = prediction(&x, 5);
+    let n = rh.len() / 3;
+    // per-vertex μ_i, varied
+    let mu0: Vec<f64> = (0..n)
+        .map(|i| 0.1 * (1.0 + 0.5 * ((i as f64) * 0.3).sin()))
+        .collect();
+    let sol = layer.forward(&rh, &Mu::PerVertex(mu0.clone())).unwrap();
+    let target: Vec<f64> = sol
+        .r_star
+        .iter()
+        .zip(random_vec(rh.len(), 7))
+        .map(|(a, b)| a + 0.01 * b)
+        .collect();
+    let loss = |r: &[f64]| {
+        0.5 * r
+            .iter()
+            .zip(&target)
+            .map(|(a, b)| (a - b).powi(2))
+            .sum::<f64>()
+    };
+    let g: Vec<f64> = sol.r_star.iter().zip(&target).map(|(a, b)| a - b).collect();
+    let grad = sol.vjp(&g).unwrap();
+    assert!(grad.exact_hessian);
+    let solve = |r: &[f64], mu: &[f64]| {
+        layer
+            .forward(r, &Mu::PerVertex(mu.to_vec()))
+            .unwrap()
+            .r_star
+    };
+    let mut worst: f64 = 0.0;
+    // r̂ directions
+    for s in 0..3 {
+        let v = random_vec(rh.len(), 20 + s);
+        let h = 1e-6;
+        let p: Vec<f64> = rh.iter().zip(&v).map(|(a, b)| a + h * b).collect();
+        let m: Vec<f64> = rh.iter().zip(&v).map(|(a, b)| a - h * b).collect();
+        let fd = (loss(&solve(&p, &mu0)) - loss(&solve(&m, &mu0))) / (2.0 * h);
+        let an = dot(&grad.r_hat, &v);
+        let rel = (fd - an).abs() / an.abs();
+        println!("dE/dr̂ dir {s}: fd {fd:.10e} adjoint {an:.10e} rel {rel:.2e}");
+        worst = worst.max(rel);
+    }
+    // μ_i directions
+    for s in 0..2 {
+        let v = random_vec(n, 30 + s);
+        let h = 1e-6;
+        let p: Vec<f64> = mu0.iter().zip(&v).map(|(a, b)| a * (1.0 + h * b)).collect();
+        let m: Vec<f64> = mu0.iter().zip(&v).map(|(a, b)| a * (1.0 - h * b)).collect();
+        let fd = (loss(&solve(&rh, &p)) - loss(&solve(&rh, &m))) / (2.0 * h);
+        let an: f64 = grad
+            .mu_i
+            .iter()
+            .zip(&v)
+            .zip(&mu0)
+            .map(|((g, v), m)| g * v * m)
+            .sum();
+        let rel = (fd - an).abs() / an.abs();
+        println!("dE/dμ_i dir {s}: fd {fd:.10e} adjoint {an:.10e} rel {rel:.2e}");
+        worst = worst.max(rel);
+    }
+    // global μ
+    for mu in [1.0, 0.1, 0.01] {
+        let s = layer.forward(&rh, &Mu::Global(mu)).unwrap();
+        let gg: Vec<f64> = s.r_star.iter().zip(&target).map(|(a, b)| a - b).collect();
+        let an = s.vjp(&gg).unwrap().mu;
+        let h = 1e-6 * mu;
+        let lp = loss(&layer.forward(&rh, &Mu::Global(mu + h)).unwrap().r_star);
+        let lm = loss(&layer.forward(&rh, &Mu::Global(mu - h)).unwrap().r_star);
+        let fd = (lp - lm) / (2.0 * h);
+        let rel = (fd - an).abs() / an.abs();
+        println!("dE/dμ at μ = {mu}: fd {fd:.10e} adjoint {an:.10e} rel {rel:.2e}");
+        worst = worst.max(rel);
+    }
+    // jvp against finite differences of r*
+    let v = random_vec(rh.len(), 40);
+    let jv = sol.jvp(&v, &vec![0.0; n]).unwrap();
+    let h = 1e-6;
+    let p: Vec<f64> = rh.iter().zip(&v).map(|(a, b)| a + h * b).collect();
+    let m: Vec<f64> = rh.iter().zip(&v).map(|(a, b)| a - h * b).collect();
+    let (sp, sm) = (solve(&p, &mu0), solve(&m, &mu0));
+    let jrel = sp
+        .iter()
+        .zip(&sm)
+        .zip(&jv)
+        .map(|((a, b), c)| ((a - b) / (2.0 * h) - c).abs())
+        .fold(0.0f64, f64::max)
+        / jv.iter().fold(0.0f64, |mx, c| mx.max(c.abs()));
+    println!("jvp rel {jrel:.2e}");
+    worst = worst.max(jrel);
+    assert!(worst <= 1e-5, "worst relative error {worst:.2e}");
+}
+
+#[test]
+fn robust_to_inverted_degenerate_and_overstretched_input() {
+    let (layer, x) = shirt_layer(QuasistaticParams::default());
+    let n = x.len() / 3;
+    let base = prediction(&x, 8);
+    let mut cases: Vec<(&str, Vec<f64>)> = Vec::new();
+    // inverted: mirror a band of vertices through their neighbours (flips triangles)
+    let mut inv = base.clone();
+    for i in 0..n {
+        if x[3 * i + 1] > 0.3 && x[3 * i + 1] < 0.35 {
+            inv[3 * i] = -inv[3 * i];
+        }
+    }
+    cases.push(("inverted triangles", inv));
+    // degenerate: collapse every 7th vertex onto its predecessor (zero-length edges)
+    let mut deg = base.clone();
+    for i in (1..n).step_by(7) {
+        for a in 0..3 {
+            deg[3 * i + a] = deg[3 * (i - 1) + a];
+        }
+    }
+    cases.push(("vertices on top of one another", deg));
+    // a whole region collapsed onto one point: degenerate (zero-area) triangles
+    let mut col = base.clone();
+    let c = [base[0], base[1], base[2]];
+    let mut collapsed = 0;
+    for i in 0..n {
+        let d2: f64 = (0..3).map(|a| (x[3 * i + a] - x[a]).powi(2)).sum();
+        if d2 < 0.06f64.powi(2) {
+            col[3 * i..3 * i + 3].copy_from_slice(&c);
+            collapsed += 1;
+        }
+    }
+    assert!(collapsed > 5);
+    cases.push(("a region collapsed to a point", col));
+    // 3× stretch
+    cases.push(("edges stretched 3×", x.iter().map(|v| 3.0 * v).collect()));
+    for (name, r) in cases {
+        let sol = layer.forward(&r, &Mu::Global(0.1)).unwrap();
+        println!(
+            "{name}: {} Newton its, residual {:.1e}, {} fixed",
+            sol.stats.newton_iterations, sol.stats.residual, sol.stats.fixed_hessian_iterations
+        );
+        assert!(sol.stats.residual <= 1e-10);
+        assert!(sol.r_star.iter().all(|v| v.is_finite()));
+        let g = sol.vjp(&r).unwrap();
+        assert!(g.r_hat.iter().all(|v| v.is_finite()));
+    }
+}
+
+#[test]
+fn uniform_constants_enter_the_energy_exactly_as_written() {
+    // one hinge: two triangles
+    let x = vec![0., 0., 0., 1., 0., 0., 0., 1., 0., 1., 1., 0.];
+    let f = vec![[0, 1, 3], [0, 3, 2]];
+    let (ke, kb, ka) = (3.0, 0.5, 0.25);
+    let params = QuasistaticParams {
+        material: Material {
+            edge: Stiffness::Uniform(ke),
+            bend: Stiffness::Uniform(kb),
+            axial: Stiffness::Uniform(ka),
+        },
+        ..Default::default()
+    };
+    let layer = QuasistaticLayer::from_rest_mesh(&x, &f, 2.0, params).unwrap();
+    let y = vec![
+        0.1, -0.2, 0.05, 1.3, 0.1, -0.1, -0.1, 0.9, 0.3, 1.0, 1.2, -0.2,
+    ];
+    let rh = vec![0.0; 12];
+    let mu = vec![0.7; 4];
+    let t = layer.energy_terms(&y, &rh, &mu);
+    let p = |i: usize| [y[3 * i], y[3 * i + 1], y[3 * i + 2]];
+    let dist = |a: [f64; 3], b: [f64; 3]| {
+        ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2)).sqrt()
+    };
+    let mut edge = 0.0;
+    for (i, j, l0) in [
+        (0, 1, 1.0),
+        (1, 3, 1.0),
+        (0, 3, 2f64.sqrt()),
+        (3, 2, 1.0),
+        (2, 0, 1.0),
+    ] {
+        edge += 0.5 * ke * (dist(p(i), p(j)) - l0).powi(2);
+    }
+    let bend = 0.5 * kb * (dist(p(1), p(2)) - 2f64.sqrt()).powi(2);
+    // the shared edge 0–3 and the bending edge 1–2 cross at their midpoints: u = v = 1/2
+    let s: Vec<f64> = (0..3)
+        .map(|a| 0.5 * (y[a] + y[9 + a]) - 0.5 * (y[3 + a] + y[6 + a]))
+        .collect();
+    let axial = 0.5 * ka * s.iter().map(|v| v * v).sum::<f64>();
+    let masses = layer.masses();
+    let zl: f64 = (0..4)
+        .map(|i| {
+            0.5 * 0.7 * masses[i] * (y[3 * i].powi(2) + y[3 * i + 1].powi(2) + y[3 * i + 2].powi(2))
+        })
+        .sum();
+    println!("{t:?}");
+    assert!((t.stretching + t.compression - edge).abs() < 1e-14);
+    assert!((t.bending - bend).abs() < 1e-14);
+    assert!((t.axial - axial).abs() < 1e-14);
+    assert!((t.zero_length - zl).abs() < 1e-14);
+    assert!((masses.iter().sum::<f64>() - 2.0).abs() < 1e-14);
+}
+
+#[test]
+fn bad_input_is_an_error() {
+    let (layer, x) = shirt_layer(QuasistaticParams::default());
+    assert!(layer.forward(&x[..9], &Mu::Global(0.1)).is_err());
+    let mut y = x.clone();
+    y[4] = f64::NAN;
+    assert!(layer.forward(&y, &Mu::Global(0.1)).is_err());
+    assert!(layer.forward(&x, &Mu::Global(0.0)).is_err());
+    assert!(layer.forward(&x, &Mu::Global(f64::INFINITY)).is_err());
+    assert!(layer.forward(&x, &Mu::PerVertex(vec![0.1; 5])).is_err());
+}
