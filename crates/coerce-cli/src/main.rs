@@ -1,1 +1,43 @@
-fn main() {}
+//! `coerce`: the command-line front end. Subcommands only; the logic lives in the library
+//! crates.
+
+mod cmd;
+
+use clap::{Parser, Subcommand};
+
+#[derive(Parser)]
+#[command(
+    name = "coerce",
+    version,
+    about = "Coercing learned cloth to be physically accurate"
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Build a garment mesh from its sewing patterns.
+    Garment(cmd::garment::Args),
+    /// Write the procedural body in a pose as OBJ.
+    Body(cmd::body::Args),
+    /// Render the shirt on the body (or any OBJ) to PNG.
+    Render(cmd::render::Args),
+    /// Apply a physics postprocess to a predicted mesh.
+    #[command(subcommand)]
+    Project(cmd::project::Project),
+    /// Benchmarks of the physics layers.
+    #[command(subcommand)]
+    Bench(cmd::bench::Bench),
+}
+
+fn main() -> anyhow::Result<()> {
+    match Cli::parse().command {
+        Command::Garment(a) => cmd::garment::run(a),
+        Command::Body(a) => cmd::body::run(a),
+        Command::Render(a) => cmd::render::run(a),
+        Command::Project(p) => cmd::project::run(p),
+        Command::Bench(b) => cmd::bench::run(b),
+    }
+}

@@ -1,1 +1,27 @@
-//! placeholder
+//! # coerce-render
+//!
+//! Headless rendering of body and cloth to PNG: a small software rasterizer with a z-buffer
+//! and two-sided Lambert shading ([`raster`]), the paper's stretch colour map and a
+//! pattern-space checkerboard ([`colormap`]).
+
+pub mod colormap;
+pub mod raster;
+
+pub use colormap::{checkerboard, stretch_color, vertex_stretch_colors};
+pub use raster::{Camera, Image, Layer, Paint, View};
+
+/// Errors of the renderer.
+#[derive(Debug, thiserror::Error)]
+pub enum RenderError {
+    /// Array sizes disagree.
+    #[error("size mismatch: {0}")]
+    Size(String),
+    /// Writing the image failed.
+    #[error("writing {path}: {msg}")]
+    Write {
+        /// File.
+        path: String,
+        /// What went wrong.
+        msg: String,
+    },
+}

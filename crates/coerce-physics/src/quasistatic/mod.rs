@@ -239,6 +239,12 @@ impl QuasistaticLayer {
         y
     }
 
+    /// One numeric factorization of the exact Hessian at `x` (for benchmarks: the unit in which
+    /// the solver's cost is reported).
+    pub fn factor_hessian_at(&self, x: &[f64], mu_i: &[f64]) -> Result<()> {
+        self.factor_hessian(x, mu_i, false).map(|_| ())
+    }
+
     /// Solves for the equilibrium starting from the prediction itself.
     pub fn forward(&self, r_hat: &[f64], mu: &Mu) -> Result<QuasistaticSolution<'_>> {
         self.forward_from(r_hat, mu, r_hat)

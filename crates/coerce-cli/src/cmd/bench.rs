@@ -1,0 +1,217 @@
+//! `coerce bench`: speed of the physics layers, with the reference measured in the same run
+//! (Clarabel for the projection; one numeric Cholesky factorization of the same Hessian for the
+//! quasistatic layer). Prints a Markdown table; `--json` also writes the figures.
+
+use super::write_text;
+use coerce_mesh::garment::{tshirt, TShirtPreset};
+use coerce_mesh::{RestState, Topology};
+use coerce_physics::bench::{grid_sheet, smooth_displacement, stretch_ratios};
+use coerce_physics::inextensible::reference::ConicForm;
+use coerce_physics::quasistatic::LinearSolver;
+use coerce_physics::{
+    InextensibilityLayer, InextensibleParams, Mu, QuasistaticLayer, QuasistaticParams,
+};
+use serde_json::json;
+use std::path::PathBuf;
+use std::time::Instant;
+
+/// The benchmarks.
+#[derive(clap::Subcommand)]
+pub enum Bench {
+    /// Inextensibility projection: ours vs Clarabel, forward and backward.
+    Inextensible {
+        /// Repetitions per instance (the median is reported).
+        #[arg(long, default_value_t = 3)]
+        repeat: usize,
+        /// Skip the 4× larger grid.
+        #[arg(long)]
+        small: bool,
+        /// Write the figures as JSON.
+        #[arg(long)]
+        json: Option<PathBuf>,
+    },
+    /// Quasistatic layer on the paper shirt, in units of one numeric factorization.
+    Quasistatic {
+        /// Repetitions (the median is reported).
+        #[arg(long, default_value_t = 3)]
+        repeat: usize,
+        /// Write the figures as JSON.
+        #[arg(long)]
+        json: Option<PathBuf>,
+    },
+}
+
+fn median(mut v: Vec<f64>) -> f64 {
+    v.sort_by(|a, b| a.partial_cmp(b).unwrap());
+    v[v.len() / 2]
+}
+
+struct Instance {
+    name: String,
+    topo: Topology,
+    rest: RestState,
+    masses: Vec<f64>,
+    x: Vec<f64>,
+    size: f64,
+}
+
+fn instances(small: bool) -> anyhow::Result<Vec<Instance>> {
+    let g = tshirt(TShirtPreset::Paper)?;
+    let topo = g.topology()?;
+    let rest = g.rest_state(&topo)?;
+    let masses = rest.masses(&topo, &g.faces, 0.15);
+    let mut v = vec![Instance {
+        name: "paper shirt".into(),
+        topo,
+        rest,
+        masses,
+        x: g.pillow_positions(0.1),
+        size: 0.6,
+    }];
+    let grids: &[(usize, usize)] = if small {
+        &[(55, 54)]
+    } else {
+        &[(55, 54), (110, 108)]
+    };
+    for &(nx, ny) in grids {
+        let h = 0.55 / (nx - 1) as f64;
+        let (x, f) = grid_sheet(nx, ny, h);
+        let topo = Topology::new(x.len() / 3, &f)?;
+        let rest = RestState::from_positions(&topo, &f, &x)?;
+        let masses = rest.masses(&topo, &f, 0.15);
+        v.push(Instance {
+            name: format!("grid {nx}×{ny}"),
+            topo,
+            rest,
+            masses,
+            x,
+            size: 0.55,
+        });
+    }
+    Ok(v)
+}
+
+/// Runs the command.
+pub fn run(b: Bench) -> anyhow::Result<()> {
+    match b {
+        Bench::Inextensible {
+            repeat,
+            small,
+            json: out,
+        } => {
+            let mut rows = Vec::new();
+            println!("| instance | vertices | edges | edges > 1+ε (max stretch) | ours: iterations | ours: forward ms | ours: backward ms | Clarabel: iterations | Clarabel: ms | speed-up |");
+            println!("|---|---|---|---|---|---|---|---|---|---|");
+            for inst in instances(small)? {
+                let layer = InextensibilityLayer::new(
+                    &inst.topo,
+                    &inst.rest,
+                    &inst.masses,
+                    InextensibleParams::default(),
+                )?;
+                let rh = smooth_displacement(&inst.x, inst.size, 0.3, 7);
+                let st = stretch_ratios(&rh, &inst.topo.edges, &inst.rest.edge_lengths);
+                let over = st.iter().filter(|&&s| s > 1.1).count();
+                let maxs = st.iter().cloned().fold(0.0, f64::max);
+                let g: Vec<f64> = coerce_physics::bench::random_vec(rh.len(), 3);
+                let (mut f, mut bw, mut its) = (vec![], vec![], 0);
+                for _ in 0..repeat {
+                    let t = Instant::now();
+                    let sol = layer.forward(&rh)?;
+                    f.push(t.elapsed().as_secs_f64());
+                    let t = Instant::now();
+                    sol.vjp(&g)?;
+                    bw.push(t.elapsed().as_secs_f64());
+                    its = sol.stats.iterations;
+                }
+                let t = Instant::now();
+                let c = layer.solve_clarabel(&rh, ConicForm::Quadratic)?;
+                let ct = t.elapsed().as_secs_f64();
+                let (fm, bm) = (median(f), median(bw));
+                println!(
+                    "| {} | {} | {} | {} ({:.2}) | {} | {:.1} | {:.1} | {} | {:.0} | {:.1}× |",
+                    inst.name,
+                    inst.topo.n_vertices,
+                    inst.topo.edges.len(),
+                    over,
+                    maxs,
+                    its,
+                    fm * 1e3,
+                    bm * 1e3,
+                    c.iterations,
+                    ct * 1e3,
+                    ct / fm
+                );
+                rows.push(json!({"instance": inst.name, "vertices": inst.topo.n_vertices, "edges": inst.topo.edges.len(),
+                    "stretched_edges": over, "max_stretch": maxs, "iterations": its, "forward_seconds": fm,
+                    "backward_seconds": bm, "clarabel_iterations": c.iterations, "clarabel_seconds": ct}));
+            }
+            if rows.len() >= 3 {
+                let (a, b) = (&rows[1], &rows[2]);
+                let ratio = b["vertices"].as_f64().unwrap() / a["vertices"].as_f64().unwrap();
+                let e = (b["forward_seconds"].as_f64().unwrap()
+                    / a["forward_seconds"].as_f64().unwrap())
+                .ln()
+                    / ratio.ln();
+                println!("\nforward cost grows as size^{e:.2} between the two grids");
+            }
+            if let Some(p) = out {
+                write_text(&p, &serde_json::to_string_pretty(&rows)?)?;
+            }
+        }
+        Bench::Quasistatic { repeat, json: out } => {
+            let inst = instances(true)?.remove(0);
+            let rh = smooth_displacement(&inst.x, inst.size, 0.15, 3);
+            let mut rows = Vec::new();
+            println!("| solver | μ | Newton its | factorizations | forward ms | backward ms | one factorization ms | forward / factorization | backward / factorization |");
+            println!("|---|---|---|---|---|---|---|---|---|");
+            for solver in [LinearSolver::Cholesky, LinearSolver::Pcg] {
+                let layer = QuasistaticLayer::new(
+                    &inst.topo,
+                    &inst.rest,
+                    &inst.masses,
+                    QuasistaticParams {
+                        solver,
+                        ..Default::default()
+                    },
+                )?;
+                for mu in [1.0, 0.1, 0.01] {
+                    let (mut f, mut bw, mut fac) = (vec![], vec![], vec![]);
+                    let mut last = None;
+                    for _ in 0..repeat {
+                        let t = Instant::now();
+                        let sol = layer.forward(&rh, &Mu::Global(mu))?;
+                        f.push(t.elapsed().as_secs_f64());
+                        let t = Instant::now();
+                        sol.vjp(&rh)?;
+                        bw.push(t.elapsed().as_secs_f64());
+                        // one numeric factorization of the same matrix, same run
+                        let t = Instant::now();
+                        layer.factor_hessian_at(&sol.r_star, &vec![mu; inst.topo.n_vertices])?;
+                        fac.push(t.elapsed().as_secs_f64());
+                        last = Some(sol.stats.clone());
+                    }
+                    let s = last.unwrap();
+                    let (fm, bm, cm) = (median(f), median(bw), median(fac));
+                    println!(
+                        "| {solver:?} | {mu} | {} | {} | {:.1} | {:.2} | {:.1} | {:.1} | {:.2} |",
+                        s.newton_iterations,
+                        s.factorizations,
+                        fm * 1e3,
+                        bm * 1e3,
+                        cm * 1e3,
+                        fm / cm,
+                        bm / cm
+                    );
+                    rows.push(json!({"solver": format!("{solver:?}"), "mu": mu, "newton_iterations": s.newton_iterations,
+                        "factorizations": s.factorizations, "cg_iterations": s.cg_iterations, "forward_seconds": fm,
+                        "backward_seconds": bm, "factorization_seconds": cm}));
+                }
+            }
+            if let Some(p) = out {
+                write_text(&p, &serde_json::to_string_pretty(&rows)?)?;
+            }
+        }
+    }
+    Ok(())
+}

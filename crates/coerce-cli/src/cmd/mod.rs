@@ -1,0 +1,16 @@
+//! One module per subcommand.
+
+pub mod bench;
+pub mod body;
+pub mod garment;
+pub mod project;
+pub mod render;
+
+use anyhow::Context;
+use std::path::Path;
+
+/// Writes text atomically (temporary file, then rename).
+pub fn write_text(path: &Path, text: &str) -> anyhow::Result<()> {
+    coerce_mesh::obj::write_atomic(path, text.as_bytes())
+        .with_context(|| format!("writing {}", path.display()))
+}
