@@ -84,6 +84,10 @@ impl TriGrid {
         let mut cells = vec![Vec::new(); dims[0] * dims[1] * dims[2]];
         for (f, t) in faces.iter().enumerate() {
             let (a, b, c) = (vec3(x, t[0]), vec3(x, t[1]), vec3(x, t[2]));
+            // zero-area triangles carry no frame; their neighbours cover the same surface
+            if (b - a).cross(c - a).length() <= 1e-14 * (b - a).length_squared().max(1e-300) {
+                continue;
+            }
             let (l, h) = (a.min(b).min(c), a.max(b).max(c));
             let il = ((l - lo) / cell).floor().as_uvec3();
             let ih = ((h - lo) / cell).floor().as_uvec3();
@@ -147,8 +151,8 @@ impl TriGrid {
 }
 
 impl Embedding {
-    /// Binds every cloth vertex of `cloth` (flat) to its nearest triangle of the body mesh
-    /// `(body, faces)`, both in the neutral pose.
+    /// Binds every cloth vertex of `cloth` (flat) to its nearest non-degenerate triangle of the
+    /// body mesh `(body, faces)`, both in the neutral pose.
     pub fn bind(body: &[f64], faces: &[[usize; 3]], cloth: &[f64]) -> Result<Self> {
         if body.len() % 3 != 0 || cloth.len() % 3 != 0 || faces.is_empty() {
             return Err(BodyError::Size(

@@ -152,17 +152,6 @@ impl ProceduralBody {
                 t.swap(1, 2);
             }
         }
-        // drop faces that became degenerate in the projection
-        faces.retain(|t| {
-            let v = |k: usize| {
-                DVec3::new(
-                    rest_vertices[3 * t[k]],
-                    rest_vertices[3 * t[k] + 1],
-                    rest_vertices[3 * t[k] + 2],
-                )
-            };
-            (v(1) - v(0)).cross(v(2) - v(0)).length() > 1e-12
-        });
         let nj = skeleton.joints.len();
         let weights = (0..rest_vertices.len() / 3)
             .map(|i| {

@@ -1,0 +1,325 @@
+//! The command-line contracts of `coerce project`, end to end through the binary.
+
+use coerce_mesh::garment::{tshirt, TShirtPreset};
+use coerce_mesh::obj::{read_obj, write_obj};
+use coerce_physics::bench::smooth_displacement;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+fn bin() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_coerce"))
+}
+
+fn tmp(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("coerce_cli_{}_{name}", std::process::id()));
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+/// Writes REST (the pillow shirt), PRED (a stretched prediction) and TARGET.
+fn inputs(dir: &Path, seed: u64) -> (PathBuf, PathBuf, PathBuf) {
+    let g = tshirt(TShirtPreset::Coarse).unwrap();
+    let x = g.pillow_positions(0.1);
+    let pred = smooth_displacement(&x, 0.6, 0.25, seed);
+    let target = smooth_displacement(&x, 0.6, 0.05, seed + 1);
+    let (r, p, t) = (
+        dir.join("rest.obj"),
+        dir.join("pred.obj"),
+        dir.join("target.obj"),
+    );
+    write_obj(&r, &g.obj_data(&x)).unwrap();
+    write_obj(&p, &g.obj_data(&pred)).unwrap();
+    write_obj(&t, &g.obj_data(&target)).unwrap();
+    (r, p, t)
+}
+
+fn run_ok(cmd: &mut Command) -> String {
+    let out = cmd.output().unwrap();
+    assert!(
+        out.status.success(),
+        "failed: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    String::from_utf8_lossy(&out.stdout).to_string()
+}
+
+fn grad(path: &Path) -> Vec<f64> {
+    std::fs::read_to_string(path)
+        .unwrap()
+        .lines()
+        .flat_map(|l| {
+            let v: Vec<f64> = l.split_whitespace().map(|s| s.parse().unwrap()).collect();
+            assert_eq!(v.len(), 3, "three numbers per line");
+            v
+        })
+        .collect()
+}
+
+fn loss_of(out: &Path, target: &Path) -> f64 {
+    let r = read_obj(out).unwrap().positions;
+    let t = read_obj(target).unwrap().positions;
+    0.5 * r.iter().zip(&t).map(|(a, b)| (a - b).powi(2)).sum::<f64>()
+}
+
+/// Moves vertex `v` of `pred` by `h` along `axis` and writes it.
+fn perturbed(pred: &Path, v: usize, axis: usize, h: f64, out: &Path) {
+    let mut d = read_obj(pred).unwrap();
+    d.positions[3 * v + axis] += h;
+    write_obj(out, &d).unwrap();
+}
+
+#[test]
+fn project_inextensible_contract() {
+    let dir = tmp("inext");
+    let (rest, pred, target) = inputs(&dir, 1);
+    let (out, gradf, stats) = (
+        dir.join("out.obj"),
+        dir.join("grad.txt"),
+        dir.join("stats.json"),
+    );
+    let msg = run_ok(
+        bin()
+            .args(["project", "inextensible", "--rest"])
+            .arg(&rest)
+            .arg("--input")
+            .arg(&pred)
+            .arg("--out")
+            .arg(&out)
+            .args(["--eps", "0.1", "--density", "0.2", "--target"])
+            .arg(&target)
+            .arg("--grad-out")
+            .arg(&gradf)
+            .arg("--stats-json")
+            .arg(&stats),
+    );
+    println!("{msg}");
+    let s: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&stats).unwrap()).unwrap();
+    for k in [
+        "iterations",
+        "forward_seconds",
+        "backward_seconds",
+        "active_constraints",
+        "max_violation",
+        "objective",
+        "solver",
+    ] {
+        assert!(s.get(k).is_some(), "STATS.json lacks {k}");
+    }
+    assert!(s["max_violation"].as_f64().unwrap() <= 1e-9);
+    assert!(s["active_constraints"].as_u64().unwrap() > 0);
+    let o = read_obj(&out).unwrap();
+    let p = read_obj(&pred).unwrap();
+    assert_eq!(o.faces, p.faces);
+    assert_eq!(
+        o.face_uvs, p.face_uvs,
+        "texture coordinates and groups carried over"
+    );
+    let g = grad(&gradf);
+    assert_eq!(g.len(), p.positions.len());
+    // the gradient agrees with a finite difference of the whole command
+    let v = (0..g.len() / 3)
+        .max_by(|&a, &b| g[3 * a].abs().partial_cmp(&g[3 * b].abs()).unwrap())
+        .unwrap();
+    let h = 1e-6;
+    let (pp, pm, op, om) = (
+        dir.join("pp.obj"),
+        dir.join("pm.obj"),
+        dir.join("op.obj"),
+        dir.join("om.obj"),
+    );
+    perturbed(&pred, v, 0, h, &pp);
+    perturbed(&pred, v, 0, -h, &pm);
+    for (i, o) in [(&pp, &op), (&pm, &om)] {
+        run_ok(
+            bin()
+                .args(["project", "inextensible", "--rest"])
+                .arg(&rest)
+                .arg("--input")
+                .arg(i)
+                .arg("--out")
+                .arg(o)
+                .args(["--density", "0.2"]),
+        );
+    }
+    let fd = (loss_of(&op, &target) - loss_of(&om, &target)) / (2.0 * h);
+    println!("vertex {v}: grad {} fd {fd}", g[3 * v]);
+    assert!((fd - g[3 * v]).abs() <= 1e-5 * g[3 * v].abs());
+}
+
+#[test]
+fn project_quasistatic_contract() {
+    let dir = tmp("qs");
+    let (rest, pred, target) = inputs(&dir, 2);
+    let (out, gradf, stats) = (
+        dir.join("out.obj"),
+        dir.join("grad.txt"),
+        dir.join("stats.json"),
+    );
+    let args = |i: &Path, o: &Path| {
+        let mut c = bin();
+        c.args(["project", "quasistatic", "--rest"])
+            .arg(&rest)
+            .arg("--input")
+            .arg(i)
+            .arg("--out")
+            .arg(o)
+            .args([
+                "--mu",
+                "0.1",
+                "--k-edge",
+                "5",
+                "--k-bend",
+                "0.2",
+                "--k-axial",
+                "0.1",
+            ]);
+        c
+    };
+    run_ok(
+        args(&pred, &out)
+            .arg("--target")
+            .arg(&target)
+            .arg("--grad-out")
+            .arg(&gradf)
+            .arg("--stats-json")
+            .arg(&stats),
+    );
+    let s: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&stats).unwrap()).unwrap();
+    for k in [
+        "iterations",
+        "forward_seconds",
+        "backward_seconds",
+        "objective",
+        "solver",
+        "dE_dmu",
+        "newton_iterations",
+        "residual",
+        "stretching",
+        "compression",
+        "bending",
+        "axial",
+        "zero_length",
+    ] {
+        assert!(s.get(k).is_some(), "STATS.json lacks {k}");
+    }
+    assert!(s["residual"].as_f64().unwrap() <= 1e-10);
+    let total: f64 = [
+        "stretching",
+        "compression",
+        "bending",
+        "axial",
+        "zero_length",
+    ]
+    .iter()
+    .map(|k| s[k].as_f64().unwrap())
+    .sum();
+    assert!((total - s["objective"].as_f64().unwrap()).abs() <= 1e-12 * total);
+    let g = grad(&gradf);
+    let v = (0..g.len() / 3)
+        .max_by(|&a, &b| g[3 * a + 1].abs().partial_cmp(&g[3 * b + 1].abs()).unwrap())
+        .unwrap();
+    let h = 1e-6;
+    let (pp, pm, op, om) = (
+        dir.join("pp.obj"),
+        dir.join("pm.obj"),
+        dir.join("op.obj"),
+        dir.join("om.obj"),
+    );
+    perturbed(&pred, v, 1, h, &pp);
+    perturbed(&pred, v, 1, -h, &pm);
+    run_ok(&mut args(&pp, &op));
+    run_ok(&mut args(&pm, &om));
+    let fd = (loss_of(&op, &target) - loss_of(&om, &target)) / (2.0 * h);
+    println!("vertex {v}: grad {} fd {fd}", g[3 * v + 1]);
+    assert!((fd - g[3 * v + 1]).abs() <= 1e-5 * g[3 * v + 1].abs());
+    // dE/dμ against a finite difference in μ
+    let dmu = s["dE_dmu"].as_f64().unwrap();
+    let mut lm = [0.0; 2];
+    for (k, mu) in ["0.1000001", "0.0999999"].iter().enumerate() {
+        let o = dir.join(format!("mu{k}.obj"));
+        let mut c = bin();
+        c.args(["project", "quasistatic", "--rest"])
+            .arg(&rest)
+            .arg("--input")
+            .arg(&pred)
+            .arg("--out")
+            .arg(&o)
+            .args([
+                "--mu",
+                mu,
+                "--k-edge",
+                "5",
+                "--k-bend",
+                "0.2",
+                "--k-axial",
+                "0.1",
+            ]);
+        run_ok(&mut c);
+        lm[k] = loss_of(&o, &target);
+    }
+    let fd = (lm[0] - lm[1]) / 2e-7;
+    println!("dE/dmu {dmu} fd {fd}");
+    assert!((fd - dmu).abs() <= 1e-5 * dmu.abs());
+}
+
+#[test]
+fn bad_input_gives_clear_errors() {
+    let dir = tmp("bad");
+    let (rest, pred, _) = inputs(&dir, 3);
+    let out = dir.join("out.obj");
+    let bad = dir.join("bad.obj");
+    std::fs::write(&bad, "v 0 0 0\nv 1 0 0\nv 0 1 nan\nf 1 2 3\n").unwrap();
+    let o = bin()
+        .args(["project", "inextensible", "--rest"])
+        .arg(&rest)
+        .arg("--input")
+        .arg(&bad)
+        .arg("--out")
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert!(!o.status.success());
+    let e = String::from_utf8_lossy(&o.stderr);
+    assert!(e.contains("bad.obj:3") && e.contains("non-finite"), "{e}");
+    // a prediction with other faces
+    let small = dir.join("small.obj");
+    std::fs::write(&small, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n").unwrap();
+    let o = bin()
+        .args(["project", "quasistatic", "--mu", "0.1", "--rest"])
+        .arg(&rest)
+        .arg("--input")
+        .arg(&small)
+        .arg("--out")
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert!(!o.status.success());
+    assert!(String::from_utf8_lossy(&o.stderr).contains("vertices"));
+    // --target without --grad-out
+    let o = bin()
+        .args(["project", "inextensible", "--rest"])
+        .arg(&rest)
+        .arg("--input")
+        .arg(&pred)
+        .arg("--out")
+        .arg(&out)
+        .arg("--target")
+        .arg(&pred)
+        .output()
+        .unwrap();
+    assert!(!o.status.success());
+    // negative mu
+    let o = bin()
+        .args(["project", "quasistatic", "--mu", "-1", "--rest"])
+        .arg(&rest)
+        .arg("--input")
+        .arg(&pred)
+        .arg("--out")
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert!(!o.status.success());
+    assert!(!out.exists(), "no output written on failure");
+}
