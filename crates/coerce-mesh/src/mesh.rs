@@ -38,7 +38,7 @@ impl TriMesh {
 
     /// Checks the invariants that [`TriMesh::new`] promises.
     pub fn check(&self) -> Result<()> {
-        if self.positions.len() % 3 != 0 {
+        if !self.positions.len().is_multiple_of(3) {
             return Err(MeshError::Size(format!(
                 "{} position numbers is not a multiple of 3",
                 self.positions.len()

@@ -53,7 +53,9 @@ pub fn parse_obj(text: &str, name: &str) -> Result<ObjData> {
     let mut all_have_uv = true;
     let mut group: Option<usize> = None;
     // Faces are resolved at the end so that forward references are reported cleanly.
-    let mut raw_faces: Vec<(usize, Vec<(i64, Option<i64>)>)> = Vec::new();
+    // (line, corners as (vertex, texture) indices)
+    type RawFace = (usize, Vec<(i64, Option<i64>)>);
+    let mut raw_faces: Vec<RawFace> = Vec::new();
     for (k, raw) in text.lines().enumerate() {
         let ln = k + 1;
         let line = raw.split('#').next().unwrap_or("").trim();

@@ -67,8 +67,8 @@ impl Topology {
                     )));
                 }
                 let key = [a.min(b), a.max(b)];
-                if !map.contains_key(&key) {
-                    map.insert(key, edges.len());
+                if let std::collections::hash_map::Entry::Vacant(v) = map.entry(key) {
+                    v.insert(edges.len());
                     edges.push(key);
                 }
             }
@@ -118,10 +118,7 @@ impl Topology {
             while next.get(&s).is_some_and(|v| !v.is_empty()) {
                 let mut lp = vec![s];
                 let mut cur = s;
-                loop {
-                    let Some(nx) = next.get_mut(&cur).and_then(|v| v.pop()) else {
-                        break;
-                    };
+                while let Some(nx) = next.get_mut(&cur).and_then(|v| v.pop()) {
                     if nx == s {
                         break;
                     }
