@@ -154,7 +154,7 @@ impl Embedding {
     /// Binds every cloth vertex of `cloth` (flat) to its nearest non-degenerate triangle of the
     /// body mesh `(body, faces)`, both in the neutral pose.
     pub fn bind(body: &[f64], faces: &[[usize; 3]], cloth: &[f64]) -> Result<Self> {
-        if body.len() % 3 != 0 || cloth.len() % 3 != 0 || faces.is_empty() {
+        if !body.len().is_multiple_of(3) || !cloth.len().is_multiple_of(3) || faces.is_empty() {
             return Err(BodyError::Size(
                 "body or cloth positions not a multiple of 3, or no faces".into(),
             ));

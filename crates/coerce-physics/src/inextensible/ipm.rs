@@ -225,23 +225,12 @@ impl InextensibilityLayer {
             }
         };
         let mut last = (f64::NAN, f64::NAN, f64::NAN);
-        #[allow(clippy::type_complexity)]
-        let mut best: Option<(f64, Vec<f64>, Vec<V4>, Vec<V4>, usize, f64, f64, f64)> = None;
-        // On a breakdown, the best iterate is good enough for the polish if its merit is small.
-        let fallback = |best: Option<(f64, Vec<f64>, Vec<V4>, Vec<V4>, usize, f64, f64, f64)>,
-                        err: PhysicsError| {
-            match best {
-                Some((m, x, s, z, iterations, pres, dres, gap)) if m <= 1e-5 => Ok(IpmState {
-                    x,
-                    s,
-                    z,
-                    iterations,
-                    primal_residual: pres,
-                    dual_residual: dres,
-                    gap,
-                }),
-                _ => Err(err),
-            }
+        // The iterate with the smallest merit max(pres, dres, μ): on a breakdown it is good
+        // enough for the polish if that merit is small.
+        let mut best: Option<(f64, IpmState)> = None;
+        let fallback = |best: Option<(f64, IpmState)>, err: PhysicsError| match best {
+            Some((m, st)) if m <= 1e-5 => Ok(st),
+            _ => Err(err),
         };
         for it in it0..p.max_iterations {
             let res = self.residuals(xh, &x, &s, &z);
@@ -250,13 +239,15 @@ impl InextensibilityLayer {
             if merit < best.as_ref().map_or(f64::INFINITY, |b| b.0) {
                 best = Some((
                     merit,
-                    x.clone(),
-                    s.clone(),
-                    z.clone(),
-                    it,
-                    res.pres,
-                    res.dres,
-                    res.mu,
+                    IpmState {
+                        x: x.clone(),
+                        s: s.clone(),
+                        z: z.clone(),
+                        iterations: it,
+                        primal_residual: res.pres,
+                        dual_residual: res.dres,
+                        gap: res.mu,
+                    },
                 ));
             }
             // The dual residual has a floor near 1e-9..1e-7 in this normal-equation form; the

@@ -245,7 +245,7 @@ impl InextensibilityLayer {
         self.k.iter().map(|v| v * self.kbar).collect()
     }
 
-    pub(crate) fn to_scaled(&self, r: &[f64]) -> (Vec<f64>, [f64; 3]) {
+    pub(crate) fn scale(&self, r: &[f64]) -> (Vec<f64>, [f64; 3]) {
         let mut c = [0.0; 3];
         for i in 0..self.n {
             for a in 0..3 {
@@ -260,7 +260,7 @@ impl InextensibilityLayer {
         (x, c)
     }
 
-    pub(crate) fn from_scaled(&self, x: &[f64], c: [f64; 3]) -> Vec<f64> {
+    pub(crate) fn unscale(&self, x: &[f64], c: [f64; 3]) -> Vec<f64> {
         x.iter()
             .enumerate()
             .map(|(k, v)| v * self.length_scale + c[k % 3])
@@ -291,7 +291,7 @@ impl InextensibilityLayer {
                 factor: OnceLock::new(),
             });
         }
-        let (xh, c) = self.to_scaled(r_hat);
+        let (xh, c) = self.scale(r_hat);
         // Interior point to a moderate tolerance, then the active-set polish; if the polish
         // cannot certify the KKT conditions, resume the interior point 100× tighter and retry.
         let (mut tol, mut gap_tol) = (self.params.tolerance, self.params.gap_tolerance);
@@ -331,7 +331,7 @@ impl InextensibilityLayer {
         stats.primal_residual = st.primal_residual;
         stats.dual_residual = st.dual_residual;
         stats.gap = st.gap;
-        let r_star = self.from_scaled(&x, c);
+        let r_star = self.unscale(&x, c);
         stats.max_violation = self.max_violation(&r_star);
         stats.active_constraints = self.count_active(&r_star);
         stats.objective = self.objective(&r_star, r_hat);

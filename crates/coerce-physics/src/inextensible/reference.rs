@@ -54,7 +54,7 @@ impl InextensibilityLayer {
     pub fn solve_clarabel(&self, r_hat: &[f64], form: ConicForm) -> Result<ReferenceSolution> {
         crate::error::check_input("r_hat", r_hat, 3 * self.n)?;
         let t0 = Instant::now();
-        let (xh, c) = self.to_scaled(r_hat);
+        let (xh, c) = self.scale(r_hat);
         let n3 = 3 * self.n;
         let m = self.edges.len();
         let settings = DefaultSettings::<f64> {
@@ -136,7 +136,7 @@ impl InextensibilityLayer {
                 reason: format!("{:?}", sol.status),
             });
         }
-        let r_star = self.from_scaled(&sol.x[..n3], c);
+        let r_star = self.unscale(&sol.x[..n3], c);
         let objective = self.objective(&r_star, r_hat);
         Ok(ReferenceSolution {
             r_star,

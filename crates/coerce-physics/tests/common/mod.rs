@@ -1,5 +1,5 @@
 //! Test meshes and inputs shared by the physics tests.
-#![allow(dead_code)]
+#![allow(dead_code, unused_imports)]
 
 pub use coerce_physics::bench::{grid_sheet as grid, random_vec, smooth_displacement};
 
