@@ -18,6 +18,8 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
+    /// Run the physics layers end to end on the built-in body and shirt; writes a report.
+    Demo(cmd::demo::Args),
     /// Build a garment mesh from its sewing patterns.
     Garment(cmd::garment::Args),
     /// Write the procedural body in a pose as OBJ.
@@ -34,6 +36,7 @@ enum Command {
 
 fn main() -> anyhow::Result<()> {
     match Cli::parse().command {
+        Command::Demo(a) => cmd::demo::run(a),
         Command::Garment(a) => cmd::garment::run(a),
         Command::Body(a) => cmd::body::run(a),
         Command::Render(a) => cmd::render::run(a),

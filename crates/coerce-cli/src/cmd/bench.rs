@@ -53,6 +53,8 @@ struct Instance {
     masses: Vec<f64>,
     x: Vec<f64>,
     size: f64,
+    /// Strain amplitude of the benchmark displacement (edges stretched by up to about this).
+    amp: f64,
 }
 
 fn instances(small: bool) -> anyhow::Result<Vec<Instance>> {
@@ -65,8 +67,10 @@ fn instances(small: bool) -> anyhow::Result<Vec<Instance>> {
         topo,
         rest,
         masses,
-        x: g.pillow_positions(0.1),
+        // exactly at rest lengths; the smooth displacement adds 3D waves
+        x: g.pressed_flat_positions(),
         size: 0.6,
+        amp: 0.25,
     }];
     let grids: &[(usize, usize)] = if small {
         &[(55, 54)]
@@ -86,6 +90,7 @@ fn instances(small: bool) -> anyhow::Result<Vec<Instance>> {
             masses,
             x,
             size: 0.55,
+            amp: 0.3,
         });
     }
     Ok(v)
@@ -109,7 +114,7 @@ pub fn run(b: Bench) -> anyhow::Result<()> {
                     &inst.masses,
                     InextensibleParams::default(),
                 )?;
-                let rh = smooth_displacement(&inst.x, inst.size, 0.3, 7);
+                let rh = smooth_displacement(&inst.x, inst.size, inst.amp, 7);
                 let st = stretch_ratios(&rh, &inst.topo.edges, &inst.rest.edge_lengths);
                 let over = st.iter().filter(|&&s| s > 1.1).count();
                 let maxs = st.iter().cloned().fold(0.0, f64::max);
@@ -160,7 +165,9 @@ pub fn run(b: Bench) -> anyhow::Result<()> {
             }
         }
         Bench::Quasistatic { repeat, json: out } => {
-            let inst = instances(true)?.remove(0);
+            let mut inst = instances(true)?.remove(0);
+            // a network-like input: the inflated shirt with a smooth distortion
+            inst.x = tshirt(TShirtPreset::Paper)?.pillow_positions(0.1);
             let rh = smooth_displacement(&inst.x, inst.size, 0.15, 3);
             let mut rows = Vec::new();
             println!("| solver | μ | Newton its | factorizations | forward ms | backward ms | one factorization ms | forward / factorization | backward / factorization |");
