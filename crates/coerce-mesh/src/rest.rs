@@ -54,6 +54,20 @@ impl RestState {
         Ok(rest)
     }
 
+    /// Topology, rest state and lumped masses (`density` × one third of the adjacent rest
+    /// triangle areas) of a mesh in its 3D rest positions: everything a physics layer needs
+    /// from a rest mesh.
+    pub fn from_mesh(
+        x: &[f64],
+        faces: &[[usize; 3]],
+        density: f64,
+    ) -> Result<(Topology, RestState, Vec<f64>)> {
+        let topo = Topology::new(x.len() / 3, faces)?;
+        let rest = RestState::from_positions(&topo, faces, x)?;
+        let m = rest.masses(&topo, faces, density);
+        Ok((topo, rest, m))
+    }
+
     /// Rest state of a mesh cut from flat patterns: `corner_uv[f][k]` is the 2D pattern position
     /// of corner `k` of face `f` (a seam vertex has one per panel). Every hinge is unfolded flat,
     /// so seams are flat at rest too.

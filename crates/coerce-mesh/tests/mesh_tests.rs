@@ -191,3 +191,18 @@ fn zero_area_rest_triangle_is_an_error() {
         Err(MeshError::NonFinite(0))
     ));
 }
+
+#[test]
+fn ply_has_vertices_colours_and_faces() {
+    let m = quad();
+    let p = std::env::temp_dir().join(format!("coerce_ply_{}.ply", std::process::id()));
+    let colors = [[255u8, 0, 0], [0, 255, 0], [0, 0, 255], [9, 9, 9]];
+    coerce_mesh::ply::write_ply(&p, &m.positions, &m.faces, &colors).unwrap();
+    let text = std::fs::read_to_string(&p).unwrap();
+    let body: Vec<&str> = text.split("end_header\n").nth(1).unwrap().lines().collect();
+    assert!(text.starts_with("ply\nformat ascii 1.0\n"));
+    assert!(text.contains("element vertex 4\n") && text.contains("element face 2\n"));
+    assert_eq!(body[1], "1 0 0 0 255 0");
+    assert_eq!(body[4], "3 0 1 2");
+    assert!(coerce_mesh::ply::write_ply(&p, &m.positions, &m.faces, &colors[..2]).is_err());
+}

@@ -84,7 +84,6 @@ pub struct Io {
 }
 
 struct Loaded {
-    rest: ObjData,
     input: ObjData,
     target: Option<Vec<f64>>,
     topo: Topology,
@@ -127,12 +126,9 @@ fn load(io: &Io) -> anyhow::Result<Loaded> {
         }
         None => None,
     };
-    let topo = Topology::new(nv, &rest.faces)?;
-    let rest_state = RestState::from_positions(&topo, &rest.faces, &rest.positions)
+    let (topo, rest_state, masses) = RestState::from_mesh(&rest.positions, &rest.faces, io.density)
         .with_context(|| format!("rest state of {}", io.rest.display()))?;
-    let masses = rest_state.masses(&topo, &rest.faces, io.density);
     Ok(Loaded {
-        rest,
         input,
         target,
         topo,
@@ -220,7 +216,6 @@ pub fn run(p: Project) -> anyhow::Result<()> {
                 st.forward_seconds * 1e3,
                 io.out.display()
             );
-            let _ = l.rest;
         }
         Project::Quasistatic {
             io,

@@ -9,6 +9,9 @@
 //! ([`InextensibleSolution::vjp`]). A Clarabel reference ([`reference`]) solves the same problem
 //! in the quadratic conic form and in the paper's epigraph form (Eq. 3–4).
 //!
+//! Setting the environment variable `COERCE_IPM_TRACE` prints every interior-point iteration
+//! (residuals, gap, cone margin), every polish round and the time of each phase to stderr.
+//!
 //! Everything is done in scaled units (positions centred and divided by the mean edge bound,
 //! `k^z` divided by its mean), so the answer does not depend on the units of length or on a
 //! global scaling of `k^z`.
@@ -189,9 +192,7 @@ impl InextensibilityLayer {
         density: f64,
         params: InextensibleParams,
     ) -> Result<Self> {
-        let topo = Topology::new(rest_positions.len() / 3, faces)?;
-        let rest = RestState::from_positions(&topo, faces, rest_positions)?;
-        let m = rest.masses(&topo, faces, density);
+        let (topo, rest, m) = RestState::from_mesh(rest_positions, faces, density)?;
         Self::new(&topo, &rest, &m, params)
     }
 
@@ -295,14 +296,24 @@ impl InextensibilityLayer {
         // Interior point to a moderate tolerance, then the active-set polish; if the polish
         // cannot certify the KKT conditions, resume the interior point 100× tighter and retry.
         let (mut tol, mut gap_tol) = (self.params.tolerance, self.params.gap_tolerance);
+        let t_ipm = Instant::now();
         let mut st = self.ipm(&xh, tol, gap_tol, None)?;
+        let trace = std::env::var_os("COERCE_IPM_TRACE").is_some();
+        if trace {
+            eprintln!("ipm {:.1} ms", t_ipm.elapsed().as_secs_f64() * 1e3);
+        }
         let (x, deriv) = loop {
             // Active set: the dual exceeds the slack's distance to the cone boundary.
             let active: Vec<(usize, f64)> = (0..self.edges.len())
                 .filter(|&e| st.z[e][0] > cone::margin(&st.s[e]))
                 .map(|e| (e, st.z[e][0]))
                 .collect();
-            if let Some(p) = self.polish_checked(&xh, &st.x, active) {
+            let t_pol = Instant::now();
+            let polished = self.polish_checked(&xh, &st.x, active);
+            if trace {
+                eprintln!("polish {:.1} ms", t_pol.elapsed().as_secs_f64() * 1e3);
+            }
+            if let Some(p) = polished {
                 stats.polished = true;
                 stats.polish_iterations = p.iterations;
                 stats.kkt_residual = p.constraint_residual.max(p.stationarity);

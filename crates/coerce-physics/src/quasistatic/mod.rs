@@ -174,9 +174,7 @@ impl QuasistaticLayer {
         density: f64,
         params: QuasistaticParams,
     ) -> Result<Self> {
-        let topo = Topology::new(rest_positions.len() / 3, faces)?;
-        let rest = RestState::from_positions(&topo, faces, rest_positions)?;
-        let m = rest.masses(&topo, faces, density);
+        let (topo, rest, m) = RestState::from_mesh(rest_positions, faces, density)?;
         Self::new(&topo, &rest, &m, params)
     }
 

@@ -5,6 +5,9 @@
 //! thanks to the zero-length springs. Close to it (relative residual below 1e-4) the exact
 //! Hessian is tried, for quadratic convergence; if it is not positive definite the fixed one
 //! is used again.
+//!
+//! Setting `COERCE_NEWTON_TRACE` prints every iteration (residual, step, Hessian used, energy)
+//! to stderr.
 
 use super::{LinearSolver, QuasistaticLayer, QuasistaticStats};
 use crate::linalg::{pcg, Llt};
