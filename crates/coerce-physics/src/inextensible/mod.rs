@@ -423,7 +423,7 @@ impl InextensibleSolution<'_> {
         let l = self.layer;
         let f = self.factor.get_or_init(|| match &self.deriv {
             Derivative::Identity => unreachable!("identity needs no factorization"),
-            Derivative::Active { x, active } => l.factor_active(x, active, polish::RHO),
+            Derivative::Active { x, active } => l.factor_active(x, active, polish::RHO_TANGENT),
             Derivative::Interior(nt, _) => l.factor_reduced(nt),
         });
         f.as_ref()

@@ -27,6 +27,12 @@ use crate::Result;
 /// Penalty of the augmented Lagrangian, in scaled units (k̄ = 1, mean edge bound = 1).
 pub(crate) const RHO: f64 = 1e4;
 
+/// Penalty of the backward pass's augmented-Lagrangian iteration. Unlike the polish, the
+/// linear system has no round-off floor in its constraint values, so a large penalty makes the
+/// iteration converge in two or three solves while `H + ρCᵀC` stays well within double
+/// precision (scaled units).
+pub(crate) const RHO_TANGENT: f64 = 1e7;
+
 /// The polished solution.
 #[derive(Clone, Debug)]
 pub(crate) struct Polished {
@@ -213,6 +219,7 @@ impl InextensibilityLayer {
         let dirs: Vec<([f64; 3], f64)> = active.iter().map(|&(e, _)| self.edge_dir(x, e)).collect();
         let mut nu = vec![0.0; active.len()];
         let mut y = vec![0.0; g.len()];
+        let mut prev_cmax = f64::INFINITY;
         for _ in 0..30 {
             let mut rhs = g.to_vec();
             for (k, &(e, _)) in active.iter().enumerate() {
@@ -230,13 +237,15 @@ impl InextensibilityLayer {
                 let cy: f64 = (0..3)
                     .map(|a| dirs[k].0[a] * (y[3 * i + a] - y[3 * j + a]))
                     .sum();
-                nu[k] += RHO * cy;
+                nu[k] += RHO_TANGENT * cy;
                 cmax = cmax.max(cy.abs());
             }
             let ymax = y.iter().fold(0.0f64, |m, v| m.max(v.abs())).max(1e-300);
-            if cmax <= 1e-15 * ymax {
+            // converged, or at the round-off floor of the solve (no more progress)
+            if cmax <= 1e-15 * ymax || cmax >= 0.5 * prev_cmax {
                 break;
             }
+            prev_cmax = cmax;
         }
         y
     }
