@@ -17,6 +17,8 @@
 
 mod newton;
 
+pub use newton::ExternalPotential;
+
 use crate::error::check_input;
 use crate::linalg::{Llt, SymbolicLlt};
 use crate::springs::SpringModel;
@@ -226,12 +228,12 @@ impl QuasistaticLayer {
 
     /// ∇E at `x` (all terms), for prediction `r_hat` and per-vertex `mu_i`.
     pub fn gradient_at(&self, x: &[f64], r_hat: &[f64], mu_i: &[f64]) -> Vec<f64> {
-        self.gradient(x, r_hat, mu_i)
+        self.gradient(x, r_hat, mu_i, None)
     }
 
     /// `H v` with the Hessian of E at `x` (exact, or definiteness-fixed with `fix`).
     pub fn hessian_times(&self, x: &[f64], mu_i: &[f64], fix: bool, v: &[f64]) -> Vec<f64> {
-        let vals = self.hessian_values(x, mu_i, fix);
+        let vals = self.hessian_values(x, mu_i, fix, None);
         let mut y = vec![0.0; v.len()];
         self.model.pattern.mul(&vals, v, &mut y);
         y
@@ -240,7 +242,7 @@ impl QuasistaticLayer {
     /// One numeric factorization of the exact Hessian at `x` (for benchmarks: the unit in which
     /// the solver's cost is reported).
     pub fn factor_hessian_at(&self, x: &[f64], mu_i: &[f64]) -> Result<()> {
-        self.factor_hessian(x, mu_i, false).map(|_| ())
+        self.factor_hessian(x, mu_i, false, None).map(|_| ())
     }
 
     /// Solves for the equilibrium starting from the prediction itself.
@@ -259,7 +261,7 @@ impl QuasistaticLayer {
         check_input("r_hat", r_hat, n3)?;
         check_input("init", init, n3)?;
         let mu = self.mu_per_vertex(mu)?;
-        let out = self.newton(r_hat, &mu, init)?;
+        let out = self.newton(r_hat, &mu, init, None)?;
         Ok(QuasistaticSolution {
             layer: self,
             r_star: out.x,
@@ -269,6 +271,25 @@ impl QuasistaticLayer {
             last_exact: out.last_exact,
             factor: OnceLock::new(),
         })
+    }
+
+    /// Minimizes the quasistatic energy plus an external potential, from `init`; returns the
+    /// minimizer and the solver figures (no adjoint: the external term is not differentiated).
+    /// One backward-Euler step of a cloth simulator is this with `μ = 1/dt²`, `r̂ = x + dt v +
+    /// dt² g` and a collision potential.
+    pub fn minimize_with(
+        &self,
+        r_hat: &[f64],
+        mu: &Mu,
+        init: &[f64],
+        ext: &dyn ExternalPotential,
+    ) -> Result<(Vec<f64>, QuasistaticStats)> {
+        let n3 = 3 * self.model.n;
+        check_input("r_hat", r_hat, n3)?;
+        check_input("init", init, n3)?;
+        let mu = self.mu_per_vertex(mu)?;
+        let out = self.newton(r_hat, &mu, init, Some(ext))?;
+        Ok((out.x, out.stats))
     }
 
     /// [`QuasistaticLayer::forward`] over many predictions in parallel.
@@ -293,9 +314,9 @@ impl QuasistaticSolution<'_> {
             if let Some(f) = &self.last_exact {
                 return Ok((f.clone(), true));
             }
-            match l.factor_hessian(&self.r_star, &self.mu, false) {
+            match l.factor_hessian(&self.r_star, &self.mu, false, None) {
                 Ok(f) => Ok((f, true)),
-                Err(_) => Ok((l.factor_hessian(&self.r_star, &self.mu, true)?, false)),
+                Err(_) => Ok((l.factor_hessian(&self.r_star, &self.mu, true, None)?, false)),
             }
         });
         f.as_ref()

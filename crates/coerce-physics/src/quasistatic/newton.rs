@@ -14,6 +14,20 @@ use crate::linalg::{pcg, Llt};
 use crate::{PhysicsError, Result};
 use std::time::Instant;
 
+/// An extra energy term minimized together with the quasistatic energy (for the simulator:
+/// body collisions). Its Hessian is given as per-vertex 3×3 blocks that must be positive
+/// semi-definite.
+pub trait ExternalPotential: Sync {
+    /// Energy at `x`.
+    fn energy(&self, x: &[f64]) -> f64;
+    /// Adds the gradient at `x` to `g`.
+    fn add_gradient(&self, x: &[f64], g: &mut [f64]);
+    /// Calls `add(i, block)` for every vertex `i` with a nonzero Hessian block.
+    fn add_hessian(&self, x: &[f64], add: &mut dyn FnMut(usize, &crate::linalg::Mat3));
+}
+
+type Ext<'a> = Option<&'a dyn ExternalPotential>;
+
 pub(crate) struct NewtonOutcome {
     pub x: Vec<f64>,
     pub stats: QuasistaticStats,
@@ -22,21 +36,24 @@ pub(crate) struct NewtonOutcome {
 
 impl QuasistaticLayer {
     /// Total energy E(x).
-    pub(crate) fn total_energy(&self, x: &[f64], r_hat: &[f64], mu: &[f64]) -> f64 {
-        self.energy_terms(x, r_hat, mu).total()
+    pub(crate) fn total_energy(&self, x: &[f64], r_hat: &[f64], mu: &[f64], ext: Ext) -> f64 {
+        self.energy_terms(x, r_hat, mu).total() + ext.map_or(0.0, |p| p.energy(x))
     }
 
     /// ∇E(x).
-    pub(crate) fn gradient(&self, x: &[f64], r_hat: &[f64], mu: &[f64]) -> Vec<f64> {
+    pub(crate) fn gradient(&self, x: &[f64], r_hat: &[f64], mu: &[f64], ext: Ext) -> Vec<f64> {
         let mut g: Vec<f64> = (0..x.len())
             .map(|k| mu[k / 3] * self.masses[k / 3] * (x[k] - r_hat[k]))
             .collect();
         self.model.add_gradient(x, &mut g);
+        if let Some(p) = ext {
+            p.add_gradient(x, &mut g);
+        }
         g
     }
 
     /// Lower-triangle values of the Hessian (exact, or definiteness-fixed).
-    pub(crate) fn hessian_values(&self, x: &[f64], mu: &[f64], fix: bool) -> Vec<f64> {
+    pub(crate) fn hessian_values(&self, x: &[f64], mu: &[f64], fix: bool, ext: Ext) -> Vec<f64> {
         let mut v = vec![0.0; self.model.pattern.nnz()];
         for i in 0..self.model.n {
             self.model
@@ -44,11 +61,15 @@ impl QuasistaticLayer {
                 .add_diag_scalar(&mut v, i, mu[i] * self.masses[i]);
         }
         self.model.add_hessian(x, fix, &mut v);
+        if let Some(p) = ext {
+            let pat = &self.model.pattern;
+            p.add_hessian(x, &mut |i, b| pat.add_diag(&mut v, i, b));
+        }
         v
     }
 
-    pub(crate) fn factor_hessian(&self, x: &[f64], mu: &[f64], fix: bool) -> Result<Llt> {
-        self.symbolic.factor(&self.hessian_values(x, mu, fix))
+    pub(crate) fn factor_hessian(&self, x: &[f64], mu: &[f64], fix: bool, ext: Ext) -> Result<Llt> {
+        self.symbolic.factor(&self.hessian_values(x, mu, fix, ext))
     }
 
     /// Force scale F: largest per-vertex stiffness times the mean rest edge length.
@@ -82,19 +103,25 @@ impl QuasistaticLayer {
         }
     }
 
-    pub(crate) fn newton(&self, r_hat: &[f64], mu: &[f64], init: &[f64]) -> Result<NewtonOutcome> {
+    pub(crate) fn newton(
+        &self,
+        r_hat: &[f64],
+        mu: &[f64],
+        init: &[f64],
+        ext: Ext,
+    ) -> Result<NewtonOutcome> {
         let t0 = Instant::now();
         let p = &self.params;
         let fscale = self.force_scale(mu).max(f64::MIN_POSITIVE);
         let mut x = init.to_vec();
         self.nudge_degenerate(&mut x);
-        let mut e = self.total_energy(&x, r_hat, mu);
+        let mut e = self.total_energy(&x, r_hat, mu, ext);
         let mut stats = QuasistaticStats::default();
         let mut last_exact: Option<Llt> = None;
         // iteration at which the exact Hessian may be tried again after it failed
         let mut exact_after = 0usize;
         for it in 0..p.max_iterations {
-            let g = self.gradient(&x, r_hat, mu);
+            let g = self.gradient(&x, r_hat, mu, ext);
             let res = g.iter().fold(0.0f64, |m, v| m.max(v.abs())) / fscale;
             stats.residual = res;
             if !res.is_finite() {
@@ -121,7 +148,7 @@ impl QuasistaticLayer {
                     let mut llt = None;
                     if try_exact {
                         stats.factorizations += 1;
-                        if let Ok(f) = self.factor_hessian(&x, mu, false) {
+                        if let Ok(f) = self.factor_hessian(&x, mu, false, ext) {
                             llt = Some(f);
                             exact_used = true;
                         } else {
@@ -132,7 +159,7 @@ impl QuasistaticLayer {
                         Some(f) => f,
                         None => {
                             stats.factorizations += 1;
-                            self.factor_hessian(&x, mu, true)?
+                            self.factor_hessian(&x, mu, true, ext)?
                         }
                     };
                     d = g.iter().map(|v| -v).collect();
@@ -144,7 +171,7 @@ impl QuasistaticLayer {
                     };
                 }
                 LinearSolver::Pcg => {
-                    let vals = self.hessian_values(&x, mu, !try_exact);
+                    let vals = self.hessian_values(&x, mu, !try_exact, ext);
                     exact_used = try_exact;
                     let rhs: Vec<f64> = g.iter().map(|v| -v).collect();
                     let tol = (0.5f64).min(res.sqrt()).max(1e-12);
@@ -175,12 +202,12 @@ impl QuasistaticLayer {
             let mut accepted = false;
             for _ in 0..40 {
                 let trial: Vec<f64> = x.iter().zip(&d).map(|(a, b)| a + alpha * b).collect();
-                let et = self.total_energy(&trial, r_hat, mu);
+                let et = self.total_energy(&trial, r_hat, mu, ext);
                 // Close to the minimum, energy differences drop below the round-off of E; there
                 // the step is judged by the force residual instead.
                 let roundoff = (et - e).abs() <= 1e-12 * e.abs().max(f64::MIN_POSITIVE);
                 let ok = if roundoff {
-                    let gt = self.gradient(&trial, r_hat, mu);
+                    let gt = self.gradient(&trial, r_hat, mu, ext);
                     let rt = gt.iter().fold(0.0f64, |m, v| m.max(v.abs())) / fscale;
                     rt < (1.0 - 1e-4 * alpha) * res
                 } else {

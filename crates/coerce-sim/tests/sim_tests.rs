@@ -1,0 +1,106 @@
+//! Small cases of the simulator (Issue 5).
+
+use coerce_mesh::RestState;
+use coerce_physics::bench::grid_sheet;
+use coerce_sim::{ClothSim, Sdf, SimParams, Sphere};
+use glam::DVec3;
+
+fn square(n: usize, h: f64, lift: f64) -> (ClothSim, Vec<f64>) {
+    let (x, f) = grid_sheet(n, n, h);
+    let (topo, rest, m) = RestState::from_mesh(&x, &f, 0.15).unwrap();
+    let sim = ClothSim::new(&topo, &rest, &m, SimParams::default()).unwrap();
+    // horizontal (xz plane), centred above the origin
+    let c = 0.5 * (n - 1) as f64 * h;
+    let y: Vec<f64> = x
+        .chunks_exact(3)
+        .flat_map(|p| [p[0] - c, lift, p[1] - c])
+        .collect();
+    (sim, y)
+}
+
+#[test]
+fn square_dropped_on_a_sphere_comes_to_rest_without_penetration() {
+    let (sim, mut x) = square(15, 0.03, 0.22);
+    let mut v = vec![0.0; x.len()];
+    let ball = Sphere {
+        center: DVec3::ZERO,
+        radius: 0.15,
+    };
+    let mut last = Default::default();
+    for step in 0..300 {
+        last = sim.step(&mut x, &mut v, Some(&ball)).unwrap();
+        if step % 50 == 0 {
+            println!("step {step}: {last:?}");
+        }
+    }
+    println!("final: {last:?}");
+    let pen = (0..x.len() / 3)
+        .map(|i| {
+            -ball
+                .eval(DVec3::new(x[3 * i], x[3 * i + 1], x[3 * i + 2]))
+                .0
+        })
+        .fold(f64::NEG_INFINITY, f64::max);
+    assert!(pen < 1e-3, "penetration {pen}");
+    assert!(
+        last.max_speed < 0.05,
+        "still moving at {} m/s",
+        last.max_speed
+    );
+    assert!(
+        last.max_stretch <= 0.1 + 1e-6,
+        "strain limit: {}",
+        last.max_stretch
+    );
+    assert!(last.contacts > 20);
+    // draped: the centre rests on the top of the ball, the corners hang below it
+    let centre = 7 * 15 + 7;
+    assert!(
+        (x[3 * centre + 1] - 0.15).abs() < 0.01,
+        "centre at y = {}",
+        x[3 * centre + 1]
+    );
+    assert!(x[1] < 0.05, "corner at y = {}", x[1]);
+}
+
+#[test]
+fn energy_never_increases_when_nothing_drives_the_cloth() {
+    // a stretched square, released without gravity: it oscillates and loses energy
+    let (mut sim, x0) = square(9, 0.05, 0.0);
+    sim.params.gravity = DVec3::ZERO;
+    sim.params.damping = 0.0;
+    let mut x: Vec<f64> = x0
+        .iter()
+        .enumerate()
+        .map(|(k, v)| if k % 3 != 1 { 1.06 * v } else { *v })
+        .collect();
+    let mut v = vec![0.0; x.len()];
+    let mut e = sim.energy(&x, &v);
+    let e0 = e;
+    for step in 0..100 {
+        sim.step(&mut x, &mut v, None).unwrap();
+        let en = sim.energy(&x, &v);
+        // round-off of the Newton solve (tolerance 1e-8 of the force scale) allows 1e-9 of e0
+        assert!(
+            en <= e + 1e-9 * e0,
+            "step {step}: energy rose from {e} to {en}"
+        );
+        e = en;
+    }
+    println!("energy {e0:.4e} -> {e:.4e}");
+    assert!(e < e0);
+    // and in free fall under gravity the total (with potential energy) does not increase either
+    let (sim, mut x) = square(9, 0.05, 1.0);
+    let mut v = vec![0.0; x.len()];
+    let mut e = sim.energy(&x, &v);
+    for step in 0..50 {
+        sim.step(&mut x, &mut v, None).unwrap();
+        let en = sim.energy(&x, &v);
+        assert!(
+            en <= e + 1e-12 * e.abs().max(1.0),
+            "free fall step {step}: {e} -> {en}"
+        );
+        e = en;
+    }
+    assert!(v[1] < -1.0, "it falls");
+}
