@@ -36,7 +36,7 @@ impl Default for SimParams {
             dt: 1.0 / 100.0,
             gravity: DVec3::new(0.0, -9.81, 0.0),
             eps: 0.1,
-            strain_sweeps: 30,
+            strain_sweeps: 100,
             thickness: 0.003,
             contact_stiffness: 1e6,
             friction: 0.3,
@@ -156,12 +156,18 @@ impl ClothSim {
             newton_iterations: qs.newton_iterations,
             ..Default::default()
         };
-        st.strain_corrections = self.limit_strain(&mut xn);
-        let normals = if sdf.is_some() {
-            contact.project(&mut xn)
-        } else {
-            vec![None; n]
-        };
+        // strain limiting and the contact projection pull against each other: alternate them
+        let mut normals = vec![None; n];
+        for _ in 0..4 {
+            let c = self.limit_strain(&mut xn);
+            st.strain_corrections += c;
+            if sdf.is_some() {
+                normals = contact.project(&mut xn);
+            }
+            if c == 0 {
+                break;
+            }
+        }
         for i in 0..n {
             let xi = DVec3::new(xn[3 * i], xn[3 * i + 1], xn[3 * i + 2]);
             let mut vi = (xi - DVec3::new(x[3 * i], x[3 * i + 1], x[3 * i + 2])) / dt;
