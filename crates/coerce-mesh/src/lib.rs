@@ -18,7 +18,7 @@ pub mod topology;
 pub mod validate;
 
 pub use error::MeshError;
-pub use mesh::{vec3, TriMesh};
+pub use mesh::{edge_ratios, vec3, TriMesh};
 pub use rest::{lumped_masses, RestState};
 pub use topology::{Hinge, Topology};
 pub use validate::{validate, ValidationReport};

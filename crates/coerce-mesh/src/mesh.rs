@@ -116,3 +116,14 @@ pub fn check_finite(x: &[f64]) -> Result<()> {
         None => Ok(()),
     }
 }
+
+/// Length ratios `‖x_i − x_j‖ / L_e` of every edge `e = (i, j)` of flat positions `x` against
+/// reference lengths `lengths` (rest lengths for stretch, `(1 + ε)` rest for the inextensibility
+/// bound).
+pub fn edge_ratios(x: &[f64], edges: &[[usize; 2]], lengths: &[f64]) -> Vec<f64> {
+    edges
+        .iter()
+        .zip(lengths)
+        .map(|(&[i, j], l)| (vec3(x, i) - vec3(x, j)).length() / l)
+        .collect()
+}

@@ -66,20 +66,8 @@ pub fn smooth_displacement(x: &[f64], size: f64, amp: f64, seed: u64) -> Vec<f64
     out
 }
 
-/// Edge length ratios `l / l_rest` of `x` against the rest lengths.
-pub fn stretch_ratios(x: &[f64], edges: &[[usize; 2]], rest_lengths: &[f64]) -> Vec<f64> {
-    edges
-        .iter()
-        .zip(rest_lengths)
-        .map(|(&[i, j], l0)| {
-            (0..3)
-                .map(|a| (x[3 * i + a] - x[3 * j + a]).powi(2))
-                .sum::<f64>()
-                .sqrt()
-                / l0
-        })
-        .collect()
-}
+/// Edge length ratios `l / l_rest` (re-exported from `coerce-mesh`).
+pub use coerce_mesh::edge_ratios as stretch_ratios;
 
 /// Uniform random vector in `[-1, 1]^len`.
 pub fn random_vec(len: usize, seed: u64) -> Vec<f64> {

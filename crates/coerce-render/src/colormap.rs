@@ -16,13 +16,9 @@ pub fn vertex_stretch_colors(x: &[f64], edges: &[[usize; 2]], rest: &[f64]) -> V
     let n = x.len() / 3;
     let mut sum = vec![0.0; n];
     let mut cnt = vec![0usize; n];
-    for (&[i, j], l0) in edges.iter().zip(rest) {
-        let l = (0..3)
-            .map(|a| (x[3 * i + a] - x[3 * j + a]).powi(2))
-            .sum::<f64>()
-            .sqrt();
+    for (&[i, j], r) in edges.iter().zip(coerce_mesh::edge_ratios(x, edges, rest)) {
         for v in [i, j] {
-            sum[v] += l / l0;
+            sum[v] += r;
             cnt[v] += 1;
         }
     }

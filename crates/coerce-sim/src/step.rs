@@ -193,18 +193,10 @@ impl ClothSim {
             }
         }
         x.copy_from_slice(&xn);
-        st.max_stretch = self
-            .edges
-            .iter()
-            .zip(&self.rest_lengths)
-            .map(|(&[i, j], l0)| {
-                let d = (0..3)
-                    .map(|a| (x[3 * i + a] - x[3 * j + a]).powi(2))
-                    .sum::<f64>()
-                    .sqrt();
-                d / l0 - 1.0
-            })
-            .fold(f64::NEG_INFINITY, f64::max);
+        st.max_stretch = coerce_mesh::edge_ratios(x, &self.edges, &self.rest_lengths)
+            .into_iter()
+            .fold(f64::NEG_INFINITY, f64::max)
+            - 1.0;
         Ok(st)
     }
 

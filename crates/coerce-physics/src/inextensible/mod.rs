@@ -24,7 +24,7 @@ pub mod reference;
 use crate::error::check_input;
 use crate::linalg::{BlockPattern, Llt, SymbolicLlt};
 use crate::{PhysicsError, Result};
-use coerce_mesh::{RestState, Topology};
+use coerce_mesh::{edge_ratios, RestState, Topology};
 use rayon::prelude::*;
 use std::sync::OnceLock;
 use std::time::Instant;
@@ -215,17 +215,10 @@ impl InextensibilityLayer {
 
     /// Largest relative violation `max_e (‖x_i − x_j‖ / l_e^max − 1)` of positions `x`.
     pub fn max_violation(&self, x: &[f64]) -> f64 {
-        self.edges
-            .iter()
-            .zip(&self.lmax_input)
-            .map(|(&[i, j], l)| {
-                let d = (0..3)
-                    .map(|a| (x[3 * i + a] - x[3 * j + a]).powi(2))
-                    .sum::<f64>()
-                    .sqrt();
-                d / l - 1.0
-            })
+        edge_ratios(x, &self.edges, &self.lmax_input)
+            .into_iter()
             .fold(f64::NEG_INFINITY, f64::max)
+            - 1.0
     }
 
     /// `Σ ½ k_i ‖x_i − r̂_i‖²` in input units.
@@ -404,16 +397,9 @@ impl InextensibilityLayer {
     }
 
     fn count_active(&self, x: &[f64]) -> usize {
-        self.edges
-            .iter()
-            .zip(&self.lmax_input)
-            .filter(|(&[i, j], l)| {
-                let d = (0..3)
-                    .map(|a| (x[3 * i + a] - x[3 * j + a]).powi(2))
-                    .sum::<f64>()
-                    .sqrt();
-                d >= (1.0 - 1e-7) * **l
-            })
+        edge_ratios(x, &self.edges, &self.lmax_input)
+            .into_iter()
+            .filter(|&r| r >= 1.0 - 1e-7)
             .count()
     }
 }
