@@ -321,3 +321,25 @@ fn bad_input_is_an_error() {
     assert!(layer.forward(&x, &Mu::Global(f64::INFINITY)).is_err());
     assert!(layer.forward(&x, &Mu::PerVertex(vec![0.1; 5])).is_err());
 }
+
+#[test]
+fn regression_isolated_vertex_made_the_hessian_singular() {
+    // a mesh file with a vertex that no face uses: zero lumped mass, no springs
+    let x = vec![0., 0., 0., 1., 0., 0., 0., 1., 0., 1., 1., 0., 5., 5., 5.];
+    let f = vec![[0, 1, 3], [0, 3, 2]];
+    let layer =
+        QuasistaticLayer::from_rest_mesh(&x, &f, 1.0, QuasistaticParams::default()).unwrap();
+    let rh = vec![0., 0., 0., 1.5, 0., 0., 0., 1., 0., 1., 1.4, 0., 5., 5., 6.];
+    let sol = layer.forward(&rh, &Mu::Global(0.1)).unwrap();
+    assert_eq!(
+        &sol.r_star[12..],
+        &rh[12..],
+        "the isolated vertex stays where it was predicted"
+    );
+    let g = sol.vjp(&[1.0; 15]).unwrap();
+    assert!(g.r_hat.iter().all(|v| v.is_finite()));
+    assert!(
+        (g.r_hat[12] - 1.0).abs() < 1e-12,
+        "identity Jacobian for the isolated vertex"
+    );
+}

@@ -175,7 +175,9 @@ pub fn run(p: Project) -> anyhow::Result<()> {
                 ..Default::default()
             };
             let layer = InextensibilityLayer::new(&l.topo, &l.rest_state, &l.masses, params)?;
-            let sol = layer.forward(&l.input.positions)?;
+            let sol = layer
+                .forward(&l.input.positions)
+                .context("the inextensibility projection failed")?;
             let st = &sol.stats;
             let (mut loss, mut grad, mut bwd) = (None, None, 0.0);
             if let Some(t) = &l.target {
@@ -247,7 +249,9 @@ pub fn run(p: Project) -> anyhow::Result<()> {
                 ..Default::default()
             };
             let layer = QuasistaticLayer::new(&l.topo, &l.rest_state, &l.masses, params)?;
-            let sol = layer.forward(&l.input.positions, &Mu::Global(mu))?;
+            let sol = layer
+                .forward(&l.input.positions, &Mu::Global(mu))
+                .context("the quasistatic solve failed")?;
             let st = &sol.stats;
             let (mut loss, mut grad, mut dmu, mut bwd) = (None, None, None, 0.0);
             if let Some(t) = &l.target {

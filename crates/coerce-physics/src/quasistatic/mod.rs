@@ -131,7 +131,8 @@ pub struct QuasistaticGrad {
 }
 
 impl QuasistaticLayer {
-    /// Builds the layer from a topology, rest state and lumped masses.
+    /// Builds the layer from a topology, rest state and lumped masses (zero masses, e.g. of
+    /// isolated vertices, are replaced by the mean).
     pub fn new(
         topo: &Topology,
         rest: &RestState,
@@ -142,6 +143,19 @@ impl QuasistaticLayer {
         if masses.iter().any(|&m| m < 0.0) {
             return Err(PhysicsError::Param("negative vertex mass".into()));
         }
+        // Vertices of zero mass (isolated vertices of a mesh file) carry no springs; giving
+        // their zero-length spring the mean mass keeps the Hessian definite and leaves
+        // r*_i = r̂_i there, as in the inextensibility layer.
+        let positive: Vec<f64> = masses.iter().copied().filter(|&m| m > 0.0).collect();
+        if positive.is_empty() {
+            return Err(PhysicsError::Param("all vertex masses are zero".into()));
+        }
+        let mbar = positive.iter().sum::<f64>() / positive.len() as f64;
+        let masses: Vec<f64> = masses
+            .iter()
+            .map(|&m| if m > 0.0 { m } else { mbar })
+            .collect();
+        let masses = &masses[..];
         if !(params.tolerance > 0.0) {
             return Err(PhysicsError::Param("tolerance must be > 0".into()));
         }
