@@ -35,6 +35,10 @@ impl PosedBody<'_> {
     pub fn transforms(&self) -> &[DAffine3] {
         &self.fwd
     }
+    /// Their inverses (world → joint frame).
+    pub fn inverses(&self) -> &[DAffine3] {
+        &self.inv
+    }
 }
 
 fn default_shape(s: &Skeleton) -> Shape {

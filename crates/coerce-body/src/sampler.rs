@@ -33,13 +33,12 @@ pub fn sample_pose(body: &ProceduralBody, seed: u64, scale: f64) -> Result<Pose>
             .collect();
         let pose = Pose(theta);
         let posed = body.posed(&pose)?;
-        let t = posed.transforms();
+        let (t, inv) = (posed.transforms(), posed.inverses());
         let ok = ["l_elbow", "r_elbow", "l_wrist", "r_wrist"]
             .iter()
             .all(|n| {
                 let p = t[sk.joint(n).unwrap()].translation;
                 // distance to the torso primitives only
-                let inv: Vec<_> = t.iter().map(|m| m.inverse()).collect();
                 let d = body
                     .shape()
                     .parts
