@@ -68,6 +68,41 @@ fn perturbed(pred: &Path, v: usize, axis: usize, h: f64, out: &Path) {
     write_obj(out, &d).unwrap();
 }
 
+/// Checks the largest component of `g` along `axis` against a central finite difference of the
+/// loss through the command itself: `run(input, output)` runs it on a perturbed prediction.
+fn check_grad_through_cli(
+    dir: &Path,
+    pred: &Path,
+    target: &Path,
+    g: &[f64],
+    axis: usize,
+    run: impl Fn(&Path, &Path),
+) {
+    let v = (0..g.len() / 3)
+        .max_by(|&a, &b| {
+            g[3 * a + axis]
+                .abs()
+                .partial_cmp(&g[3 * b + axis].abs())
+                .unwrap()
+        })
+        .unwrap();
+    let h = 1e-6;
+    let mut loss = [0.0; 2];
+    for (k, step) in [h, -h].into_iter().enumerate() {
+        let (i, o) = (
+            dir.join(format!("fd_in{k}.obj")),
+            dir.join(format!("fd_out{k}.obj")),
+        );
+        perturbed(pred, v, axis, step, &i);
+        run(&i, &o);
+        loss[k] = loss_of(&o, target);
+    }
+    let fd = (loss[0] - loss[1]) / (2.0 * h);
+    let an = g[3 * v + axis];
+    println!("vertex {v}, axis {axis}: grad {an} fd {fd}");
+    assert!((fd - an).abs() <= 1e-5 * an.abs());
+}
+
 #[test]
 fn project_inextensible_contract() {
     let dir = tmp("inext");
@@ -118,19 +153,7 @@ fn project_inextensible_contract() {
     let g = grad(&gradf);
     assert_eq!(g.len(), p.positions.len());
     // the gradient agrees with a finite difference of the whole command
-    let v = (0..g.len() / 3)
-        .max_by(|&a, &b| g[3 * a].abs().partial_cmp(&g[3 * b].abs()).unwrap())
-        .unwrap();
-    let h = 1e-6;
-    let (pp, pm, op, om) = (
-        dir.join("pp.obj"),
-        dir.join("pm.obj"),
-        dir.join("op.obj"),
-        dir.join("om.obj"),
-    );
-    perturbed(&pred, v, 0, h, &pp);
-    perturbed(&pred, v, 0, -h, &pm);
-    for (i, o) in [(&pp, &op), (&pm, &om)] {
+    check_grad_through_cli(&dir, &pred, &target, &g, 0, |i, o| {
         run_ok(
             bin()
                 .args(["project", "inextensible", "--rest"])
@@ -141,10 +164,7 @@ fn project_inextensible_contract() {
                 .arg(o)
                 .args(["--density", "0.2"]),
         );
-    }
-    let fd = (loss_of(&op, &target) - loss_of(&om, &target)) / (2.0 * h);
-    println!("vertex {v}: grad {} fd {fd}", g[3 * v]);
-    assert!((fd - g[3 * v]).abs() <= 1e-5 * g[3 * v].abs());
+    });
 }
 
 #[test]
@@ -217,23 +237,9 @@ fn project_quasistatic_contract() {
     .sum();
     assert!((total - s["objective"].as_f64().unwrap()).abs() <= 1e-12 * total);
     let g = grad(&gradf);
-    let v = (0..g.len() / 3)
-        .max_by(|&a, &b| g[3 * a + 1].abs().partial_cmp(&g[3 * b + 1].abs()).unwrap())
-        .unwrap();
-    let h = 1e-6;
-    let (pp, pm, op, om) = (
-        dir.join("pp.obj"),
-        dir.join("pm.obj"),
-        dir.join("op.obj"),
-        dir.join("om.obj"),
-    );
-    perturbed(&pred, v, 1, h, &pp);
-    perturbed(&pred, v, 1, -h, &pm);
-    run_ok(&mut args(&pp, &op));
-    run_ok(&mut args(&pm, &om));
-    let fd = (loss_of(&op, &target) - loss_of(&om, &target)) / (2.0 * h);
-    println!("vertex {v}: grad {} fd {fd}", g[3 * v + 1]);
-    assert!((fd - g[3 * v + 1]).abs() <= 1e-5 * g[3 * v + 1].abs());
+    check_grad_through_cli(&dir, &pred, &target, &g, 1, |i, o| {
+        run_ok(&mut args(i, o));
+    });
     // dE/dμ against a finite difference in μ
     let dmu = s["dE_dmu"].as_f64().unwrap();
     let mut lm = [0.0; 2];
