@@ -120,6 +120,23 @@ impl Outfit {
         })
     }
 
+    /// Binds garment positions `placed` given in the neutral pose (for example the neutral
+    /// drape, the shrink-wrap reference of the embedding) to the body.
+    pub fn bind(body: &crate::ProceduralBody, placed: Vec<f64>) -> crate::Result<Outfit> {
+        use crate::BodyModel;
+        let bv = body.rest_vertices();
+        let embedding = crate::Embedding::bind(bv, body.faces(), &placed)?;
+        let rt = embedding.positions(bv, body.faces());
+        let frames = embedding.frames(bv, body.faces());
+        let d: Vec<f64> = placed.iter().zip(&rt).map(|(a, b)| a - b).collect();
+        let local_offsets = crate::Embedding::to_local(&frames, &d);
+        Ok(Outfit {
+            placed,
+            embedding,
+            local_offsets,
+        })
+    }
+
     /// The skinned garment in pose θ, with the posed body vertices.
     pub fn in_pose(
         &self,

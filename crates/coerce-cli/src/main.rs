@@ -29,6 +29,9 @@ enum Command {
     /// Apply a physics postprocess to a predicted mesh.
     #[command(subcommand)]
     Project(cmd::project::Project),
+    /// Generate, merge and inspect the ground-truth data set.
+    #[command(subcommand)]
+    Data(cmd::data::Data),
     /// Benchmarks of the physics layers.
     #[command(subcommand)]
     Bench(cmd::bench::Bench),
@@ -42,5 +45,6 @@ fn main() -> anyhow::Result<()> {
         Command::Render(a) => cmd::render::run(a),
         Command::Project(p) => cmd::project::run(p),
         Command::Bench(b) => cmd::bench::run(b),
+        Command::Data(d) => cmd::data::run(d),
     }
 }

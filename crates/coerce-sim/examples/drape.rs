@@ -1,63 +1,62 @@
-//! The neutral drape: the T-shirt settles from its initial placement on the body under
-//! gravity. `cargo run --release -p coerce-sim --example drape [coarse|paper] [seconds]`
-use coerce_body::placement::{place_garment, TSHIRT_HEM};
-use coerce_body::{BodyModel, Pose, ProceduralBody};
+//! The neutral drape and a few samples of the T-shirt, timed and rendered.
+//! `cargo run --release -p coerce-sim --example drape [coarse|paper] [samples]`
+use coerce_body::placement::TSHIRT_HEM;
+use coerce_body::{BodyModel, ProceduralBody};
 use coerce_mesh::garment::{tshirt, TShirtPreset};
 use coerce_render::{vertex_stretch_colors, Camera, Image, Layer, Paint, View};
-use coerce_sim::{ClothSim, SimParams};
+use coerce_sim::{SampleParams, Scene, SimParams};
 use std::time::Instant;
 
 fn main() {
     let preset = std::env::args().nth(1).unwrap_or("coarse".into());
-    let secs: f64 = std::env::args()
+    let samples: u64 = std::env::args()
         .nth(2)
         .map(|s| s.parse().unwrap())
-        .unwrap_or(1.0);
+        .unwrap_or(3);
     let g = tshirt(TShirtPreset::parse(&preset).unwrap()).unwrap();
-    let topo = g.topology().unwrap();
-    let rest = g.rest_state(&topo).unwrap();
-    let m = rest.masses(&topo, &g.faces, 0.15);
     let body = ProceduralBody::new(0.012).unwrap();
-    let neutral = Pose::neutral(body.skeleton());
-    let posed = body.posed(&neutral).unwrap();
-    let mut x = place_garment(&g, &posed, TSHIRT_HEM, 0.01);
-    let x0 = x.clone();
-    let mut v = vec![0.0; x.len()];
-    let sim = ClothSim::new(&topo, &rest, &m, SimParams::default()).unwrap();
-    let steps = (secs / sim.params.dt).round() as usize;
     let t = Instant::now();
-    for s in 0..steps {
-        let st = sim.step(&mut x, &mut v, Some(&posed)).unwrap();
-        if s % 20 == 0 || s + 1 == steps {
-            println!(
-                "step {s}: newton {} strain {} stretch {:.3} contacts {} pen {:.4} speed {:.3}",
-                st.newton_iterations,
-                st.strain_corrections,
-                st.max_stretch,
-                st.contacts,
-                st.max_penetration,
-                st.max_speed
-            );
-        }
-    }
-    let el = t.elapsed().as_secs_f64();
+    let env = |k: &str, d: f64| {
+        std::env::var(k)
+            .ok()
+            .map(|v| v.parse::<f64>().unwrap())
+            .unwrap_or(d)
+    };
+    let mut sp = SimParams::default();
+    sp.contact_stiffness = env("CONTACT", sp.contact_stiffness);
+    sp.material.edge = coerce_physics::quasistatic::Stiffness::PerUnitMass(env("EDGE", 2e4));
+    sp.newton_tolerance = env("TOL", sp.newton_tolerance);
+    let mut pp = SampleParams::default();
+    pp.settle_dt = env("SETTLE_DT", pp.settle_dt);
+    pp.drive_dt = env("DRIVE_DT", pp.drive_dt);
+    let scene = Scene::new(body, g, TSHIRT_HEM, sp, pp, None).unwrap();
     println!(
-        "{steps} steps in {el:.2} s ({:.1} ms/step, {} vertices)",
-        el / steps as f64 * 1e3,
-        g.n_vertices
+        "drape: {:.2} s, stretch {:.4}",
+        t.elapsed().as_secs_f64(),
+        scene.sim.max_stretch(scene.drape())
     );
-    let bx = body.skin(&neutral).unwrap();
-    let mut imgs = Vec::new();
-    for y in [&x0, &x] {
-        let c = vertex_stretch_colors(y, &topo.edges, &rest.edge_lengths);
+    let mut shots = vec![scene.drape().to_vec()];
+    let mut poses = vec![coerce_body::Pose::neutral(scene.body.skeleton())];
+    for s in 0..samples {
+        let pose = coerce_body::sampler::sample_pose(&scene.body, s, 1.0).unwrap();
+        let t = Instant::now();
+        let (x, st) = scene.simulate(&pose).unwrap();
+        println!("sample {s}: {:.2} s {st:?}", t.elapsed().as_secs_f64());
+        shots.push(x);
+        poses.push(pose);
+    }
+    let mut row: Option<Image> = None;
+    for (x, pose) in shots.iter().zip(&poses) {
+        let bx = scene.body.skin(pose).unwrap();
+        let c = vertex_stretch_colors(x, &scene.topo.edges, &scene.rest.edge_lengths);
         for view in [View::Front, View::Back] {
-            let cam = Camera::framing(view, &bx, 390, 520);
+            let cam = Camera::framing(view, &bx, 300, 400);
             let mut img = Image::new(cam.width_px, cam.height_px);
             img.draw(
                 &cam,
                 &Layer {
                     positions: &bx,
-                    faces: body.faces(),
+                    faces: scene.body.faces(),
                     paint: Paint::Flat([0.8, 0.72, 0.62]),
                 },
             )
@@ -65,17 +64,20 @@ fn main() {
             img.draw(
                 &cam,
                 &Layer {
-                    positions: y,
-                    faces: &g.faces,
+                    positions: x,
+                    faces: &scene.garment.faces,
                     paint: Paint::Vertex(&c),
                 },
             )
             .unwrap();
-            imgs.push(img);
+            row = Some(match row {
+                None => img,
+                Some(r) => r.beside(&img),
+            });
         }
     }
-    let out = imgs[0].beside(&imgs[1]).beside(&imgs[2]).beside(&imgs[3]);
-    out.save_png(std::path::Path::new("/tmp/drape.png"))
+    row.unwrap()
+        .save_png(std::path::Path::new("/tmp/drape.png"))
         .unwrap();
-    println!("/tmp/drape.png: placement (front, back), drape (front, back)");
+    println!("/tmp/drape.png: drape, then the samples (front, back)");
 }

@@ -46,6 +46,22 @@ pub struct BodyContact<'a> {
     pub thickness: f64,
     /// Penalty stiffness per vertex.
     pub k: Vec<f64>,
+    /// The last evaluation (see [`BodyContact::new`]).
+    cache: Cache,
+}
+
+type Cache = std::sync::Mutex<Option<(Vec<f64>, std::sync::Arc<Vec<(f64, DVec3)>>)>>;
+
+impl<'a> BodyContact<'a> {
+    /// The penalty of body `sdf` at thickness `thickness` with per-vertex stiffness `k`.
+    pub fn new(sdf: &'a dyn Sdf, thickness: f64, k: Vec<f64>) -> Self {
+        BodyContact {
+            sdf,
+            thickness,
+            k,
+            cache: Default::default(),
+        }
+    }
 }
 
 fn pos(x: &[f64], i: usize) -> DVec3 {
@@ -54,9 +70,10 @@ fn pos(x: &[f64], i: usize) -> DVec3 {
 
 impl ExternalPotential for BodyContact<'_> {
     fn energy(&self, x: &[f64]) -> f64 {
+        let e = self.eval_all(x);
         (0..self.k.len())
             .map(|i| {
-                let g = self.thickness - self.sdf.eval(pos(x, i)).0;
+                let g = self.thickness - e[i].0;
                 if g > 0.0 {
                     0.5 * self.k[i] * g * g
                 } else {
@@ -66,8 +83,9 @@ impl ExternalPotential for BodyContact<'_> {
             .sum()
     }
     fn add_gradient(&self, x: &[f64], grad: &mut [f64]) {
+        let e = self.eval_all(x);
         for i in 0..self.k.len() {
-            let (phi, n) = self.sdf.eval(pos(x, i));
+            let (phi, n) = e[i];
             let g = self.thickness - phi;
             if g > 0.0 {
                 for a in 0..3 {
@@ -77,8 +95,9 @@ impl ExternalPotential for BodyContact<'_> {
         }
     }
     fn add_hessian(&self, x: &[f64], add: &mut dyn FnMut(usize, &Mat3)) {
+        let e = self.eval_all(x);
         for i in 0..self.k.len() {
-            let (phi, n) = self.sdf.eval(pos(x, i));
+            let (phi, n) = e[i];
             if self.thickness - phi > 0.0 {
                 let n = n.to_array();
                 let mut b = [[0.0; 3]; 3];
@@ -94,10 +113,12 @@ impl ExternalPotential for BodyContact<'_> {
 }
 
 impl BodyContact<'_> {
-    /// Moves every vertex with `φ < 0` onto the surface along `∇φ` (a few Newton steps), and
-    /// returns the outward normals of the vertices within `2δ` of the body (contacts).
-    pub fn project(&self, x: &mut [f64]) -> Vec<Option<DVec3>> {
-        (0..self.k.len())
+    /// Moves every vertex with `φ < 0` onto the surface along `∇φ` (a few Newton steps).
+    /// Returns the outward normals of the vertices within `2δ` of the body (contacts) and the
+    /// deepest penetration left (m, ≥ 0).
+    pub fn project(&self, x: &mut [f64]) -> (Vec<Option<DVec3>>, f64) {
+        let mut deepest: f64 = 0.0;
+        let normals = (0..self.k.len())
             .map(|i| {
                 let mut p = pos(x, i);
                 let (mut phi, mut n) = self.sdf.eval(p);
@@ -108,9 +129,29 @@ impl BodyContact<'_> {
                     p -= phi * n / n.length_squared().max(1e-12);
                     (phi, n) = self.sdf.eval(p);
                 }
+                deepest = deepest.max(-phi);
                 x[3 * i..3 * i + 3].copy_from_slice(&p.to_array());
                 (phi < 2.0 * self.thickness).then(|| n.normalize_or_zero())
             })
-            .collect()
+            .collect();
+        (normals, deepest)
+    }
+
+    /// `(φ, ∇φ)` of every vertex, memoized for the last `x` (the Newton solver asks for the
+    /// energy, gradient and Hessian at the same point).
+    fn eval_all(&self, x: &[f64]) -> std::sync::Arc<Vec<(f64, DVec3)>> {
+        let mut c = self.cache.lock().unwrap_or_else(|e| e.into_inner());
+        if let Some((cx, v)) = c.as_ref() {
+            if cx.as_slice() == x {
+                return v.clone();
+            }
+        }
+        let v = std::sync::Arc::new(
+            (0..self.k.len())
+                .map(|i| self.sdf.eval(pos(x, i)))
+                .collect::<Vec<_>>(),
+        );
+        *c = Some((x.to_vec(), v.clone()));
+        v
     }
 }

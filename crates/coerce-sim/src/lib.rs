@@ -15,9 +15,15 @@
 //! Coulomb friction to the contact velocities ([`step`]).
 
 pub mod contact;
+pub mod data;
+pub mod sample;
+pub mod selfcollision;
 pub mod step;
+pub mod strain;
 
 pub use contact::{BodyContact, Sdf, Sphere};
+pub use sample::{SampleParams, SampleStats, Scene};
+pub use selfcollision::SelfRepulsion;
 pub use step::{ClothSim, SimParams, StepStats};
 
 /// Errors of the simulator.

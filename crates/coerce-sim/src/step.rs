@@ -3,6 +3,8 @@
 use crate::contact::{BodyContact, Sdf};
 use crate::{Result, SimError};
 use coerce_mesh::{RestState, Topology};
+use coerce_physics::linalg::Mat3;
+use coerce_physics::quasistatic::ExternalPotential;
 use coerce_physics::quasistatic::{Material, Stiffness};
 use coerce_physics::{Mu, QuasistaticLayer, QuasistaticParams};
 use glam::DVec3;
@@ -16,8 +18,12 @@ pub struct SimParams {
     pub gravity: DVec3,
     /// Strain limit ε: no edge ends a step longer than `(1 + ε)` its rest length.
     pub eps: f64,
-    /// Gauss–Seidel sweeps of the strain limiter.
+    /// Gauss–Seidel sweeps of the final strain limiter.
     pub strain_sweeps: usize,
+    /// Stiffness per unit mass (s⁻²) of the one-sided strain-limit penalty.
+    pub strain_stiffness: f64,
+    /// Fraction of ε at which the strain-limit penalty starts.
+    pub strain_onset: f64,
     /// Cloth thickness kept from the body (m).
     pub thickness: f64,
     /// Contact penalty per unit mass (s⁻²).
@@ -28,6 +34,14 @@ pub struct SimParams {
     pub damping: f64,
     /// Spring material (per unit mass: stiffness in s⁻²).
     pub material: Material,
+    /// Self-collision thickness (m); 0 turns the proximity repulsion off.
+    pub self_thickness: f64,
+    /// Stiffness per unit mass (s⁻²) of the self-collision penalty in the implicit solve.
+    pub self_stiffness: f64,
+    /// Newton tolerance of the implicit solve (relative force residual).
+    pub newton_tolerance: f64,
+    /// Rounds of (strain limiting, contact projection, self-repulsion) after each solve.
+    pub projection_rounds: usize,
 }
 
 impl Default for SimParams {
@@ -36,7 +50,9 @@ impl Default for SimParams {
             dt: 1.0 / 100.0,
             gravity: DVec3::new(0.0, -9.81, 0.0),
             eps: 0.1,
-            strain_sweeps: 100,
+            strain_sweeps: 200,
+            strain_stiffness: 1e6,
+            strain_onset: 0.8,
             thickness: 0.003,
             contact_stiffness: 1e6,
             friction: 0.3,
@@ -46,6 +62,10 @@ impl Default for SimParams {
                 bend: Stiffness::PerUnitMass(20.0),
                 axial: Stiffness::PerUnitMass(20.0),
             },
+            self_thickness: 0.004,
+            self_stiffness: 1e4,
+            newton_tolerance: 1e-4,
+            projection_rounds: 8,
         }
     }
 }
@@ -65,6 +85,10 @@ pub struct StepStats {
     pub max_penetration: f64,
     /// Largest vertex speed after the step (m/s).
     pub max_speed: f64,
+    /// Vertex–triangle pairs pushed apart by the self-collision repulsion.
+    pub self_collisions: usize,
+    /// The fastest vertex.
+    pub fastest: usize,
 }
 
 /// A cloth mesh ready to simulate.
@@ -73,6 +97,8 @@ pub struct ClothSim {
     edges: Vec<[usize; 2]>,
     rest_lengths: Vec<f64>,
     masses: Vec<f64>,
+    repulsion: crate::SelfRepulsion,
+    strain: crate::strain::StrainPenalty,
     /// Parameters.
     pub params: SimParams,
 }
@@ -81,6 +107,7 @@ impl ClothSim {
     /// Builds the simulator for a mesh with the given rest state and lumped masses.
     pub fn new(
         topo: &Topology,
+        faces: &[[usize; 3]],
         rest: &RestState,
         masses: &[f64],
         params: SimParams,
@@ -92,7 +119,7 @@ impl ClothSim {
         }
         let qp = QuasistaticParams {
             material: params.material,
-            tolerance: 1e-8,
+            tolerance: params.newton_tolerance,
             max_iterations: 100,
             ..Default::default()
         };
@@ -101,14 +128,26 @@ impl ClothSim {
             edges: topo.edges.clone(),
             rest_lengths: rest.edge_lengths.clone(),
             masses: masses.to_vec(),
+            repulsion: crate::SelfRepulsion::new(topo, faces, masses, params.self_thickness),
+            strain: crate::strain::StrainPenalty::new(
+                &topo.edges,
+                &rest.edge_lengths,
+                &topo
+                    .edges
+                    .iter()
+                    .map(|&[i, j]| params.strain_stiffness * 0.5 * (masses[i] + masses[j]))
+                    .collect::<Vec<_>>(),
+                params.eps,
+                params.strain_onset,
+            ),
             params,
         })
     }
 
-    /// Kinetic + spring + gravitational energy of a state (the conserved quantity of the
+    /// Kinetic + spring (with the strain-limit penalty) + gravitational energy of a state (the conserved quantity of the
     /// undamped continuous system).
     pub fn energy(&self, x: &[f64], v: &[f64]) -> f64 {
-        let springs = self.layer.model().energy(x);
+        let springs = self.layer.model().energy(x) + self.strain.energy(x);
         let mut e = springs;
         for (i, m) in self.masses.iter().enumerate() {
             let p = DVec3::new(x[3 * i], x[3 * i + 1], x[3 * i + 2]);
@@ -120,8 +159,26 @@ impl ClothSim {
 
     /// Advances `(x, v)` by one step against the body `sdf` (or no body).
     pub fn step(&self, x: &mut [f64], v: &mut [f64], sdf: Option<&dyn Sdf>) -> Result<StepStats> {
+        self.step_dt(x, v, sdf, self.params.dt)
+    }
+
+    /// [`ClothSim::step`] with time step `dt` instead of the parameters' one.
+    pub fn step_dt(
+        &self,
+        x: &mut [f64],
+        v: &mut [f64],
+        sdf: Option<&dyn Sdf>,
+        dt: f64,
+    ) -> Result<StepStats> {
         let p = &self.params;
-        let (dt, n) = (p.dt, self.masses.len());
+        let n = self.masses.len();
+        if !(dt > 0.0) || x.len() != 3 * n || v.len() != 3 * n {
+            return Err(SimError::Input(format!(
+                "step: dt = {dt}, {} positions and {} velocities for {n} vertices",
+                x.len() / 3,
+                v.len() / 3
+            )));
+        }
         let keep = (1.0 - p.damping * dt).max(0.0);
         let pred: Vec<f64> = x
             .iter()
@@ -140,36 +197,43 @@ impl ClothSim {
             }
         }
         let body: &dyn Sdf = sdf.unwrap_or(&NoBody);
-        let contact = BodyContact {
-            sdf: body,
-            thickness: p.thickness,
-            k: self
-                .masses
+        let contact = BodyContact::new(
+            body,
+            p.thickness,
+            self.masses
                 .iter()
                 .map(|m| p.contact_stiffness * m)
                 .collect(),
-        };
+        );
+        let selfpen = self.repulsion.penalty(
+            self.repulsion.candidates(x, 3.0 * p.self_thickness),
+            p.self_stiffness,
+        );
+        let inner = Both(&self.strain, &selfpen);
+        let both = Both(&contact, &inner);
         let (mut xn, qs) =
             self.layer
-                .minimize_with(&target, &Mu::Global(1.0 / (dt * dt)), &pred, &contact)?;
+                .minimize_with(&target, &Mu::Global(1.0 / (dt * dt)), &pred, &both)?;
         let mut st = StepStats {
             newton_iterations: qs.newton_iterations,
             ..Default::default()
         };
-        // strain limiting and the contact projection pull against each other: alternate them
-        let mut normals = vec![None; n];
-        for _ in 0..4 {
-            let c = self.limit_strain(&mut xn);
-            st.strain_corrections += c;
-            if sdf.is_some() {
-                normals = contact.project(&mut xn);
-            }
-            if c == 0 {
-                break;
-            }
+        // contact projection, then the self-repulsion (and the projection again for a vertex
+        // it pushed into the body). The velocities come from the positions before the
+        // repulsion: its push is a position correction, not a motion that would keep the cloth
+        // from settling
+        let (mut normals, mut pen) = match sdf {
+            Some(_) => contact.project(&mut xn),
+            None => (vec![None; n], 0.0),
+        };
+        let xv = xn.clone();
+        st.self_collisions = self.repulsion.apply(&mut xn);
+        if st.self_collisions > 0 && sdf.is_some() {
+            (normals, pen) = contact.project(&mut xn);
         }
+        st.max_penetration = pen;
         for i in 0..n {
-            let xi = DVec3::new(xn[3 * i], xn[3 * i + 1], xn[3 * i + 2]);
+            let xi = DVec3::new(xv[3 * i], xv[3 * i + 1], xv[3 * i + 2]);
             let mut vi = (xi - DVec3::new(x[3 * i], x[3 * i + 1], x[3 * i + 2])) / dt;
             if let Some(nrm) = normals[i] {
                 st.contacts += 1;
@@ -187,9 +251,9 @@ impl ClothSim {
                 vi = vt + vn_new * nrm;
             }
             v[3 * i..3 * i + 3].copy_from_slice(&vi.to_array());
-            st.max_speed = st.max_speed.max(vi.length());
-            if let Some(s) = sdf {
-                st.max_penetration = st.max_penetration.max(-s.eval(xi).0);
+            if vi.length() > st.max_speed {
+                st.max_speed = vi.length();
+                st.fastest = i;
             }
         }
         x.copy_from_slice(&xn);
@@ -200,36 +264,82 @@ impl ClothSim {
         Ok(st)
     }
 
-    /// Gauss–Seidel strain limiting: every edge longer than `(1 + ε) l_rest` is shortened to
-    /// the limit, the correction split by inverse mass. Returns the number of corrections.
-    fn limit_strain(&self, x: &mut [f64]) -> usize {
-        let lim = 1.0 + self.params.eps;
-        let mut count = 0;
-        for _ in 0..self.params.strain_sweeps {
-            let mut any = false;
-            for (&[i, j], l0) in self.edges.iter().zip(&self.rest_lengths) {
-                let d = [
-                    x[3 * i] - x[3 * j],
-                    x[3 * i + 1] - x[3 * j + 1],
-                    x[3 * i + 2] - x[3 * j + 2],
-                ];
-                let l = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
-                let lmax = lim * l0;
-                if l > lmax * (1.0 + 1e-9) {
-                    let (wi, wj) = (1.0 / self.masses[i], 1.0 / self.masses[j]);
-                    let c = (l - lmax) / l / (wi + wj);
-                    for a in 0..3 {
-                        x[3 * i + a] -= wi * c * d[a];
-                        x[3 * j + a] += wj * c * d[a];
-                    }
-                    count += 1;
-                    any = true;
-                }
+    /// Number of vertices.
+    pub fn n_vertices(&self) -> usize {
+        self.masses.len()
+    }
+
+    /// Largest relative stretch `l / l_rest − 1` of a state.
+    pub fn max_stretch(&self, x: &[f64]) -> f64 {
+        coerce_mesh::edge_ratios(x, &self.edges, &self.rest_lengths)
+            .into_iter()
+            .fold(f64::NEG_INFINITY, f64::max)
+            - 1.0
+    }
+
+    /// Makes the strain limit and the body contact exact at the end of a sample: rounds of
+    /// Gauss–Seidel strain limiting (never into the body) and contact projection. Returns the
+    /// number of edge corrections.
+    pub fn finalize(&self, x: &mut [f64], sdf: Option<&dyn Sdf>) -> usize {
+        let p = &self.params;
+        let n = self.masses.len();
+        let contact = sdf.map(|body| BodyContact::new(body, p.thickness, vec![0.0; n]));
+        let mut normals = match &contact {
+            Some(c) => c.project(x).0,
+            None => vec![None; n],
+        };
+        let mut total = 0;
+        for _ in 0..p.projection_rounds.max(1) {
+            let c = crate::strain::limit_strain(
+                x,
+                &self.edges,
+                &self.rest_lengths,
+                &self.masses,
+                p.eps,
+                p.strain_sweeps,
+                &normals,
+            );
+            total += c;
+            if let Some(ct) = &contact {
+                normals = ct.project(x).0;
             }
-            if !any {
+            if c == 0 {
                 break;
             }
         }
-        count
+        // where the body leaves no room (cloth pinched between arm and torso) the limit wins:
+        // a last pass free of the contact constraint, whose push into the body the caller
+        // measures
+        total += crate::strain::limit_strain(
+            x,
+            &self.edges,
+            &self.rest_lengths,
+            &self.masses,
+            p.eps,
+            10 * p.strain_sweeps,
+            &vec![None; n],
+        );
+        total
+    }
+}
+
+/// The sum of two external potentials.
+struct Both<'a>(&'a dyn ExternalPotential, &'a dyn ExternalPotential);
+
+impl ExternalPotential for Both<'_> {
+    fn energy(&self, x: &[f64]) -> f64 {
+        self.0.energy(x) + self.1.energy(x)
+    }
+    fn add_gradient(&self, x: &[f64], g: &mut [f64]) {
+        self.0.add_gradient(x, g);
+        self.1.add_gradient(x, g);
+    }
+    fn add_hessian(&self, x: &[f64], add: &mut dyn FnMut(usize, &Mat3)) {
+        self.0.add_hessian(x, add);
+        self.1.add_hessian(x, add);
+    }
+    fn add_edge_hessian(&self, x: &[f64], add: &mut dyn FnMut(usize, &Mat3)) {
+        self.0.add_edge_hessian(x, add);
+        self.1.add_edge_hessian(x, add);
     }
 }

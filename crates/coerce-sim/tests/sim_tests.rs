@@ -8,7 +8,7 @@ use glam::DVec3;
 fn square(n: usize, h: f64, lift: f64) -> (ClothSim, Vec<f64>) {
     let (x, f) = grid_sheet(n, n, h);
     let (topo, rest, m) = RestState::from_mesh(&x, &f, 0.15).unwrap();
-    let sim = ClothSim::new(&topo, &rest, &m, SimParams::default()).unwrap();
+    let sim = ClothSim::new(&topo, &f, &rest, &m, SimParams::default()).unwrap();
     // horizontal (xz plane), centred above the origin
     let c = 0.5 * (n - 1) as f64 * h;
     let y: Vec<f64> = x
@@ -66,7 +66,15 @@ fn square_dropped_on_a_sphere_comes_to_rest_without_penetration() {
 #[test]
 fn energy_never_increases_when_nothing_drives_the_cloth() {
     // a stretched square, released without gravity: it oscillates and loses energy
-    let (mut sim, x0) = square(9, 0.05, 0.0);
+    let (_, x0) = square(9, 0.05, 0.0);
+    let (g, f) = grid_sheet(9, 9, 0.05);
+    let (topo, rest, m) = RestState::from_mesh(&g, &f, 0.15).unwrap();
+    // a tight Newton tolerance: the energy test is about the integrator, not the solve
+    let params = SimParams {
+        newton_tolerance: 1e-9,
+        ..SimParams::default()
+    };
+    let mut sim = ClothSim::new(&topo, &f, &rest, &m, params).unwrap();
     sim.params.gravity = DVec3::ZERO;
     sim.params.damping = 0.0;
     let mut x: Vec<f64> = x0

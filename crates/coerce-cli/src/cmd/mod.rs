@@ -2,6 +2,7 @@
 
 pub mod bench;
 pub mod body;
+pub mod data;
 pub mod demo;
 pub mod garment;
 pub mod project;

@@ -39,7 +39,7 @@ pub struct Args {
 
 const BODY: [f32; 3] = [0.80, 0.72, 0.62];
 
-fn draw_views(
+pub fn draw_views(
     size: u32,
     body: Option<(&[f64], &[[usize; 3]])>,
     cloth: &Layer,

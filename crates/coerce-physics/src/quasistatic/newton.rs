@@ -24,6 +24,10 @@ pub trait ExternalPotential: Sync {
     fn add_gradient(&self, x: &[f64], g: &mut [f64]);
     /// Calls `add(i, block)` for every vertex `i` with a nonzero Hessian block.
     fn add_hessian(&self, x: &[f64], add: &mut dyn FnMut(usize, &crate::linalg::Mat3));
+    /// Calls `add(e, K)` for every mesh edge `e` (index in [`coerce_mesh::Topology::edges`])
+    /// whose two vertices this term couples like a spring: `+K` on both diagonal blocks and
+    /// `−K` off the diagonal. `K` must be positive semi-definite. None by default.
+    fn add_edge_hessian(&self, _x: &[f64], _add: &mut dyn FnMut(usize, &crate::linalg::Mat3)) {}
 }
 
 type Ext<'a> = Option<&'a dyn ExternalPotential>;
@@ -64,6 +68,7 @@ impl QuasistaticLayer {
         if let Some(p) = ext {
             let pat = &self.model.pattern;
             p.add_hessian(x, &mut |i, b| pat.add_diag(&mut v, i, b));
+            p.add_edge_hessian(x, &mut |e, b| pat.add_edge_block(&mut v, e, b));
         }
         v
     }

@@ -1,0 +1,294 @@
+//! One ground-truth sample: the garment on the body, driven from the neutral drape to a pose
+//! and settled (Issue 5).
+//!
+//! A [`Scene`] holds the garment, the body and the simulator. Its neutral drape (the initial
+//! placement settled under gravity on the body in the neutral pose) is the shrink-wrap
+//! reference of the embedding: r̃(θ) and the local frames come from binding it to the body.
+//! [`Scene::simulate`] drives the body along a smooth path from the neutral pose to the target
+//! pose, starting from the drape at rest, then settles until the largest vertex speed is below
+//! a threshold. Every sample starts from the same drape, so samples are independent of each
+//! other and of the order (or the machine) they are computed in.
+
+use crate::{ClothSim, Result, SimError, SimParams, StepStats};
+use coerce_body::placement::{place_garment, Outfit};
+use coerce_body::{Pose, ProceduralBody};
+use coerce_mesh::garment::Garment;
+use coerce_mesh::{RestState, Topology};
+use std::time::Instant;
+
+/// How a sample is driven and settled.
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct SampleParams {
+    /// Duration of the drive from the neutral pose to the target (s).
+    pub drive_seconds: f64,
+    /// Time step of the drive (s).
+    pub drive_dt: f64,
+    /// Time step of the settling phase (s).
+    pub settle_dt: f64,
+    /// Settled when the largest vertex speed is below this (m/s).
+    pub settle_speed: f64,
+    /// Longest settling phase (s); a sample that has not settled by then is reported as such.
+    pub max_settle_seconds: f64,
+    /// Duration of the neutral drape (s).
+    pub drape_seconds: f64,
+    /// Time step of the neutral drape (s).
+    pub drape_dt: f64,
+}
+
+impl Default for SampleParams {
+    fn default() -> Self {
+        SampleParams {
+            drive_seconds: 0.4,
+            drive_dt: 0.04,
+            settle_dt: 0.05,
+            settle_speed: 0.05,
+            max_settle_seconds: 1.0,
+            drape_seconds: 1.5,
+            drape_dt: 0.02,
+        }
+    }
+}
+
+/// What one sample did.
+#[derive(Clone, Debug, Default, serde::Serialize, serde::Deserialize)]
+pub struct SampleStats {
+    /// Time steps of the drive.
+    pub drive_steps: usize,
+    /// Time steps of the settling phase.
+    pub settle_steps: usize,
+    /// Simulated settling time (s).
+    pub settle_seconds: f64,
+    /// Whether the largest speed fell below the threshold.
+    pub settled: bool,
+    /// Largest vertex speed at the end (m/s).
+    pub final_speed: f64,
+    /// Deepest penetration into the body at the end (m).
+    pub max_penetration: f64,
+    /// Largest relative edge stretch at the end.
+    pub max_stretch: f64,
+    /// Self-collision corrections over the whole sample.
+    pub self_collisions: usize,
+    /// Steps in which the self-collision repulsion acted.
+    pub self_collision_steps: usize,
+    /// Newton iterations over the whole sample.
+    pub newton_iterations: usize,
+    /// Steps retried with a halved time step after a failed implicit solve.
+    pub retries: usize,
+    /// Edge corrections of the final exact strain limiting.
+    pub final_corrections: usize,
+    /// Vertices in contact with the body at the end.
+    pub contacts: usize,
+    /// Wall time of the drive (s).
+    pub drive_wall_seconds: f64,
+    /// Wall time of the settling (s).
+    pub settle_wall_seconds: f64,
+}
+
+/// The garment, the body and the simulator.
+pub struct Scene {
+    /// The body.
+    pub body: ProceduralBody,
+    /// The garment.
+    pub garment: Garment,
+    /// Its topology.
+    pub topo: Topology,
+    /// Its rest state.
+    pub rest: RestState,
+    /// Lumped masses (kg).
+    pub masses: Vec<f64>,
+    /// The simulator.
+    pub sim: ClothSim,
+    /// Sample parameters.
+    pub params: SampleParams,
+    /// The neutral drape bound to the body (the embedding's reference).
+    pub outfit: Outfit,
+}
+
+/// Area density of the shirt's cloth (kg/m²).
+pub const CLOTH_DENSITY: f64 = 0.15;
+
+impl Scene {
+    /// Builds the scene and computes the neutral drape from the initial placement
+    /// (`hem` height, 1 cm margin), or reuses `drape` when given (for example from a data
+    /// set's files).
+    pub fn new(
+        body: ProceduralBody,
+        garment: Garment,
+        hem: f64,
+        sim_params: SimParams,
+        params: SampleParams,
+        drape: Option<Vec<f64>>,
+    ) -> Result<Scene> {
+        let topo = garment
+            .topology()
+            .map_err(|e| SimError::Input(e.to_string()))?;
+        let rest = garment
+            .rest_state(&topo)
+            .map_err(|e| SimError::Input(e.to_string()))?;
+        let masses = rest.masses(&topo, &garment.faces, CLOTH_DENSITY);
+        let sim = ClothSim::new(&topo, &garment.faces, &rest, &masses, sim_params)?;
+        let drape = match drape {
+            Some(d) => {
+                if d.len() != 3 * garment.n_vertices || d.iter().any(|v| !v.is_finite()) {
+                    return Err(SimError::Input(format!(
+                        "drape: {} values for {} vertices, or not finite",
+                        d.len(),
+                        garment.n_vertices
+                    )));
+                }
+                d
+            }
+            None => {
+                let neutral = Pose::neutral(coerce_body::BodyModel::skeleton(&body));
+                let posed = body.posed(&neutral).map_err(body_err)?;
+                let mut x = place_garment(&garment, &posed, hem, 0.01);
+                let mut v = vec![0.0; x.len()];
+                let steps = (params.drape_seconds / params.drape_dt).round().max(1.0) as usize;
+                for _ in 0..steps {
+                    step_retrying(&sim, &mut x, &mut v, &posed, params.drape_dt, &mut 0)?;
+                }
+                sim.finalize(&mut x, Some(&posed));
+                x
+            }
+        };
+        let outfit = Outfit::bind(&body, drape).map_err(body_err)?;
+        Ok(Scene {
+            body,
+            garment,
+            topo,
+            rest,
+            masses,
+            sim,
+            params,
+            outfit,
+        })
+    }
+
+    /// The neutral drape.
+    pub fn drape(&self) -> &[f64] {
+        &self.outfit.placed
+    }
+
+    /// Simulates one sample: from the drape at rest in the neutral pose, along the smooth path
+    /// to `target`, then settling. Returns the final positions r_T.
+    pub fn simulate(&self, target: &Pose) -> Result<(Vec<f64>, SampleStats)> {
+        let sk = coerce_body::BodyModel::skeleton(&self.body);
+        sk.check(target).map_err(body_err)?;
+        let neutral = Pose::neutral(sk);
+        let p = &self.params;
+        let mut x = self.drape().to_vec();
+        let mut v = vec![0.0; x.len()];
+        let mut st = SampleStats::default();
+        let t0 = Instant::now();
+        let drive = (p.drive_seconds / p.drive_dt).ceil().max(1.0) as usize;
+        let note = |s: &StepStats, st: &mut SampleStats| {
+            st.newton_iterations += s.newton_iterations;
+            st.self_collisions += s.self_collisions;
+            st.self_collision_steps += (s.self_collisions > 0) as usize;
+        };
+        for k in 1..=drive {
+            let pose = coerce_body::sampler::path(&neutral, target, k as f64 / drive as f64);
+            let posed = self.body.posed(&pose).map_err(body_err)?;
+            let s = step_retrying(
+                &self.sim,
+                &mut x,
+                &mut v,
+                &posed,
+                p.drive_seconds / drive as f64,
+                &mut st.retries,
+            )?;
+            note(&s, &mut st);
+        }
+        st.drive_steps = drive;
+        st.drive_wall_seconds = t0.elapsed().as_secs_f64();
+        let t1 = Instant::now();
+        let posed = self.body.posed(target).map_err(body_err)?;
+        let settle = (p.max_settle_seconds / p.settle_dt).ceil().max(1.0) as usize;
+        let mut last = StepStats::default();
+        for _ in 0..settle {
+            last = step_retrying(
+                &self.sim,
+                &mut x,
+                &mut v,
+                &posed,
+                p.settle_dt,
+                &mut st.retries,
+            )?;
+            if std::env::var_os("COERCE_SIM_TRACE").is_some() {
+                eprintln!("settle {}: {last:?}", st.settle_steps);
+            }
+            note(&last, &mut st);
+            st.settle_steps += 1;
+            if last.max_speed < p.settle_speed {
+                st.settled = true;
+                break;
+            }
+        }
+        st.settle_seconds = st.settle_steps as f64 * p.settle_dt;
+        st.final_corrections = self.sim.finalize(&mut x, Some(&posed));
+        let pen = (0..x.len() / 3)
+            .map(|i| {
+                -crate::Sdf::eval(
+                    &posed,
+                    glam::DVec3::new(x[3 * i], x[3 * i + 1], x[3 * i + 2]),
+                )
+                .0
+            })
+            .fold(0.0, f64::max);
+        st.final_speed = last.max_speed;
+        st.max_penetration = pen;
+        st.max_stretch = self.sim.max_stretch(&x);
+        st.contacts = last.contacts;
+        st.settle_wall_seconds = t1.elapsed().as_secs_f64();
+        Ok((x, st))
+    }
+}
+
+fn body_err(e: coerce_body::BodyError) -> SimError {
+    SimError::Input(e.to_string())
+}
+
+/// One step of `dt`; a failed implicit solve is retried as two steps of `dt/2` (up to three
+/// halvings) from the same state.
+fn step_retrying(
+    sim: &ClothSim,
+    x: &mut Vec<f64>,
+    v: &mut Vec<f64>,
+    sdf: &dyn crate::Sdf,
+    dt: f64,
+    retries: &mut usize,
+) -> Result<StepStats> {
+    fn go(
+        sim: &ClothSim,
+        x: &mut Vec<f64>,
+        v: &mut Vec<f64>,
+        sdf: &dyn crate::Sdf,
+        dt: f64,
+        depth: usize,
+        retries: &mut usize,
+    ) -> Result<StepStats> {
+        let (x0, v0) = (x.clone(), v.clone());
+        match sim.step_dt(x, v, Some(sdf), dt) {
+            Ok(s) => Ok(s),
+            Err(e) if depth < 3 => {
+                let _ = e;
+                *retries += 1;
+                x.copy_from_slice(&x0);
+                v.copy_from_slice(&v0);
+                let mut a = go(sim, x, v, sdf, dt / 2.0, depth + 1, retries)?;
+                let b = go(sim, x, v, sdf, dt / 2.0, depth + 1, retries)?;
+                a.newton_iterations += b.newton_iterations;
+                a.self_collisions += b.self_collisions;
+                a.strain_corrections += b.strain_corrections;
+                Ok(StepStats {
+                    newton_iterations: a.newton_iterations,
+                    self_collisions: a.self_collisions,
+                    strain_corrections: a.strain_corrections,
+                    ..b
+                })
+            }
+            Err(e) => Err(e),
+        }
+    }
+    go(sim, x, v, sdf, dt, 0, retries)
+}

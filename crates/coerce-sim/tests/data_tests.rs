@@ -1,0 +1,204 @@
+//! The data set on small cases (Issue 5): same seed same data, sharding, resume after an
+//! interruption, the .npy format, and corrupted-file errors.
+
+use coerce_sim::data::{self, npy, DataSet, DataSpec};
+use coerce_sim::SampleParams;
+use std::path::{Path, PathBuf};
+
+/// The coarse shirt with short drives and settles: a few seconds per data set.
+fn tiny() -> DataSpec {
+    DataSpec {
+        train: 2,
+        val: 1,
+        test: 1,
+        max_attempts: 3,
+        // short phases: these tests are about the data plumbing, not the physics
+        max_penetration: 1.0,
+        eps: 0.1,
+        sample: SampleParams {
+            drive_seconds: 0.08,
+            drive_dt: 0.04,
+            settle_dt: 0.05,
+            settle_speed: 0.05,
+            max_settle_seconds: 0.1,
+            drape_seconds: 0.1,
+            drape_dt: 0.05,
+        },
+        ..DataSpec::demo()
+    }
+}
+
+fn tmp(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("coerce-data-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    d
+}
+
+fn bytes(dir: &Path, f: &str) -> Vec<u8> {
+    std::fs::read(dir.join(f)).unwrap()
+}
+
+#[test]
+fn same_seed_same_data_whatever_the_sharding_or_interruptions() {
+    let spec = tiny();
+    let a = tmp("a");
+    let r = data::generate(&a, &spec, 0, 1, &|_, _| {}).unwrap();
+    assert_eq!((r.simulated, r.skipped), (4, 0));
+    data::merge(&a).unwrap();
+
+    // two shards, as two machines of a batch job would run them
+    let b = tmp("b");
+    let r0 = data::generate(&b, &spec, 0, 2, &|_, _| {}).unwrap();
+    let r1 = data::generate(&b, &spec, 1, 2, &|_, _| {}).unwrap();
+    assert_eq!(r0.simulated + r1.simulated, 4);
+    // merging before every shard is done is an error naming what is missing
+    let c = tmp("c");
+    data::generate(&c, &spec, 1, 2, &|_, _| {}).unwrap();
+    let e = data::merge(&c).unwrap_err().to_string();
+    assert!(e.contains("missing"), "{e}");
+    data::merge(&b).unwrap();
+
+    // an interrupted run (only shard 1 done: train 1 and test 0; one record truncated
+    // mid-write) resumes: the finished sample is skipped, the broken one redone
+    let rec = c.join("samples/test/000000.npy");
+    let full = std::fs::read(&rec).unwrap();
+    std::fs::write(&rec, &full[..full.len() / 2]).unwrap();
+    let r = data::generate(&c, &spec, 0, 1, &|_, _| {}).unwrap();
+    println!("resume: {r:?}");
+    assert_eq!(r.skipped, 1, "one intact record of shard 1 is kept");
+    assert_eq!(r.simulated, 3);
+    data::merge(&c).unwrap();
+
+    for f in [
+        "train/theta.npy",
+        "train/r_T.npy",
+        "val/r_T.npy",
+        "test/d_local.npy",
+        "mesh/drape.npy",
+    ] {
+        assert_eq!(bytes(&a, f), bytes(&b, f), "{f}: sharded run differs");
+        assert_eq!(bytes(&a, f), bytes(&c, f), "{f}: resumed run differs");
+    }
+    // a different seed gives different poses
+    let d = tmp("d");
+    let spec2 = DataSpec {
+        seed: 1,
+        val: 0,
+        test: 0,
+        ..tiny()
+    };
+    data::generate(&d, &spec2, 0, 1, &|_, _| {}).unwrap();
+    data::merge(&d).unwrap();
+    let (_, t1) = npy::read_f64(&a.join("train/theta.npy")).unwrap();
+    let (_, t2) = npy::read_f64(&d.join("train/theta.npy")).unwrap();
+    assert_ne!(t1, t2, "another seed, other poses");
+    // generating into a folder made with another spec is refused
+    let e = data::generate(&a, &spec2, 0, 1, &|_, _| {})
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("another --out"), "{e}");
+
+    // what was written loads, and r_T = r̃ + F d_local
+    let ds = DataSet::load(&a).unwrap();
+    let n = ds.meta.n_vertices;
+    let tr = &ds.splits[0];
+    assert_eq!(tr.len, 2);
+    assert_eq!(tr.r_t.len(), 2 * 3 * n);
+    let mut worst: f64 = 0.0;
+    for k in 0..2 * n {
+        let f = &tr.frames[9 * k..9 * k + 9];
+        for r in 0..3 {
+            let mut s = tr.r_tilde[3 * k + r];
+            for c in 0..3 {
+                s += f[3 * r + c] * tr.d_local[3 * k + c];
+            }
+            worst = worst.max((s - tr.r_t[3 * k + r]).abs());
+        }
+    }
+    println!("|r̃ + F d − r_T| ≤ {worst:.2e}");
+    assert!(worst < 1e-12);
+
+    // corrupted files: each error names the file, and the sample where there is one
+    let bad = tmp("bad");
+    copy_dir(&a, &bad);
+    let p = bad.join("train/r_T.npy");
+    let full = std::fs::read(&p).unwrap();
+    std::fs::write(&p, &full[..full.len() - 8]).unwrap();
+    let e = DataSet::load(&bad).unwrap_err().to_string();
+    println!("truncated: {e}");
+    assert!(e.contains("r_T.npy") && e.contains("truncated"), "{e}");
+    std::fs::write(&p, &full).unwrap();
+    // NaN in the second training sample
+    let (shape, mut v) = npy::read_f64(&p).unwrap();
+    v[3 * n + 5] = f64::NAN;
+    npy::write_f64(&p, &shape, &v).unwrap();
+    let e = DataSet::load(&bad).unwrap_err().to_string();
+    println!("nan: {e}");
+    assert!(e.contains("sample (row) 1"), "{e}");
+    // a vertex count that does not match the mesh
+    npy::write_f64(&p, &[2, n - 1, 3], &v[..2 * 3 * (n - 1)]).unwrap();
+    let e = DataSet::load(&bad).unwrap_err().to_string();
+    println!("shape: {e}");
+    assert!(
+        e.contains(
+            "expected [2, {n}, 3]"
+                .replace("{n}", &n.to_string())
+                .as_str()
+        ),
+        "{e}"
+    );
+    // a per-sample record with the wrong length is reported with its index by merge
+    npy::write_f64(&bad.join("samples/test/000000.npy"), &[7], &[0.0; 7]).unwrap();
+    let e = data::merge(&bad).unwrap_err().to_string();
+    println!("record: {e}");
+    assert!(e.contains("test sample 0"), "{e}");
+    for d in [a, b, c, d, bad] {
+        let _ = std::fs::remove_dir_all(d);
+    }
+}
+
+fn copy_dir(from: &Path, to: &Path) {
+    std::fs::create_dir_all(to).unwrap();
+    for e in std::fs::read_dir(from).unwrap() {
+        let e = e.unwrap();
+        let t = to.join(e.file_name());
+        if e.file_type().unwrap().is_dir() {
+            copy_dir(&e.path(), &t);
+        } else {
+            std::fs::copy(e.path(), t).unwrap();
+        }
+    }
+}
+
+#[test]
+fn npy_round_trip_and_header() {
+    let d = tmp("npy");
+    let p = d.join("x.npy");
+    let v: Vec<f64> = (0..24).map(|k| k as f64 * 0.5 - 3.0).collect();
+    npy::write_f64(&p, &[2, 3, 4], &v).unwrap();
+    let raw = std::fs::read(&p).unwrap();
+    assert_eq!(&raw[..8], b"\x93NUMPY\x01\x00");
+    let hlen = u16::from_le_bytes([raw[8], raw[9]]) as usize;
+    assert_eq!((10 + hlen) % 64, 0, "data aligned to 64 bytes");
+    let h = std::str::from_utf8(&raw[10..10 + hlen]).unwrap();
+    assert!(
+        h.contains("'descr': '<f8'") && h.contains("'shape': (2, 3, 4)"),
+        "{h}"
+    );
+    assert_eq!(npy::read_f64(&p).unwrap(), (vec![2, 3, 4], v));
+    let q = d.join("i.npy");
+    npy::write_i64(&q, &[3], &[-1, 0, 7]).unwrap();
+    assert_eq!(npy::read_i64(&q).unwrap(), (vec![3], vec![-1, 0, 7]));
+    // 1-D shape is written as a one-element tuple, 0-D as ()
+    let raw = String::from_utf8_lossy(&std::fs::read(&q).unwrap()).to_string();
+    assert!(raw.contains("'shape': (3,)"), "{raw}");
+    // wrong dtype, bad magic and a wrong length are errors
+    assert!(npy::read_f64(&q)
+        .unwrap_err()
+        .to_string()
+        .contains("float array"));
+    std::fs::write(&q, b"hello world, not numpy").unwrap();
+    assert!(npy::read_i64(&q).unwrap_err().to_string().contains("magic"));
+    assert!(npy::write_f64(&p, &[5], &[1.0; 4]).is_err());
+    let _ = std::fs::remove_dir_all(d);
+}
