@@ -32,6 +32,10 @@ enum Command {
     /// Generate, merge and inspect the ground-truth data set.
     #[command(subcommand)]
     Data(cmd::data::Data),
+    /// Train the cloth network (baseline or with a physics prior).
+    Train(cmd::train::TrainArgs),
+    /// Predict the shirt in a pose with a trained network.
+    Predict(cmd::train::PredictArgs),
     /// Benchmarks of the physics layers.
     #[command(subcommand)]
     Bench(cmd::bench::Bench),
@@ -46,5 +50,7 @@ fn main() -> anyhow::Result<()> {
         Command::Project(p) => cmd::project::run(p),
         Command::Bench(b) => cmd::bench::run(b),
         Command::Data(d) => cmd::data::run(d),
+        Command::Train(a) => cmd::train::train(a),
+        Command::Predict(a) => cmd::train::predict(a),
     }
 }

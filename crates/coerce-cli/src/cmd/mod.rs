@@ -7,6 +7,7 @@ pub mod demo;
 pub mod garment;
 pub mod project;
 pub mod render;
+pub mod train;
 
 use anyhow::Context;
 use std::path::Path;
