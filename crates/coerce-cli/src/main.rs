@@ -36,6 +36,8 @@ enum Command {
     Train(cmd::train::TrainArgs),
     /// Predict the shirt in a pose with a trained network.
     Predict(cmd::train::PredictArgs),
+    /// Evaluate a trained network (alone and with each postprocess) on every split.
+    Eval(cmd::eval::Args),
     /// Benchmarks of the physics layers.
     #[command(subcommand)]
     Bench(cmd::bench::Bench),
@@ -51,6 +53,7 @@ fn main() -> anyhow::Result<()> {
         Command::Bench(b) => cmd::bench::run(b),
         Command::Data(d) => cmd::data::run(d),
         Command::Train(a) => cmd::train::train(a),
+        Command::Eval(a) => cmd::eval::run(a),
         Command::Predict(a) => cmd::train::predict(a),
     }
 }

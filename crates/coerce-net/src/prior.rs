@@ -56,9 +56,14 @@ impl Prior {
         Ok(Prior::Inextensible(Box::new(l)))
     }
 
-    /// The quasistatic layer with the default material.
+    /// The quasistatic layer with the default material, solved to a relative force residual
+    /// of 1e-8 (ample for a loss in millimetres).
     pub fn quasistatic(topo: &Topology, rest: &RestState, masses: &[f64]) -> Result<Prior> {
-        let l = QuasistaticLayer::new(topo, rest, masses, QuasistaticParams::default())?;
+        let params = QuasistaticParams {
+            tolerance: 1e-8,
+            ..QuasistaticParams::default()
+        };
+        let l = QuasistaticLayer::new(topo, rest, masses, params)?;
         Ok(Prior::Quasistatic(Box::new(l)))
     }
 
@@ -121,8 +126,9 @@ impl Prior {
         })
     }
 
-    /// [`Prior::example`] over a batch, in parallel.
-    pub fn batch(&self, r_hats: &[Vec<f64>], r_ts: &[&[f64]], mu: &Mu) -> Result<Vec<ExampleGrad>> {
+    /// [`Prior::example`] over a batch, in parallel; one result per example (a solver that
+    /// fails on one example does not fail the batch).
+    pub fn batch(&self, r_hats: &[Vec<f64>], r_ts: &[&[f64]], mu: &Mu) -> Vec<Result<ExampleGrad>> {
         r_hats
             .par_iter()
             .zip(r_ts.par_iter())

@@ -146,6 +146,9 @@ pub struct EpochLog {
     pub physics_seconds: f64,
     /// Training examples per second.
     pub examples_per_second: f64,
+    /// Training examples whose physics solve failed this epoch (left out of their batch).
+    #[serde(default)]
+    pub solver_failures: usize,
 }
 
 /// SqrtMSE and MaxDist of one prediction (m): `sqrt(mean_i ‖r_i − t_i‖²)`, `max_i ‖r_i − t_i‖`.
@@ -180,6 +183,7 @@ pub struct Trainer {
     pub sigma: [f64; 3],
     device: Device,
     targets: Vec<Vec<f32>>,
+    failures: std::sync::atomic::AtomicUsize,
 }
 
 fn io(path: &Path, e: impl std::fmt::Display) -> NetError {
@@ -286,6 +290,7 @@ impl Trainer {
             sigma,
             device,
             targets,
+            failures: std::sync::atomic::AtomicUsize::new(0),
         })
     }
 
@@ -476,8 +481,28 @@ impl Trainer {
             .map(|&k| &tr.r_t[3 * n * k..3 * n * (k + 1)])
             .collect();
         let mu = self.mu();
-        let grads = self.prior.batch(&r_hats, &r_ts, &mu)?;
-        let loss = grads.iter().map(|g| g.loss).sum::<f64>() / b as f64;
+        // an example whose physics solve fails contributes no gradient (counted; the batch
+        // mean is over the others)
+        let results = self.prior.batch(&r_hats, &r_ts, &mu);
+        let failed = results.iter().filter(|r| r.is_err()).count();
+        if failed == b {
+            return Err(results.into_iter().find_map(|r| r.err()).unwrap());
+        }
+        let zero = crate::prior::ExampleGrad {
+            loss: 0.0,
+            r: Vec::new(),
+            g_r_hat: vec![0.0; 3 * n],
+            g_mu_i: Vec::new(),
+            seconds: 0.0,
+        };
+        let grads: Vec<crate::prior::ExampleGrad> = results
+            .into_iter()
+            .map(|r| r.unwrap_or(zero.clone()))
+            .collect();
+        let b_ok = b - failed;
+        self.failures
+            .fetch_add(failed, std::sync::atomic::Ordering::Relaxed);
+        let loss = grads.iter().map(|g| g.loss).sum::<f64>() / b_ok as f64;
         let phys: f64 = grads.iter().map(|g| g.seconds).sum();
         // ∂E/∂d_norm = σ ⊙ Fᵀ ∂E/∂r̂, averaged over the batch
         let mut gd = vec![0.0f64; b * n * 3];
@@ -490,7 +515,7 @@ impl Trainer {
                     for r in 0..3 {
                         s += fr[9 * v + 3 * r + c] * g[3 * v + r];
                     }
-                    gd[(j * n + v) * 3 + c] = self.sigma[c] * s / b as f64;
+                    gd[(j * n + v) * 3 + c] = self.sigma[c] * s / b_ok as f64;
                 }
             }
         }
@@ -513,7 +538,7 @@ impl Trainer {
             for g in &grads {
                 for (i, v) in g.g_mu_i.iter().enumerate() {
                     let j = if nm == 1 { 0 } else { i };
-                    gl[j] += v / b as f64 * self.state.log_mu[j].exp();
+                    gl[j] += v / b_ok as f64 * self.state.log_mu[j].exp();
                 }
             }
             Some(gl)
@@ -529,6 +554,7 @@ impl Trainer {
         let n = self.n();
         let mu = self.mu();
         let (mut s, mut m) = (0.0, 0.0);
+        let mut failed = 0;
         for chunk in (0..split.len).collect::<Vec<_>>().chunks(32) {
             let rh = self.predict(split, chunk)?;
             let outs: Vec<Result<Vec<f64>>> = {
@@ -544,15 +570,24 @@ impl Trainer {
                     .collect()
             };
             for (j, &k) in chunk.iter().enumerate() {
-                let r = outs[j]
-                    .as_ref()
-                    .map_err(|e| NetError::Input(e.to_string()))?;
+                // a failed solve is left out of the means (and counted)
+                let Ok(r) = outs[j].as_ref() else {
+                    failed += 1;
+                    continue;
+                };
                 let (a, b) = errors(r, &split.r_t[3 * n * k..3 * n * (k + 1)]);
                 s += a;
                 m += b;
             }
         }
-        let c = split.len.max(1) as f64;
+        if failed == split.len && failed > 0 {
+            return Err(NetError::Input(format!(
+                "the physics layer failed on all {failed} examples"
+            )));
+        }
+        self.failures
+            .fetch_add(failed, std::sync::atomic::Ordering::Relaxed);
+        let c = (split.len - failed).max(1) as f64;
         Ok((s / c, m / c))
     }
 
@@ -609,6 +644,7 @@ impl Trainer {
                 seconds: secs,
                 physics_seconds: phys,
                 examples_per_second: steps as f64 / secs,
+                solver_failures: self.failures.swap(0, std::sync::atomic::Ordering::Relaxed),
             };
             let better = !(1e3 * vs >= self.state.best_val);
             if better {

@@ -4,6 +4,7 @@ pub mod bench;
 pub mod body;
 pub mod data;
 pub mod demo;
+pub mod eval;
 pub mod garment;
 pub mod project;
 pub mod render;

@@ -183,10 +183,20 @@ pub struct PredictArgs {
 
 /// Loads a run's trainer with its best weights.
 pub fn load_run(run: &Path) -> anyhow::Result<Trainer> {
+    load_run_with(run, None)
+}
+
+/// [`load_run`] on another data folder than the run's own.
+pub fn load_run_with(run: &Path, data: Option<&Path>) -> anyhow::Result<Trainer> {
     let cfg: TrainConfig = coerce_net::train::read_json(&run.join("config.json"))
         .with_context(|| format!("{} is not a training run", run.display()))?;
-    let d: serde_json::Value = coerce_net::train::read_json(&run.join("data.json"))?;
-    let data = PathBuf::from(d["data"].as_str().unwrap_or_default());
+    let data = match data {
+        Some(d) => d.to_path_buf(),
+        None => {
+            let d: serde_json::Value = coerce_net::train::read_json(&run.join("data.json"))?;
+            PathBuf::from(d["data"].as_str().unwrap_or_default())
+        }
+    };
     let ds = DataSet::load(&data).with_context(|| format!("loading {}", data.display()))?;
     let mut t = Trainer::new(cfg, ds)?;
     t.resume(run, true)?;
