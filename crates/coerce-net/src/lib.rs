@@ -12,6 +12,7 @@
 pub mod model;
 pub mod pattern;
 pub mod prior;
+pub mod synthetic;
 pub mod train;
 
 pub use model::{ClothNet, MapTensors, NetConfig};

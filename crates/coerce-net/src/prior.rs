@@ -11,6 +11,41 @@ use coerce_physics::quasistatic::QuasistaticParams;
 use coerce_physics::{Mu, QuasistaticLayer};
 use rayon::prelude::*;
 
+/// The face-normal loss of [31]: `w · mean_f ‖n_f(r) − n_f(t)‖²` with `n_f` the unit normal
+/// of face `f`, and its gradient with respect to `r` added to `g`. With `c = (b − a) × (c − a)`
+/// and `n = c/|c|`, `∂n/∂c = (I − n nᵀ)/|c|`; for a covector `γ` on `c`, `b` receives
+/// `e₂ × γ`, the third corner `γ × e₁`, and `a` minus their sum.
+pub fn normal_loss(faces: &[[usize; 3]], r: &[f64], t: &[f64], w: f64, g: &mut [f64]) -> f64 {
+    use glam::DVec3;
+    let p = |x: &[f64], i: usize| DVec3::new(x[3 * i], x[3 * i + 1], x[3 * i + 2]);
+    let nf = faces.len().max(1) as f64;
+    let mut loss = 0.0;
+    for f in faces {
+        let (a, b, c) = (p(r, f[0]), p(r, f[1]), p(r, f[2]));
+        let (e1, e2) = (b - a, c - a);
+        let cr = e1.cross(e2);
+        let len = cr.length();
+        let ct = (p(t, f[1]) - p(t, f[0])).cross(p(t, f[2]) - p(t, f[0]));
+        if len < 1e-300 || ct.length() < 1e-300 {
+            continue;
+        }
+        let n = cr / len;
+        let d = n - ct / ct.length();
+        loss += w * d.length_squared() / nf;
+        let gn = 2.0 * w / nf * d;
+        let gc = (gn - n * n.dot(gn)) / len;
+        let gb = e2.cross(gc);
+        let gcv = gc.cross(e1);
+        let ga = -(gb + gcv);
+        for (i, v) in [(f[0], ga), (f[1], gb), (f[2], gcv)] {
+            for k in 0..3 {
+                g[3 * i + k] += v[k];
+            }
+        }
+    }
+    loss
+}
+
 /// Which layer sits between the network and the loss.
 pub enum Prior {
     /// None: the vertex loss on r̂.
@@ -76,8 +111,20 @@ impl Prior {
         })
     }
 
-    /// Loss and gradient for one example.
+    /// Loss and gradient for one example (the vertex loss only).
     pub fn example(&self, r_hat: &[f64], r_t: &[f64], mu: &Mu) -> Result<ExampleGrad> {
+        self.example_with(r_hat, r_t, mu, None)
+    }
+
+    /// Loss and gradient for one example, with the face-normal loss of weight `w` on the same
+    /// output when `normals = Some((faces, w))`.
+    pub fn example_with(
+        &self,
+        r_hat: &[f64],
+        r_t: &[f64],
+        mu: &Mu,
+        normals: Option<(&[[usize; 3]], f64)>,
+    ) -> Result<ExampleGrad> {
         if r_hat.len() != r_t.len() {
             return Err(NetError::Input(format!(
                 "prediction has {} values, target {}",
@@ -89,7 +136,7 @@ impl Prior {
         let n = r_hat.len() / 3;
         let loss_grad = |r: &[f64]| {
             let mut loss = 0.0;
-            let g: Vec<f64> = r
+            let mut g: Vec<f64> = r
                 .iter()
                 .zip(r_t)
                 .map(|(a, b)| {
@@ -97,7 +144,11 @@ impl Prior {
                     2.0 * (a - b) / n as f64
                 })
                 .collect();
-            (loss / n as f64, g)
+            loss /= n as f64;
+            if let Some((faces, w)) = normals {
+                loss += normal_loss(faces, r, r_t, w, &mut g);
+            }
+            (loss, g)
         };
         let (r, loss, g_r_hat, g_mu_i) = match self {
             Prior::None => {
@@ -128,11 +179,17 @@ impl Prior {
 
     /// [`Prior::example`] over a batch, in parallel; one result per example (a solver that
     /// fails on one example does not fail the batch).
-    pub fn batch(&self, r_hats: &[Vec<f64>], r_ts: &[&[f64]], mu: &Mu) -> Vec<Result<ExampleGrad>> {
+    pub fn batch(
+        &self,
+        r_hats: &[Vec<f64>],
+        r_ts: &[&[f64]],
+        mu: &Mu,
+        normals: Option<(&[[usize; 3]], f64)>,
+    ) -> Vec<Result<ExampleGrad>> {
         r_hats
             .par_iter()
             .zip(r_ts.par_iter())
-            .map(|(a, b)| self.example(a, b, mu))
+            .map(|(a, b)| self.example_with(a, b, mu, normals))
             .collect()
     }
 }

@@ -70,6 +70,9 @@ pub struct TrainConfig {
     pub mu_lr: f64,
     /// Weight of the image loss (0: off).
     pub image_loss_weight: f64,
+    /// Weight of the face-normal loss on the output (0: off).
+    #[serde(default)]
+    pub normal_loss_weight: f64,
     /// Seed (initialization and batch order).
     pub seed: u64,
     /// Use only the first this many training samples (all if None).
@@ -94,6 +97,7 @@ impl Default for TrainConfig {
             lr: 1e-3,
             mu_lr: 0.05,
             image_loss_weight: 0.0,
+            normal_loss_weight: 0.0,
             seed: 0,
             max_train: None,
             net: NetConfig {
@@ -404,6 +408,16 @@ impl Trainer {
                 .map(|(a, b)| (a - b) * (a - b))
                 .sum::<f64>()
                 / n as f64;
+            if self.cfg.normal_loss_weight > 0.0 {
+                let mut g = vec![0.0; 3 * n];
+                l += crate::prior::normal_loss(
+                    &self.data.faces,
+                    &out,
+                    t,
+                    self.cfg.normal_loss_weight,
+                    &mut g,
+                );
+            }
         }
         Ok(l / idx.len() as f64 + self.image_loss(idx)?)
     }
@@ -483,7 +497,9 @@ impl Trainer {
         let mu = self.mu();
         // an example whose physics solve fails contributes no gradient (counted; the batch
         // mean is over the others)
-        let results = self.prior.batch(&r_hats, &r_ts, &mu);
+        let normals = (self.cfg.normal_loss_weight > 0.0)
+            .then_some((&self.data.faces[..], self.cfg.normal_loss_weight));
+        let results = self.prior.batch(&r_hats, &r_ts, &mu, normals);
         let failed = results.iter().filter(|r| r.is_err()).count();
         if failed == b {
             return Err(results.into_iter().find_map(|r| r.err()).unwrap());

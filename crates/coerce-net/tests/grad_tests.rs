@@ -14,6 +14,11 @@ fn injected_gradient_matches_finite_differences_of_the_whole_loss() {
         cfg.f64 = true;
         cfg.mu = 0.3;
         cfg.image_loss_weight = if mode == Mode::Baseline { 0.01 } else { 0.0 };
+        cfg.normal_loss_weight = if mode == Mode::Inextensible {
+            1e-3
+        } else {
+            0.0
+        };
         let t = Trainer::new(cfg, synthetic(2, 1)).unwrap();
         let idx = [0, 1];
         let (loss, _, gp, _) = t.gradients(&idx).unwrap();
@@ -34,5 +39,42 @@ fn injected_gradient_matches_finite_differences_of_the_whole_loss() {
         let rel = (fd - analytic).abs() / fd.abs().max(1e-30);
         println!("{mode:?}: loss {loss:.4e}, dL/dV analytic {analytic:.6e}, central FD {fd:.6e}, relative error {rel:.2e}");
         assert!(rel < 1e-5, "{mode:?}: relative error {rel}");
+    }
+}
+
+#[test]
+fn log_mu_gradient_matches_finite_differences() {
+    use coerce_net::train::MuLearning;
+    for learn in [MuLearning::Global, MuLearning::PerVertex] {
+        let mut cfg = tiny(Mode::Quasistatic);
+        cfg.f64 = true;
+        cfg.mu = 0.3;
+        cfg.learn_mu = learn;
+        let mut t = Trainer::new(cfg, synthetic(2, 4)).unwrap();
+        if learn == MuLearning::PerVertex {
+            // a non-uniform μ_i
+            for (i, l) in t.state.log_mu.iter_mut().enumerate() {
+                *l += 0.5 * ((i as f64) * 0.37).sin();
+            }
+        }
+        let idx = [0, 1];
+        let (_, _, _, g) = t.gradients(&idx).unwrap();
+        let g = g.unwrap();
+        // directional derivative along a fixed direction of log μ
+        let mut k = 99u64;
+        let v = direction(&mut k, g.len());
+        let analytic: f64 = g.iter().zip(&v).map(|(a, b)| a * b).sum();
+        let base = t.state.log_mu.clone();
+        let h = 1e-5;
+        let mut at = |s: f64| {
+            for (l, (b, d)) in t.state.log_mu.iter_mut().zip(base.iter().zip(&v)) {
+                *l = b + s * d;
+            }
+            t.loss(&idx).unwrap()
+        };
+        let fd = (at(h) - at(-h)) / (2.0 * h);
+        let rel = (fd - analytic).abs() / fd.abs();
+        println!("{learn:?}: dL/dlogμ·V analytic {analytic:.6e}, central FD {fd:.6e}, relative error {rel:.2e}");
+        assert!(rel < 1e-5, "{learn:?}: {rel}");
     }
 }

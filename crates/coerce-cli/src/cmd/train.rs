@@ -47,6 +47,9 @@ pub struct TrainArgs {
     /// Weight of the image loss.
     #[arg(long, default_value_t = 0.0)]
     image_loss: f64,
+    /// Weight of the face-normal loss.
+    #[arg(long, default_value_t = 0.0)]
+    normal_loss: f64,
     /// Seed.
     #[arg(long, default_value_t = 0)]
     seed: u64,
@@ -91,6 +94,7 @@ pub fn train(a: TrainArgs) -> anyhow::Result<()> {
         lr: a.lr,
         mu_lr: a.mu_lr,
         image_loss_weight: a.image_loss,
+        normal_loss_weight: a.normal_loss,
         seed: a.seed,
         max_train: a.max_train,
         ..TrainConfig::default()

@@ -1,0 +1,63 @@
+//! Training throughput of every mode on a garment preset (synthetic targets, the real mesh):
+//! `cargo run --release -p coerce-net --example train_bench [paper|coarse] [batch] [steps]`.
+//! Prints examples per second and the share of wall time in the physics layers.
+use coerce_net::train::{Mode, MuLearning, TrainConfig, Trainer};
+use std::time::Instant;
+
+fn main() {
+    let garment = std::env::args().nth(1).unwrap_or("paper".into());
+    let batch: usize = std::env::args().nth(2).map_or(16, |s| s.parse().unwrap());
+    let steps: usize = std::env::args().nth(3).map_or(4, |s| s.parse().unwrap());
+    let data = coerce_net::synthetic::dataset(&garment, batch, 0).unwrap();
+    println!(
+        "{garment}: {} vertices, batch {batch}, {steps} timed steps after one warm-up, {} threads",
+        data.meta.n_vertices,
+        rayon::current_num_threads()
+    );
+    let modes = [
+        ("baseline", Mode::Baseline, MuLearning::Fixed, 1.0),
+        ("inextensible", Mode::Inextensible, MuLearning::Fixed, 1.0),
+        (
+            "quasistatic --mu 0.1",
+            Mode::Quasistatic,
+            MuLearning::Fixed,
+            0.1,
+        ),
+        (
+            "quasistatic --learn-mu",
+            Mode::Quasistatic,
+            MuLearning::Global,
+            0.1,
+        ),
+        (
+            "quasistatic --learn-mu-per-vertex",
+            Mode::Quasistatic,
+            MuLearning::PerVertex,
+            0.1,
+        ),
+    ];
+    for (name, mode, learn, mu) in modes {
+        let cfg = TrainConfig {
+            mode,
+            learn_mu: learn,
+            mu,
+            batch_size: batch,
+            ..TrainConfig::default()
+        };
+        let mut t = Trainer::new(cfg, data.clone()).unwrap();
+        let idx: Vec<usize> = (0..batch).collect();
+        t.step(&idx).unwrap();
+        let start = Instant::now();
+        let mut phys = 0.0;
+        for _ in 0..steps {
+            phys += t.step(&idx).unwrap().1;
+        }
+        let wall = start.elapsed().as_secs_f64();
+        println!(
+            "{name:36} {:6.1} examples/s  {:6.0} ms/step  physics {:4.0}% of wall time (solver seconds / threads)",
+            (steps * batch) as f64 / wall,
+            wall / steps as f64 * 1e3,
+            100.0 * phys / wall / rayon::current_num_threads() as f64
+        );
+    }
+}
