@@ -36,6 +36,8 @@ enum Command {
     Train(cmd::train::TrainArgs),
     /// Predict the shirt in a pose with a trained network.
     Predict(cmd::train::PredictArgs),
+    /// The paper's tables and figures: data, every training variant, evaluation, report.
+    Reproduce(cmd::demo::ReproduceArgs),
     /// Evaluate a trained network (alone and with each postprocess) on every split.
     Eval(cmd::eval::Args),
     /// Benchmarks of the physics layers.
@@ -54,6 +56,7 @@ fn main() -> anyhow::Result<()> {
         Command::Data(d) => cmd::data::run(d),
         Command::Train(a) => cmd::train::train(a),
         Command::Eval(a) => cmd::eval::run(a),
+        Command::Reproduce(a) => cmd::demo::reproduce(a),
         Command::Predict(a) => cmd::train::predict(a),
     }
 }

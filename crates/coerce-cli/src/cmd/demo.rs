@@ -1,9 +1,12 @@
-//! `coerce demo`: the whole pipeline on the built-in small preset, in a few minutes on two
-//! cores: the `demo` data set (coarse shirt, 40 / 10 / 10 simulated samples), a baseline
-//! network, networks trained with the inextensibility prior and the quasistatic prior (fixed
-//! and learned μ), their evaluation, and a report folder with the analogues of Tables 1, 3
-//! and 4 and stretch colour maps (Figs. 4 and 8). Every stage resumes from what the folder
-//! already holds.
+//! `coerce demo` and `coerce reproduce`: the whole pipeline. The demo runs it on the built-in
+//! small preset in a few minutes on two cores: the `demo` data set (coarse shirt, 40 / 10 / 10
+//! simulated samples), a baseline network, networks trained with the inextensibility prior
+//! and the quasistatic prior (fixed and learned μ), their evaluation, and a report folder with
+//! the analogues of Tables 1, 3 and 4 and stretch colour maps (Figs. 4 and 8). `reproduce`
+//! runs every variant of the paper's tables (μ = 1, 0.1, 0.01 postprocess-only and trained,
+//! learned μ from each, per-vertex μ_i) on the `demo` or `paper` preset, adds the μ sweep
+//! (Fig. 7) and the μ_i heat map (Fig. 10). Every stage resumes from what the folder already
+//! holds.
 
 use super::eval::{evaluate, markdown, Row};
 use super::write_text;
@@ -16,6 +19,39 @@ use coerce_sim::data::{self, DataSet, DataSpec};
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
+
+/// Arguments of `coerce reproduce`.
+#[derive(clap::Args)]
+pub struct ReproduceArgs {
+    /// Data-set preset: `paper` (the paper's shirt, 1000 / 200 / 200) or `demo`.
+    #[arg(long, default_value = "paper")]
+    preset: String,
+    /// Training samples (the paper's Table 2 uses 8000).
+    #[arg(long)]
+    train: Option<usize>,
+    /// Output folder (data set, runs, report; reused when run again).
+    #[arg(long, default_value = "results")]
+    out: PathBuf,
+    /// Epochs of the baseline network.
+    #[arg(long, default_value_t = 100)]
+    epochs: usize,
+    /// Epochs of each prior run (fine-tuned from the baseline).
+    #[arg(long, default_value_t = 20)]
+    prior_epochs: usize,
+}
+
+/// Runs `coerce reproduce`.
+pub fn reproduce(a: ReproduceArgs) -> anyhow::Result<()> {
+    let mut spec = match a.preset.as_str() {
+        "paper" => DataSpec::paper(),
+        "demo" => DataSpec::demo(),
+        p => anyhow::bail!("unknown preset {p:?} (paper, demo)"),
+    };
+    if let Some(n) = a.train {
+        spec.train = n;
+    }
+    pipeline(&a.out, spec, a.epochs, a.prior_epochs, 0.1, true)
+}
 
 /// Arguments of `coerce demo`.
 #[derive(clap::Args)]
@@ -35,13 +71,14 @@ pub struct Args {
 }
 
 struct Run {
-    name: &'static str,
+    key: String,
+    name: String,
     trainer: Trainer,
     rows: Vec<Row>,
 }
 
 fn train_run(
-    name: &'static str,
+    name: &str,
     cfg: TrainConfig,
     ds: &DataSet,
     dir: &Path,
@@ -65,16 +102,77 @@ fn train_run(
     Ok(t)
 }
 
+/// Front views of the shirt at `items` (positions, per-vertex colours) on the posed body,
+/// side by side.
+fn draw_strip(
+    bx: &[f64],
+    body_faces: &[[usize; 3]],
+    faces: &[[usize; 3]],
+    items: &[(&[f64], Vec<[f32; 3]>)],
+) -> anyhow::Result<Image> {
+    let mut strip: Option<Image> = None;
+    for (x, colors) in items {
+        let cam = Camera::framing(View::Front, bx, 300, 400);
+        let mut img = Image::new(cam.width_px, cam.height_px);
+        img.draw(
+            &cam,
+            &Layer {
+                positions: bx,
+                faces: body_faces,
+                paint: Paint::Flat([0.8, 0.72, 0.62]),
+            },
+        )?;
+        img.draw(
+            &cam,
+            &Layer {
+                positions: x,
+                faces,
+                paint: Paint::Vertex(colors),
+            },
+        )?;
+        strip = Some(match strip {
+            None => img,
+            Some(s) => s.beside(&img),
+        });
+    }
+    strip.ok_or_else(|| anyhow::anyhow!("nothing to draw"))
+}
+
 fn get<'a>(rows: &'a [Row], split: &str, output: &str) -> Option<&'a Row> {
     rows.iter().find(|r| r.split == split && r.output == output)
 }
 
-/// Runs the command.
+/// Runs `coerce demo`.
 pub fn run(a: Args) -> anyhow::Result<()> {
+    pipeline(
+        &a.out,
+        DataSpec::demo(),
+        a.epochs,
+        a.prior_epochs,
+        a.mu,
+        false,
+    )
+}
+
+/// The pipeline: data, baseline, priors, evaluation, report; `full` trains every variant of
+/// Tables 1 and 3 and draws Figs. 7 and 10.
+fn pipeline(
+    out: &Path,
+    spec: DataSpec,
+    epochs: usize,
+    prior_epochs: usize,
+    mu0: f64,
+    full: bool,
+) -> anyhow::Result<()> {
     let t0 = Instant::now();
+    let a = Args {
+        out: out.to_path_buf(),
+        epochs,
+        prior_epochs,
+        mu: mu0,
+    };
     std::fs::create_dir_all(&a.out)?;
     let dd = a.out.join("data");
-    let spec = DataSpec::demo();
     println!(
         "[1/5] simulating the demo data set ({} / {} / {} samples of the coarse shirt) into {}",
         spec.train,
@@ -119,52 +217,90 @@ pub fn run(a: Args) -> anyhow::Result<()> {
         lr: 3e-4,
         ..base_cfg.clone()
     };
-    let inext = train_run(
-        "inextensible",
-        prior_cfg(Mode::Inextensible, 1.0, MuLearning::Fixed),
-        &ds,
-        &runs_dir.join("inextensible"),
-        Some(&base),
-    )?;
-    let qs = train_run(
-        "quasistatic",
-        prior_cfg(Mode::Quasistatic, a.mu, MuLearning::Fixed),
-        &ds,
-        &runs_dir.join("quasistatic"),
-        Some(&base),
-    )?;
-    let learned = train_run(
-        "quasistatic, learned μ",
-        prior_cfg(Mode::Quasistatic, 1.0, MuLearning::Global),
-        &ds,
-        &runs_dir.join("quasistatic-learn-mu"),
-        Some(&base),
-    )?;
+    // (key, label, mode, μ, learning)
+    let mut plan: Vec<(String, String, Mode, f64, MuLearning)> = vec![(
+        "inextensible".into(),
+        "inextensible".into(),
+        Mode::Inextensible,
+        1.0,
+        MuLearning::Fixed,
+    )];
+    let mus: Vec<f64> = if full {
+        vec![1.0, 0.1, 0.01]
+    } else {
+        vec![a.mu]
+    };
+    for &m in &mus {
+        plan.push((
+            format!("quasistatic-mu{m}"),
+            format!("quasistatic μ = {m}"),
+            Mode::Quasistatic,
+            m,
+            MuLearning::Fixed,
+        ));
+    }
+    let starts: Vec<f64> = if full {
+        vec![1.0, 0.1, 0.01]
+    } else {
+        vec![1.0]
+    };
+    for &m in &starts {
+        plan.push((
+            format!("quasistatic-learn-mu-from{m}"),
+            format!("learned μ from {m}"),
+            Mode::Quasistatic,
+            m,
+            MuLearning::Global,
+        ));
+    }
+    if full {
+        plan.push((
+            "quasistatic-learn-mu-per-vertex".into(),
+            "learned μ_i".into(),
+            Mode::Quasistatic,
+            0.1,
+            MuLearning::PerVertex,
+        ));
+    }
+    let mut trained = vec![("baseline".to_string(), "baseline".to_string(), base)];
+    for (key, label, mode, mu, learn) in &plan {
+        let t = train_run(
+            label,
+            prior_cfg(*mode, *mu, *learn),
+            &ds,
+            &runs_dir.join(key),
+            Some(&trained[0].2),
+        )?;
+        trained.push((key.clone(), label.clone(), t));
+    }
     println!("[4/5] evaluating");
     let mut runs = Vec::new();
-    for (name, t) in [
-        ("baseline", base),
-        ("inextensible", inext),
-        ("quasistatic", qs),
-        ("learned μ", learned),
-    ] {
+    for (key, label, t) in trained {
         let mu = match t.cfg.mode {
             Mode::Quasistatic => t.mu(),
             _ => Mu::Global(a.mu),
         };
         let rows = evaluate(&t, &mu)?;
         runs.push(Run {
-            name,
+            key,
+            name: label,
             trainer: t,
             rows,
         });
+    }
+    // the baseline with the quasistatic postprocess at every μ of the table
+    let mut post_only: Vec<(f64, Vec<Row>)> = Vec::new();
+    for &m in &mus {
+        post_only.push((m, evaluate(&runs[0].trainer, &Mu::Global(m))?));
     }
     println!("[5/5] writing the report");
     let mut md = String::new();
     let _ = writeln!(
         md,
-        "# coerce demo\n\nThe whole pipeline on the built-in small preset: {} simulated samples of the coarse T-shirt ({} vertices) on the procedural body, split {} / {} / {}; a network trained without a prior (baseline, {} epochs) and networks fine-tuned from it with each physics prior ({} epochs). SqrtMSE and MaxDist are in millimetres, means over the examples of each split. The data set is small and the training short, so the numbers show the pipeline working, not the paper's accuracy.\n",
+        "# coerce {}\n\nThe whole pipeline: {} simulated samples of the {} T-shirt ({} vertices) on the procedural body, split {} / {} / {}; a network trained without a prior (baseline, {} epochs) and networks fine-tuned from it with each physics prior ({} epochs). SqrtMSE and MaxDist are in millimetres, means over the examples of each split. The data set is small and the training short, so the numbers show the pipeline working, not the paper's accuracy.\n",
+        if full { "reproduce" } else { "demo" },
         spec.train + spec.val + spec.test,
+        spec.garment,
         ds.meta.n_vertices,
         spec.train,
         spec.val,
@@ -172,15 +308,16 @@ pub fn run(a: Args) -> anyhow::Result<()> {
         a.epochs,
         a.prior_epochs
     );
-    let table = |md: &mut String, title: &str, lines: &[(&str, usize, &str)]| {
+    let find = |key: &str| runs.iter().find(|r| r.key == key);
+    let table = |md: &mut String, title: &str, lines: &[(String, &[Row], &str)]| {
         let _ = writeln!(
             md,
             "## {title}\n\n| | train SqrtMSE | train MaxDist | val SqrtMSE | val MaxDist | test SqrtMSE | test MaxDist |\n|---|---|---|---|---|---|---|"
         );
-        for (label, k, output) in lines {
+        for (label, rows, output) in lines {
             let mut line = format!("| {label} |");
             for split in ["train", "val", "test"] {
-                match get(&runs[*k].rows, split, output) {
+                match get(rows, split, output) {
                     Some(r) => {
                         let _ = write!(line, " {:.2} | {:.2} |", r.sqrt_mse_mm, r.max_dist_mm);
                     }
@@ -191,34 +328,61 @@ pub fn run(a: Args) -> anyhow::Result<()> {
         }
         md.push('\n');
     };
+    let base_rows = &runs[0].rows[..];
+    let inext_rows = &find("inextensible").unwrap().rows[..];
     table(
         &mut md,
         "Inextensibility (the analogue of Table 1)",
         &[
-            ("network (baseline)", 0, "network"),
-            ("postprocess only", 0, "network + inextensible"),
-            ("trained with the prior", 1, "network"),
+            ("network (baseline)".into(), base_rows, "network"),
             (
-                "trained with the prior + postprocess",
-                1,
+                "postprocess only".into(),
+                base_rows,
+                "network + inextensible",
+            ),
+            ("trained with the prior".into(), inext_rows, "network"),
+            (
+                "trained with the prior + postprocess".into(),
+                inext_rows,
                 "network + inextensible",
             ),
         ],
     );
-    let mu_learned = runs[3].trainer.mean_mu();
-    let l_qs = format!("postprocess only (μ = {})", a.mu);
-    let l_tr = format!("trained with the prior + postprocess (μ = {})", a.mu);
-    let l_ml = format!("learned μ (from 1, now {mu_learned:.3}) + postprocess");
-    table(
-        &mut md,
-        "Quasistatic (the analogue of Table 3)",
-        &[
-            ("network (baseline)", 0, "network"),
-            (&l_qs, 0, "network + quasistatic"),
-            (&l_tr, 2, "network + quasistatic"),
-            (&l_ml, 3, "network + quasistatic"),
-        ],
-    );
+    let mut lines: Vec<(String, &[Row], &str)> =
+        vec![("network (baseline)".into(), base_rows, "network")];
+    for (m, rows) in &post_only {
+        lines.push((
+            format!("postprocess only (μ = {m})"),
+            &rows[..],
+            "network + quasistatic",
+        ));
+        if let Some(r) = find(&format!("quasistatic-mu{m}")) {
+            lines.push((
+                format!("trained with the prior + postprocess (μ = {m})"),
+                &r.rows[..],
+                "network + quasistatic",
+            ));
+        }
+    }
+    for r in runs
+        .iter()
+        .filter(|r| r.key.starts_with("quasistatic-learn"))
+    {
+        let label = if r.key.ends_with("per-vertex") {
+            format!(
+                "learned μ_i (from 0.1; mean now {:.3}) + postprocess",
+                r.trainer.mean_mu()
+            )
+        } else {
+            format!(
+                "learned μ (from {}, now {:.3}) + postprocess",
+                r.trainer.cfg.mu,
+                r.trainer.mean_mu()
+            )
+        };
+        lines.push((label, &r.rows[..], "network + quasistatic"));
+    }
+    table(&mut md, "Quasistatic (the analogue of Table 3)", &lines);
     let _ = writeln!(md, "## Energies on the test set (the analogue of Table 4)\n\nMean stretching and compression energies (J) of the edge springs, and their mean absolute errors against the ground truth.\n");
     let mut all = Vec::new();
     for r in &runs {
@@ -250,8 +414,17 @@ pub fn run(a: Args) -> anyhow::Result<()> {
         let inext_l = Prior::inextensible(&topo, &rest, &ds.masses, 0.1)?;
         let qs_l = Prior::quasistatic(&topo, &rest, &ds.masses)?;
         let base_pred = runs[0].trainer.predict(test, &[0])?.remove(0);
-        let inext_pred = runs[1].trainer.predict(test, &[0])?.remove(0);
-        let qs_pred = runs[2].trainer.predict(test, &[0])?.remove(0);
+        let inext_pred = find("inextensible")
+            .unwrap()
+            .trainer
+            .predict(test, &[0])?
+            .remove(0);
+        let qs_pred = find(&format!("quasistatic-mu{}", a.mu))
+            .or_else(|| runs.iter().find(|r| r.key.starts_with("quasistatic-mu")))
+            .unwrap()
+            .trainer
+            .predict(test, &[0])?
+            .remove(0);
         let shots: Vec<(&str, Vec<f64>)> = vec![
             ("ground truth", test.r_t[..3 * n].to_vec()),
             ("network", base_pred.clone()),
@@ -272,34 +445,56 @@ pub fn run(a: Args) -> anyhow::Result<()> {
                 qs_l.apply(&qs_pred, &Mu::Global(a.mu))?,
             ),
         ];
-        let mut strip: Option<Image> = None;
-        for (_, x) in &shots {
-            let colors = vertex_stretch_colors(x, &topo.edges, &rest.edge_lengths);
-            let cam = Camera::framing(View::Front, &bx, 300, 400);
-            let mut img = Image::new(cam.width_px, cam.height_px);
-            img.draw(
-                &cam,
-                &Layer {
-                    positions: &bx,
-                    faces: body.faces(),
-                    paint: Paint::Flat([0.8, 0.72, 0.62]),
-                },
-            )?;
-            img.draw(
-                &cam,
-                &Layer {
-                    positions: x,
-                    faces: &g.faces,
-                    paint: Paint::Vertex(&colors),
-                },
-            )?;
-            strip = Some(match strip {
-                None => img,
-                Some(s) => s.beside(&img),
-            });
-        }
-        if let Some(s) = strip {
-            s.save_png(&a.out.join("test0_stretch.png"))?;
+        let stretch = |x: &[f64]| vertex_stretch_colors(x, &topo.edges, &rest.edge_lengths);
+        let items: Vec<(&[f64], Vec<[f32; 3]>)> =
+            shots.iter().map(|(_, x)| (&x[..], stretch(x))).collect();
+        draw_strip(&bx, body.faces(), &g.faces, &items)?
+            .save_png(&a.out.join("test0_stretch.png"))?;
+        if full {
+            // Fig. 7: the quasistatic postprocess of the baseline at each μ, beside the truth
+            let mut sweep: Vec<(Vec<f64>, String)> =
+                vec![(test.r_t[..3 * n].to_vec(), "ground truth".into())];
+            for &m in &mus {
+                sweep.push((qs_l.apply(&base_pred, &Mu::Global(m))?, format!("μ = {m}")));
+            }
+            let items: Vec<(&[f64], Vec<[f32; 3]>)> =
+                sweep.iter().map(|(x, _)| (&x[..], stretch(x))).collect();
+            draw_strip(&bx, body.faces(), &g.faces, &items)?
+                .save_png(&a.out.join("mu_sweep.png"))?;
+            let _ = writeln!(
+                md,
+                "## μ sweep (Fig. 7)\n\nThe quasistatic postprocess of the baseline's prediction for the first test sample; left to right: {}.\n\n![mu sweep](mu_sweep.png)\n",
+                sweep.iter().map(|s| s.1.as_str()).collect::<Vec<_>>().join(", ")
+            );
+            // Fig. 10: the learned μ_i on the ground-truth shape
+            if let Some(r) = find("quasistatic-learn-mu-per-vertex") {
+                let logs: Vec<f64> = r.trainer.state.log_mu.clone();
+                let (lo, hi) = logs
+                    .iter()
+                    .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| {
+                        (a.min(v), b.max(v))
+                    });
+                let colors: Vec<[f32; 3]> = logs
+                    .iter()
+                    .map(|&l| {
+                        let t = if hi > lo {
+                            ((l - lo) / (hi - lo)) as f32
+                        } else {
+                            0.5
+                        };
+                        [t, 0.25, 1.0 - t]
+                    })
+                    .collect();
+                let gt = test.r_t[..3 * n].to_vec();
+                draw_strip(&bx, body.faces(), &g.faces, &[(&gt[..], colors)])?
+                    .save_png(&a.out.join("mu_i.png"))?;
+                let _ = writeln!(
+                    md,
+                    "## Learned μ_i (Fig. 10)\n\nOn the first test sample's ground truth: blue = smallest μ_i ({:.4}), red = largest ({:.4}).\n\n![mu_i](mu_i.png)\n",
+                    lo.exp(),
+                    hi.exp()
+                );
+            }
         }
         let _ = writeln!(
             md,
