@@ -74,6 +74,9 @@ pub struct SampleStats {
     pub newton_iterations: usize,
     /// Steps retried with a halved time step after a failed implicit solve.
     pub retries: usize,
+    /// Steps whose implicit solve used its whole Newton budget without reaching the tolerance.
+    #[serde(default)]
+    pub inexact_steps: usize,
     /// Edge corrections of the final exact strain limiting.
     pub final_corrections: usize,
     /// Vertices in contact with the body at the end.
@@ -183,6 +186,7 @@ impl Scene {
         let drive = (p.drive_seconds / p.drive_dt).ceil().max(1.0) as usize;
         let note = |s: &StepStats, st: &mut SampleStats| {
             st.newton_iterations += s.newton_iterations;
+            st.inexact_steps += (!s.converged) as usize;
             st.self_collisions += s.self_collisions;
             st.self_collision_steps += (s.self_collisions > 0) as usize;
         };

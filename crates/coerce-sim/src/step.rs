@@ -40,6 +40,9 @@ pub struct SimParams {
     pub self_stiffness: f64,
     /// Newton tolerance of the implicit solve (relative force residual).
     pub newton_tolerance: f64,
+    /// Newton iterations per step; a step that has not reached the tolerance by then keeps
+    /// its last iterate (an inexact implicit step, counted in [`StepStats`]).
+    pub newton_budget: usize,
     /// Rounds of (strain limiting, contact projection, self-repulsion) after each solve.
     pub projection_rounds: usize,
 }
@@ -65,6 +68,7 @@ impl Default for SimParams {
             self_thickness: 0.004,
             self_stiffness: 1e4,
             newton_tolerance: 1e-4,
+            newton_budget: 12,
             projection_rounds: 8,
         }
     }
@@ -89,6 +93,8 @@ pub struct StepStats {
     pub self_collisions: usize,
     /// The fastest vertex.
     pub fastest: usize,
+    /// Whether the implicit solve reached its tolerance within the Newton budget.
+    pub converged: bool,
 }
 
 /// A cloth mesh ready to simulate.
@@ -120,7 +126,8 @@ impl ClothSim {
         let qp = QuasistaticParams {
             material: params.material,
             tolerance: params.newton_tolerance,
-            max_iterations: 100,
+            max_iterations: params.newton_budget.max(1),
+            inexact_ok: true,
             ..Default::default()
         };
         Ok(ClothSim {
@@ -216,6 +223,7 @@ impl ClothSim {
                 .minimize_with(&target, &Mu::Global(1.0 / (dt * dt)), &pred, &both)?;
         let mut st = StepStats {
             newton_iterations: qs.newton_iterations,
+            converged: qs.converged,
             ..Default::default()
         };
         // contact projection, then the self-repulsion (and the projection again for a vertex

@@ -49,6 +49,10 @@ pub struct QuasistaticParams {
     pub max_iterations: usize,
     /// Linear solver.
     pub solver: LinearSolver,
+    /// Return the last iterate, with `stats.converged == false`, when the iteration limit is
+    /// reached, instead of an error: for time integrators that give each step a fixed Newton
+    /// budget (the simulator). Off for the physics layers.
+    pub inexact_ok: bool,
 }
 
 impl Default for QuasistaticParams {
@@ -58,6 +62,7 @@ impl Default for QuasistaticParams {
             tolerance: 1e-10,
             max_iterations: 200,
             solver: LinearSolver::Cholesky,
+            inexact_ok: false,
         }
     }
 }
@@ -84,6 +89,8 @@ pub struct QuasistaticStats {
     pub cg_iterations: usize,
     /// Final relative force residual `‖∇E‖∞ / F`.
     pub residual: f64,
+    /// Whether the tolerance was reached (false only with `inexact_ok`).
+    pub converged: bool,
     /// Energy terms at the solution (the zero-length term included).
     pub energy: EnergyTerms,
     /// Wall time, seconds.

@@ -138,6 +138,7 @@ impl QuasistaticLayer {
                 stats.newton_iterations = it;
                 stats.energy = self.energy_terms(&x, r_hat, mu);
                 stats.forward_seconds = t0.elapsed().as_secs_f64();
+                stats.converged = true;
                 return Ok(NewtonOutcome {
                     x,
                     stats,
@@ -232,6 +233,7 @@ impl QuasistaticLayer {
                     stats.newton_iterations = it + 1;
                     stats.energy = self.energy_terms(&x, r_hat, mu);
                     stats.forward_seconds = t0.elapsed().as_secs_f64();
+                    stats.converged = true;
                     return Ok(NewtonOutcome {
                         x,
                         stats,
@@ -253,6 +255,16 @@ impl QuasistaticLayer {
             if alpha < 1.0 {
                 last_exact = None;
             }
+        }
+        if p.inexact_ok {
+            stats.newton_iterations = p.max_iterations;
+            stats.energy = self.energy_terms(&x, r_hat, mu);
+            stats.forward_seconds = t0.elapsed().as_secs_f64();
+            return Ok(NewtonOutcome {
+                x,
+                stats,
+                last_exact: None,
+            });
         }
         Err(PhysicsError::NotConverged {
             solver: "quasistatic-newton",
