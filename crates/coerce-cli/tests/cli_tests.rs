@@ -329,3 +329,149 @@ fn bad_input_gives_clear_errors() {
     assert!(!o.status.success());
     assert!(!out.exists(), "no output written on failure");
 }
+
+#[test]
+fn data_train_eval_predict_end_to_end() {
+    // the commands a user chains, on a tiny data set of the coarse shirt
+    let d = tmp("pipeline");
+    let data = d.join("data");
+    let out = run_ok(
+        bin()
+            .args([
+                "data", "generate", "--preset", "demo", "--train", "2", "--val", "1", "--test",
+                "1", "--out",
+            ])
+            .arg(&data),
+    );
+    assert!(out.contains("simulated 4 samples"), "{out}");
+    // again: everything is skipped
+    let out = run_ok(
+        bin()
+            .args([
+                "data", "generate", "--preset", "demo", "--train", "2", "--val", "1", "--test",
+                "1", "--out",
+            ])
+            .arg(&data),
+    );
+    assert!(out.contains("simulated 0 samples (4 already done"), "{out}");
+    let out = run_ok(
+        bin()
+            .args(["data", "stats", "--renders", "1", "--data"])
+            .arg(&data),
+    );
+    assert!(
+        out.contains("| penetration (mm) |") && out.contains("train_000"),
+        "{out}"
+    );
+    assert!(data.join("stats/stats.json").exists());
+    let run = d.join("run");
+    let out = run_ok(
+        bin()
+            .args([
+                "train",
+                "--mode",
+                "inextensible",
+                "--epochs",
+                "2",
+                "--batch",
+                "2",
+                "--resolution",
+                "16",
+                "--data",
+            ])
+            .arg(&data)
+            .arg("--out")
+            .arg(&run),
+    );
+    assert!(
+        out.contains("epoch 2/2") && out.contains("best validation SqrtMSE"),
+        "{out}"
+    );
+    let log = std::fs::read_to_string(run.join("log.jsonl")).unwrap();
+    assert_eq!(log.lines().count(), 2);
+    // a finished run resumes to nothing new
+    let out = run_ok(
+        bin()
+            .args([
+                "train",
+                "--mode",
+                "inextensible",
+                "--epochs",
+                "2",
+                "--batch",
+                "2",
+                "--resolution",
+                "16",
+                "--data",
+            ])
+            .arg(&data)
+            .arg("--out")
+            .arg(&run),
+    );
+    assert!(
+        out.contains("resuming") && !out.contains("epoch 2/2"),
+        "{out}"
+    );
+    // other options on the same run folder are refused
+    let o = bin()
+        .args([
+            "train",
+            "--mode",
+            "inextensible",
+            "--lr",
+            "0.5",
+            "--epochs",
+            "2",
+            "--batch",
+            "2",
+            "--resolution",
+            "16",
+            "--data",
+        ])
+        .arg(&data)
+        .arg("--out")
+        .arg(&run)
+        .output()
+        .unwrap();
+    assert!(!o.status.success());
+    assert!(String::from_utf8_lossy(&o.stderr).contains("another configuration"));
+    let out = run_ok(bin().args(["eval", "--run"]).arg(&run));
+    assert!(out.contains("| test | network + inextensible |"), "{out}");
+    let js: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(run.join("eval.json")).unwrap()).unwrap();
+    let rows = js.as_array().unwrap();
+    assert_eq!(rows.len(), 9, "3 splits × 3 outputs");
+    for r in rows {
+        assert!(r["sqrt_mse_mm"].as_f64().unwrap() > 0.0);
+        assert!(r["max_dist_mm"].as_f64().unwrap() >= r["sqrt_mse_mm"].as_f64().unwrap());
+    }
+    let obj = d.join("shirt.obj");
+    run_ok(
+        bin()
+            .args([
+                "predict",
+                "--pose-seed",
+                "3",
+                "--postprocess",
+                "inextensible",
+                "--run",
+            ])
+            .arg(&run)
+            .arg("--out")
+            .arg(&obj),
+    );
+    let m = read_obj(&obj).unwrap().mesh().unwrap();
+    assert_eq!(
+        m.n_vertices(),
+        tshirt(TShirtPreset::Coarse).unwrap().n_vertices
+    );
+    // the inextensible postprocess holds the strain limit on the predicted shirt
+    let g = tshirt(TShirtPreset::Coarse).unwrap();
+    let topo = g.topology().unwrap();
+    let rest = g.rest_state(&topo).unwrap();
+    let worst = coerce_mesh::edge_ratios(&m.positions, &topo.edges, &rest.edge_lengths)
+        .into_iter()
+        .fold(0.0, f64::max);
+    assert!(worst <= 1.1 + 1e-6, "stretch {worst}");
+    let _ = std::fs::remove_dir_all(d);
+}

@@ -6,8 +6,8 @@
 //! parallel and returns the loss and its gradient with respect to the prediction, and
 //! [`train`] is the training loop with checkpoints.
 //!
-//! The network runs on burn's `flex` CPU backend by default; the `cuda` and `wgpu` features
-//! add those backends (chosen at run time through [`device`]).
+//! The network runs on burn's `flex` CPU backend by default; building with
+//! `--features coerce-net/cuda` trains on CUDA GPU 0 instead (see [`device`]).
 
 pub mod model;
 pub mod pattern;
@@ -43,12 +43,25 @@ pub enum NetError {
 /// Result type of this crate.
 pub type Result<T> = std::result::Result<T, NetError>;
 
-/// The training device: burn's `flex` CPU backend with autodiff, in single precision, or in
+/// The backend chosen at build time: CUDA GPU 0 with the `cuda` feature, else the `flex` CPU
+/// backend (the default feature).
+fn base_device() -> burn::prelude::Device {
+    #[cfg(feature = "cuda")]
+    {
+        burn::prelude::Device::cuda(0)
+    }
+    #[cfg(not(feature = "cuda"))]
+    {
+        burn::prelude::Device::flex()
+    }
+}
+
+/// The training device (see [`base_device`]) with autodiff, in single precision, or in
 /// double precision with `f64` (a process-wide choice, made by the first call: a later call
 /// asking for the other precision is an error).
 pub fn device(f64: bool) -> Result<burn::prelude::Device> {
     static PRECISION: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
-    let mut d = burn::prelude::Device::flex().autodiff();
+    let mut d = base_device().autodiff();
     let chosen = *PRECISION.get_or_init(|| {
         if f64 {
             d.configure(burn::tensor::FloatDType::F64).is_ok()
