@@ -51,7 +51,10 @@ pub fn dataset(garment: &str, count: usize, seed: u64) -> Result<DataSet> {
         meta: Meta {
             format: "coerce-data".into(),
             version: 1,
-            spec: DataSpec::demo(),
+            spec: DataSpec {
+                garment: garment.into(),
+                ..DataSpec::demo()
+            },
             n_vertices: n,
             n_faces: g.faces.len(),
             dof_names: (0..20).map(|j| format!("dof{j}")).collect(),

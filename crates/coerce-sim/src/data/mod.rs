@@ -498,15 +498,29 @@ pub fn generate(
     }
     let total = todo.len();
     let done = std::sync::atomic::AtomicUsize::new(0);
-    let rejected: Vec<usize> = todo
+    // a sample that cannot be simulated acceptably does not stop the others: the job
+    // finishes what it can and then reports every failed sample (a rerun retries them)
+    let results: Vec<Result<usize>> = todo
         .par_iter()
         .map(|&(split, i)| {
-            let r = simulate_one(dir, spec, &scene, split, i)?;
+            let r = simulate_one(dir, spec, &scene, split, i);
             let d = done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
             progress(d, total);
-            Ok(r)
+            r
         })
-        .collect::<Result<_>>()?;
+        .collect();
+    let failures: Vec<String> = results
+        .iter()
+        .filter_map(|r| r.as_ref().err().map(|e| e.to_string()))
+        .collect();
+    if !failures.is_empty() {
+        return Err(SimError::Input(format!(
+            "{} of {total} samples failed (the others are written; a rerun retries these): {}",
+            failures.len(),
+            failures[..failures.len().min(5)].join("; ")
+        )));
+    }
+    let rejected: Vec<usize> = results.into_iter().map(|r| r.unwrap_or(0)).collect();
     Ok(GenerateReport {
         simulated: total,
         skipped,
