@@ -38,7 +38,12 @@ fn main() {
     let mut shots = vec![scene.drape().to_vec()];
     let mut poses = vec![coerce_body::Pose::neutral(scene.body.skeleton())];
     for s in 0..samples {
-        let pose = coerce_body::sampler::sample_pose(&scene.body, s, coerce_sim::data::DataSpec::paper().pose_scale).unwrap();
+        let pose = coerce_body::sampler::sample_pose(
+            &scene.body,
+            s,
+            coerce_sim::data::DataSpec::paper().pose_scale,
+        )
+        .unwrap();
         let t = Instant::now();
         let (x, st) = scene.simulate(&pose).unwrap();
         println!("sample {s}: {:.2} s {st:?}", t.elapsed().as_secs_f64());
