@@ -106,18 +106,7 @@ impl Outfit {
         use crate::BodyModel;
         let neutral = crate::Pose::neutral(body.skeleton());
         let posed = body.posed(&neutral)?;
-        let placed = place_garment(g, &posed, hem, margin);
-        let bv = body.rest_vertices();
-        let embedding = crate::Embedding::bind(bv, body.faces(), &placed)?;
-        let rt = embedding.positions(bv, body.faces());
-        let frames = embedding.frames(bv, body.faces());
-        let d: Vec<f64> = placed.iter().zip(&rt).map(|(a, b)| a - b).collect();
-        let local_offsets = crate::Embedding::to_local(&frames, &d);
-        Ok(Outfit {
-            placed,
-            embedding,
-            local_offsets,
-        })
+        Outfit::bind(body, place_garment(g, &posed, hem, margin))
     }
 
     /// Binds garment positions `placed` given in the neutral pose (for example the neutral

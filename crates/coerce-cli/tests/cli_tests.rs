@@ -365,24 +365,26 @@ fn data_train_eval_predict_end_to_end() {
     );
     assert!(data.join("stats/stats.json").exists());
     let run = d.join("run");
-    let out = run_ok(
-        bin()
-            .args([
-                "train",
-                "--mode",
-                "inextensible",
-                "--epochs",
-                "2",
-                "--batch",
-                "2",
-                "--resolution",
-                "16",
-                "--data",
-            ])
-            .arg(&data)
-            .arg("--out")
-            .arg(&run),
-    );
+    let train = |extra: &[&str]| {
+        let mut c = bin();
+        c.args([
+            "train",
+            "--mode",
+            "inextensible",
+            "--epochs",
+            "2",
+            "--batch",
+            "2",
+        ])
+        .args(["--resolution", "16"])
+        .args(extra)
+        .arg("--data")
+        .arg(&data)
+        .arg("--out")
+        .arg(&run);
+        c
+    };
+    let out = run_ok(&mut train(&[]));
     assert!(
         out.contains("epoch 2/2") && out.contains("best validation SqrtMSE"),
         "{out}"
@@ -390,49 +392,13 @@ fn data_train_eval_predict_end_to_end() {
     let log = std::fs::read_to_string(run.join("log.jsonl")).unwrap();
     assert_eq!(log.lines().count(), 2);
     // a finished run resumes to nothing new
-    let out = run_ok(
-        bin()
-            .args([
-                "train",
-                "--mode",
-                "inextensible",
-                "--epochs",
-                "2",
-                "--batch",
-                "2",
-                "--resolution",
-                "16",
-                "--data",
-            ])
-            .arg(&data)
-            .arg("--out")
-            .arg(&run),
-    );
+    let out = run_ok(&mut train(&[]));
     assert!(
         out.contains("resuming") && !out.contains("epoch 2/2"),
         "{out}"
     );
     // other options on the same run folder are refused
-    let o = bin()
-        .args([
-            "train",
-            "--mode",
-            "inextensible",
-            "--lr",
-            "0.5",
-            "--epochs",
-            "2",
-            "--batch",
-            "2",
-            "--resolution",
-            "16",
-            "--data",
-        ])
-        .arg(&data)
-        .arg("--out")
-        .arg(&run)
-        .output()
-        .unwrap();
+    let o = train(&["--lr", "0.5"]).output().unwrap();
     assert!(!o.status.success());
     assert!(String::from_utf8_lossy(&o.stderr).contains("another configuration"));
     let out = run_ok(bin().args(["eval", "--run"]).arg(&run));

@@ -422,6 +422,18 @@ impl Trainer {
         Ok(l / idx.len() as f64 + self.image_loss(idx)?)
     }
 
+    /// Mean squared difference between the network's images and the rasterized targets of
+    /// training samples `idx`.
+    fn image_mse(&self, img: Tensor<4>, idx: &[usize]) -> Tensor<1> {
+        let shape = img.dims();
+        let t: Vec<f64> = idx
+            .iter()
+            .flat_map(|&k| self.targets[k].iter().map(|&x| x as f64))
+            .collect();
+        let diff = img - self.floats(t, shape);
+        (diff.clone() * diff).mean()
+    }
+
     fn image_loss(&self, idx: &[usize]) -> Result<f64> {
         if self.cfg.image_loss_weight == 0.0 {
             return Ok(0.0);
@@ -429,15 +441,8 @@ impl Trainer {
         let img = self
             .model
             .images(self.theta_tensor(&self.data.splits[0], idx));
-        let shape = img.dims();
-        let t: Vec<f64> = idx
-            .iter()
-            .flat_map(|&k| self.targets[k].iter().map(|&x| x as f64))
-            .collect();
-        let t = self.floats(t, shape);
-        let diff = img - t;
-        let v: Vec<f64> = (diff.clone() * diff)
-            .mean()
+        let v: Vec<f64> = self
+            .image_mse(img, idx)
             .into_data()
             .convert::<f64>()
             .try_to_vec::<f64>()
@@ -538,14 +543,7 @@ impl Trainer {
         let g = self.floats(gd, [b, n, 3]);
         let mut surrogate = (d * g.detach()).sum();
         if self.cfg.image_loss_weight > 0.0 {
-            let shape = img.dims();
-            let t: Vec<f64> = idx
-                .iter()
-                .flat_map(|&k| self.targets[k].iter().map(|&x| x as f64))
-                .collect();
-            let t = self.floats(t, shape);
-            let diff = img - t;
-            surrogate = surrogate + (diff.clone() * diff).mean() * self.cfg.image_loss_weight;
+            surrogate = surrogate + self.image_mse(img, idx) * self.cfg.image_loss_weight;
         }
         let gp = GradientsParams::from_grads(surrogate.backward(), &self.model);
         let g_mu = if self.cfg.mode == Mode::Quasistatic && self.cfg.learn_mu != MuLearning::Fixed {
