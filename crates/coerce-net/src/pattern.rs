@@ -9,6 +9,11 @@
 //! bilinear interpolation; a seam vertex, which has coordinates in two panels, averages them.
 //! Sampling is linear in the images, given once per mesh as `K` (pixel, weight) pairs per
 //! vertex, so the network applies it as a gather and a weighted sum (differentiable).
+//!
+//! Round-trip accuracy (rasterize, then sample), measured by the tests on a smooth field of a
+//! few centimetres on the coarse shirt: the largest vertex error is 1.25 %, 0.52 % and 0.25 %
+//! of the field's largest value at R = 32, 64 (the default) and 128; the documented tolerance
+//! at R ≥ 64 is 2 %.
 
 use coerce_sim::data::DataSet;
 
