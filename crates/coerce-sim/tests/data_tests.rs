@@ -202,3 +202,36 @@ fn npy_round_trip_and_header() {
     assert!(npy::write_f64(&p, &[5], &[1.0; 4]).is_err());
     let _ = std::fs::remove_dir_all(d);
 }
+
+#[test]
+fn a_setting_where_every_sample_fails_stops_early_with_a_clear_error() {
+    // no penetration at all is accepted: every sample is rejected
+    let spec = DataSpec {
+        train: 20,
+        val: 0,
+        test: 0,
+        max_penetration: -1.0,
+        max_attempts: 1,
+        ..tiny()
+    };
+    let d = tmp("failfast");
+    let simulated = std::sync::atomic::AtomicUsize::new(0);
+    let e = data::generate(&d, &spec, 0, 1, &|n, _| {
+        simulated.fetch_max(n, std::sync::atomic::Ordering::Relaxed);
+    })
+    .unwrap_err()
+    .to_string();
+    let n = simulated.into_inner();
+    println!("{e}\n{n} of 20 samples simulated");
+    assert!(e.contains("stopped") && e.contains("none succeeded"), "{e}");
+    // it stopped after FAIL_FAST failures (samples already running on other threads finish)
+    assert!(
+        n >= data::FAIL_FAST && n <= data::FAIL_FAST + rayon::current_num_threads(),
+        "{n}"
+    );
+    let tried = std::fs::read_dir(d.join("samples/train"))
+        .map(|r| r.count())
+        .unwrap_or(0);
+    assert_eq!(tried, 0, "nothing was written");
+    let _ = std::fs::remove_dir_all(d);
+}

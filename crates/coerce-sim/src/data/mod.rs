@@ -47,6 +47,9 @@ pub const SPLITS: [&str; 3] = ["train", "val", "test"];
 /// convergence: 1e-4 of a 2 cm edge is 2 µm).
 pub const STRETCH_TOLERANCE: f64 = 1e-4;
 
+/// Failures without any success after which [`generate`] stops.
+pub const FAIL_FAST: usize = 8;
+
 /// Format version written to `meta.json`.
 pub const FORMAT_VERSION: u32 = 1;
 
@@ -500,15 +503,37 @@ pub fn generate(
     let done = std::sync::atomic::AtomicUsize::new(0);
     // a sample that cannot be simulated acceptably does not stop the others: the job
     // finishes what it can and then reports every failed sample (a rerun retries them)
+    // … unless nothing works: after FAIL_FAST failures without a single success the job
+    // stops, rather than spending every remaining sample's tries on a hopeless setting
+    use std::sync::atomic::Ordering::Relaxed;
+    let (ok, bad) = (
+        std::sync::atomic::AtomicUsize::new(0),
+        std::sync::atomic::AtomicUsize::new(0),
+    );
     let results: Vec<Result<usize>> = todo
         .par_iter()
         .map(|&(split, i)| {
+            if ok.load(Relaxed) == 0 && bad.load(Relaxed) >= FAIL_FAST {
+                return Err(SimError::Input(format!("{split} sample {i}: not tried")));
+            }
             let r = simulate_one(dir, spec, &scene, split, i);
-            let d = done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
+            if r.is_ok() { &ok } else { &bad }.fetch_add(1, Relaxed);
+            let d = done.fetch_add(1, Relaxed) + 1;
             progress(d, total);
             r
         })
         .collect();
+    if ok.load(Relaxed) == 0 && bad.load(Relaxed) >= FAIL_FAST {
+        let first = results
+            .iter()
+            .find_map(|r| r.as_ref().err())
+            .map(|e| e.to_string())
+            .unwrap_or_default();
+        return Err(SimError::Input(format!(
+            "stopped: the first {} samples simulated all failed, none succeeded (first: {first})",
+            bad.load(Relaxed)
+        )));
+    }
     let failures: Vec<String> = results
         .iter()
         .filter_map(|r| r.as_ref().err().map(|e| e.to_string()))
