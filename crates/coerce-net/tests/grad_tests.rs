@@ -5,10 +5,16 @@
 mod common;
 use burn::module::Module;
 use coerce_net::train::{Mode, Trainer};
+
+/// The two checks share the device's random generator: run them one at a time so that each
+/// gets the same initialization on every run (a ReLU kink within the finite-difference step
+/// of another initialization would blur the comparison).
+static SERIAL: std::sync::Mutex<()> = std::sync::Mutex::new(());
 use common::*;
 
 #[test]
 fn injected_gradient_matches_finite_differences_of_the_whole_loss() {
+    let _serial = SERIAL.lock().unwrap_or_else(|e| e.into_inner());
     for mode in [Mode::Baseline, Mode::Inextensible, Mode::Quasistatic] {
         let mut cfg = tiny(mode);
         cfg.f64 = true;
@@ -34,7 +40,7 @@ fn injected_gradient_matches_finite_differences_of_the_whole_loss() {
             tt.model = t.model.clone().map(&mut Shift { h: s, k: 12345 });
             tt.loss(&idx).unwrap()
         };
-        let h = 1e-5;
+        let h = 1e-6;
         let fd = (at(h) - at(-h)) / (2.0 * h);
         let rel = (fd - analytic).abs() / fd.abs().max(1e-30);
         println!("{mode:?}: loss {loss:.4e}, dL/dV analytic {analytic:.6e}, central FD {fd:.6e}, relative error {rel:.2e}");
@@ -44,6 +50,7 @@ fn injected_gradient_matches_finite_differences_of_the_whole_loss() {
 
 #[test]
 fn log_mu_gradient_matches_finite_differences() {
+    let _serial = SERIAL.lock().unwrap_or_else(|e| e.into_inner());
     use coerce_net::train::MuLearning;
     for learn in [MuLearning::Global, MuLearning::PerVertex] {
         let mut cfg = tiny(Mode::Quasistatic);
