@@ -253,46 +253,43 @@ fn body_err(e: coerce_body::BodyError) -> SimError {
 }
 
 /// One step of `dt`; a failed implicit solve is retried as two steps of `dt/2` (up to three
-/// halvings) from the same state.
+/// halvings) from the same state. The stats are those of the last sub-step, with the
+/// iteration and correction counts summed.
 fn step_retrying(
     sim: &ClothSim,
-    x: &mut Vec<f64>,
-    v: &mut Vec<f64>,
+    x: &mut [f64],
+    v: &mut [f64],
     sdf: &dyn crate::Sdf,
     dt: f64,
     retries: &mut usize,
 ) -> Result<StepStats> {
-    fn go(
-        sim: &ClothSim,
-        x: &mut Vec<f64>,
-        v: &mut Vec<f64>,
-        sdf: &dyn crate::Sdf,
-        dt: f64,
-        depth: usize,
-        retries: &mut usize,
-    ) -> Result<StepStats> {
-        let (x0, v0) = (x.clone(), v.clone());
-        match sim.step_dt(x, v, Some(sdf), dt) {
-            Ok(s) => Ok(s),
-            Err(e) if depth < 3 => {
-                let _ = e;
-                *retries += 1;
-                x.copy_from_slice(&x0);
-                v.copy_from_slice(&v0);
-                let mut a = go(sim, x, v, sdf, dt / 2.0, depth + 1, retries)?;
-                let b = go(sim, x, v, sdf, dt / 2.0, depth + 1, retries)?;
-                a.newton_iterations += b.newton_iterations;
-                a.self_collisions += b.self_collisions;
-                a.strain_corrections += b.strain_corrections;
-                Ok(StepStats {
-                    newton_iterations: a.newton_iterations,
-                    self_collisions: a.self_collisions,
-                    strain_corrections: a.strain_corrections,
-                    ..b
-                })
-            }
-            Err(e) => Err(e),
+    step_halving(sim, x, v, sdf, dt, 0, retries)
+}
+
+fn step_halving(
+    sim: &ClothSim,
+    x: &mut [f64],
+    v: &mut [f64],
+    sdf: &dyn crate::Sdf,
+    dt: f64,
+    depth: usize,
+    retries: &mut usize,
+) -> Result<StepStats> {
+    let (x0, v0) = (x.to_vec(), v.to_vec());
+    match sim.step_dt(x, v, Some(sdf), dt) {
+        Err(_) if depth < 3 => {
+            *retries += 1;
+            x.copy_from_slice(&x0);
+            v.copy_from_slice(&v0);
+            let a = step_halving(sim, x, v, sdf, dt / 2.0, depth + 1, retries)?;
+            let b = step_halving(sim, x, v, sdf, dt / 2.0, depth + 1, retries)?;
+            Ok(StepStats {
+                newton_iterations: a.newton_iterations + b.newton_iterations,
+                self_collisions: a.self_collisions + b.self_collisions,
+                strain_corrections: a.strain_corrections + b.strain_corrections,
+                ..b
+            })
         }
+        r => r,
     }
-    go(sim, x, v, sdf, dt, 0, retries)
 }
