@@ -231,6 +231,15 @@ impl Embedding {
             .collect()
     }
 
+    /// Frames as 9 values each, row-major (`m[3r + c]` is row `r` of column `c`), the layout
+    /// of the data set's `frames.npy`.
+    pub fn frames_row_major(frames: &[DMat3]) -> Vec<f64> {
+        frames
+            .iter()
+            .flat_map(|f| f.transpose().to_cols_array())
+            .collect()
+    }
+
     /// World displacements `d` (flat) → local `(Δu, Δv, Δn)` (flat).
     pub fn to_local(frames: &[DMat3], d: &[f64]) -> Vec<f64> {
         frames

@@ -228,20 +228,8 @@ pub fn predict(a: PredictArgs) -> anyhow::Result<()> {
     let outfit = Outfit::bind(&body, drape)?;
     let bv = body.skin(&pose)?;
     let rt = outfit.embedding.positions(&bv, body.faces());
-    let frames: Vec<f64> = outfit
-        .embedding
-        .frames(&bv, body.faces())
-        .iter()
-        .flat_map(|f| {
-            let mut m = [0.0; 9];
-            for r in 0..3 {
-                for c in 0..3 {
-                    m[3 * r + c] = f.col(c)[r];
-                }
-            }
-            m
-        })
-        .collect();
+    let frames =
+        coerce_body::Embedding::frames_row_major(&outfit.embedding.frames(&bv, body.faces()));
     let r_hat = t.predict_pose(&pose.0, &rt, &frames)?;
     let g = coerce_sim::data::garment(&spec.garment)?;
     let topo = g.topology()?;

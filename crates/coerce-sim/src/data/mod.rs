@@ -443,14 +443,7 @@ fn write_record(
     let mut rec = pose.0.clone();
     rec.extend_from_slice(x);
     rec.extend_from_slice(&rt);
-    for f in &frames {
-        // row-major 3×3: frames[i][r][c]
-        for r in 0..3 {
-            for c in 0..3 {
-                rec.push(f.col(c)[r]);
-            }
-        }
-    }
+    rec.extend(coerce_body::Embedding::frames_row_major(&frames));
     let (np, jp) = sample_paths(dir, split, i);
     let r = SampleRecord {
         split: split.into(),
