@@ -86,28 +86,64 @@ fn solution_is_stationary_and_solvers_agree() {
         assert!(sol.stats.residual <= 1e-10);
         assert!(sol.stats.energy.total() < layer.energy_terms(&rh, &rh, &mui).total());
     }
-    let pcg = QuasistaticLayer::new(
-        &tshirt(TShirtPreset::Coarse).unwrap().topology().unwrap(),
-        &{
-            let g = tshirt(TShirtPreset::Coarse).unwrap();
-            g.rest_state(&g.topology().unwrap()).unwrap()
-        },
-        layer.masses(),
-        QuasistaticParams {
-            solver: LinearSolver::Pcg,
-            ..Default::default()
-        },
-    )
-    .unwrap();
-    let a = layer.forward(&rh, &Mu::Global(0.1)).unwrap();
-    let b = pcg.forward(&rh, &Mu::Global(0.1)).unwrap();
-    let d = a
-        .r_star
-        .iter()
-        .zip(&b.r_star)
-        .fold(0.0f64, |m, (p, q)| m.max((p - q).abs()));
-    println!("cholesky vs pcg max |Δr| {d:.2e} m; pcg {:?}", b.stats);
-    assert!(d < 1e-7);
+    // the other Newton linear solvers reach the same minimizer
+    let g = tshirt(TShirtPreset::Coarse).unwrap();
+    let topo = g.topology().unwrap();
+    let rest = g.rest_state(&topo).unwrap();
+    // (lumping converges linearly in the bending terms: meant for a large μ, as in the
+    // simulator's time steps, μ = 1/dt²)
+    for (name, solver, lump_bending, mu) in [
+        ("pcg", LinearSolver::Pcg, false, 0.1),
+        ("cholesky-reuse", LinearSolver::CholeskyReuse, false, 0.1),
+        (
+            "cholesky, lumped bending",
+            LinearSolver::Cholesky,
+            true,
+            100.0,
+        ),
+    ] {
+        let a = layer.forward(&rh, &Mu::Global(mu)).unwrap();
+        let other = QuasistaticLayer::new(
+            &topo,
+            &rest,
+            layer.masses(),
+            QuasistaticParams {
+                solver,
+                lump_bending,
+                ..Default::default()
+            },
+        )
+        .unwrap();
+        let b = other.forward(&rh, &Mu::Global(mu)).unwrap();
+        let d = a
+            .r_star
+            .iter()
+            .zip(&b.r_star)
+            .fold(0.0f64, |m, (p, q)| m.max((p - q).abs()));
+        println!("cholesky vs {name}: max |Δr| {d:.2e} m; {:?}", b.stats);
+        assert!(d < 1e-7, "{name}: {d}");
+        assert!(b.stats.residual <= 1e-10);
+        if solver == LinearSolver::CholeskyReuse {
+            assert!(
+                b.stats.factorizations < a.stats.factorizations,
+                "reuse: {} factorizations against {}",
+                b.stats.factorizations,
+                a.stats.factorizations
+            );
+        }
+        // the adjoint always uses the full Hessian at r* (the Cholesky path reuses the one of
+        // its last Newton iterate, at a residual below 1e-6: differences of that order)
+        let ga = a.vjp(&rh).unwrap();
+        let gb = b.vjp(&rh).unwrap();
+        let e = ga
+            .r_hat
+            .iter()
+            .zip(&gb.r_hat)
+            .fold(0.0f64, |m, (p, q)| m.max((p - q).abs()))
+            / ga.r_hat.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        println!("  adjoint difference {e:.2e} (relative)");
+        assert!(e < 1e-5, "{name}: adjoint {e}");
+    }
 }
 
 #[test]

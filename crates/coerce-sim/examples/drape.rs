@@ -24,8 +24,23 @@ fn main() {
     };
     let mut sp = SimParams::default();
     sp.contact_stiffness = env("CONTACT", sp.contact_stiffness);
-    sp.material.edge = coerce_physics::quasistatic::Stiffness::PerUnitMass(env("EDGE", 2e4));
+    if let Ok(v) = std::env::var("EDGE") {
+        sp.material.edge = coerce_physics::quasistatic::Stiffness::PerUnitMass(v.parse().unwrap());
+    }
     sp.newton_tolerance = env("TOL", sp.newton_tolerance);
+    sp.strain_stiffness = env("STRAIN", sp.strain_stiffness);
+    sp.friction = env("FRICTION", sp.friction);
+    sp.self_thickness = env("SELF_T", sp.self_thickness);
+    sp.thickness = env("THICK", sp.thickness);
+    sp.lump_bending = std::env::var("LUMP").map_or(sp.lump_bending, |v| v == "1");
+    sp.newton_budget = env("BUDGET", sp.newton_budget as f64) as usize;
+    if let Ok(v) = std::env::var("SOLVER") {
+        sp.linear_solver = match v.as_str() {
+            "cholesky" => coerce_physics::quasistatic::LinearSolver::Cholesky,
+            "pcg" => coerce_physics::quasistatic::LinearSolver::Pcg,
+            _ => coerce_physics::quasistatic::LinearSolver::CholeskyReuse,
+        };
+    }
     let mut pp = SampleParams::default();
     pp.settle_dt = env("SETTLE_DT", pp.settle_dt);
     pp.drive_dt = env("DRIVE_DT", pp.drive_dt);
@@ -41,7 +56,7 @@ fn main() {
         let pose = coerce_body::sampler::sample_pose(
             &scene.body,
             s,
-            coerce_sim::data::DataSpec::paper().pose_scale,
+            env("POSE_SCALE", coerce_sim::data::DataSpec::paper().pose_scale),
         )
         .unwrap();
         let t = Instant::now();

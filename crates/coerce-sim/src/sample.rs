@@ -83,8 +83,11 @@ pub struct SampleStats {
     pub contacts: usize,
     /// Wall time of the drive (s).
     pub drive_wall_seconds: f64,
-    /// Wall time of the settling (s).
+    /// Wall time of the settling (s), the final projection excluded.
     pub settle_wall_seconds: f64,
+    /// Wall time of the final strain limiting and contact projection (s).
+    #[serde(default)]
+    pub finalize_wall_seconds: f64,
 }
 
 /// The garment, the body and the simulator.
@@ -229,6 +232,11 @@ impl Scene {
             }
         }
         st.settle_seconds = st.settle_steps as f64 * p.settle_dt;
+        st.settle_wall_seconds = t1.elapsed().as_secs_f64();
+        if std::env::var_os("COERCE_SIM_TRACE").is_some() {
+            trace_stretch(&self.topo, &self.rest, &x, &posed);
+        }
+        let t2 = Instant::now();
         st.final_corrections = self.sim.finalize(&mut x, Some(&posed));
         let pen = (0..x.len() / 3)
             .map(|i| {
@@ -243,8 +251,28 @@ impl Scene {
         st.max_penetration = pen;
         st.max_stretch = self.sim.max_stretch(&x);
         st.contacts = last.contacts;
-        st.settle_wall_seconds = t1.elapsed().as_secs_f64();
+        st.finalize_wall_seconds = t2.elapsed().as_secs_f64();
         Ok((x, st))
+    }
+}
+
+/// Prints the most stretched edges and how deep their vertices are (diagnostics).
+fn trace_stretch(topo: &Topology, rest: &RestState, x: &[f64], body: &dyn crate::Sdf) {
+    let r = coerce_mesh::edge_ratios(x, &topo.edges, &rest.edge_lengths);
+    let mut idx: Vec<usize> = (0..r.len()).collect();
+    idx.sort_by(|&a, &b| r[b].total_cmp(&r[a]));
+    let over = r.iter().filter(|&&v| v > 1.1).count();
+    eprintln!("before the final projection: {over} edges over 1.1");
+    for &e in idx.iter().take(8) {
+        let [i, j] = topo.edges[e];
+        let p = |k: usize| glam::DVec3::new(x[3 * k], x[3 * k + 1], x[3 * k + 2]);
+        eprintln!(
+            "  edge {e} ({i}, {j}) ratio {:.3} at {:.3?}, sdf {:.4} {:.4}",
+            r[e],
+            p(i),
+            body.eval(p(i)).0,
+            body.eval(p(j)).0
+        );
     }
 }
 

@@ -5,7 +5,7 @@ use crate::{Result, SimError};
 use coerce_mesh::{RestState, Topology};
 use coerce_physics::linalg::Mat3;
 use coerce_physics::quasistatic::ExternalPotential;
-use coerce_physics::quasistatic::{Material, Stiffness};
+use coerce_physics::quasistatic::{LinearSolver, Material, Stiffness};
 use coerce_physics::{Mu, QuasistaticLayer, QuasistaticParams};
 use glam::DVec3;
 
@@ -38,13 +38,19 @@ pub struct SimParams {
     pub self_thickness: f64,
     /// Stiffness per unit mass (s⁻²) of the self-collision penalty in the implicit solve.
     pub self_stiffness: f64,
-    /// Newton tolerance of the implicit solve (relative force residual).
+    /// Newton tolerance of the implicit solve: the largest residual force per unit mass
+    /// (m/s²) on any vertex.
     pub newton_tolerance: f64,
     /// Newton iterations per step; a step that has not reached the tolerance by then keeps
     /// its last iterate (an inexact implicit step, counted in [`StepStats`]).
     pub newton_budget: usize,
     /// Rounds of (strain limiting, contact projection, self-repulsion) after each solve.
     pub projection_rounds: usize,
+    /// Linear solver of the implicit solve's Newton iterations.
+    pub linear_solver: LinearSolver,
+    /// Newton matrices without the bending couplings (see
+    /// [`coerce_physics::QuasistaticParams::lump_bending`]).
+    pub lump_bending: bool,
 }
 
 impl Default for SimParams {
@@ -61,15 +67,17 @@ impl Default for SimParams {
             friction: 0.3,
             damping: 0.5,
             material: Material {
-                edge: Stiffness::PerUnitMass(2e4),
+                edge: Stiffness::PerUnitMass(1e6),
                 bend: Stiffness::PerUnitMass(20.0),
                 axial: Stiffness::PerUnitMass(20.0),
             },
             self_thickness: 0.004,
-            self_stiffness: 1e4,
-            newton_tolerance: 1e-4,
-            newton_budget: 12,
+            self_stiffness: 1e6,
+            newton_tolerance: 0.1,
+            newton_budget: 6,
             projection_rounds: 8,
+            linear_solver: LinearSolver::Cholesky,
+            lump_bending: true,
         }
     }
 }
@@ -125,10 +133,12 @@ impl ClothSim {
         }
         let qp = QuasistaticParams {
             material: params.material,
-            tolerance: params.newton_tolerance,
+            tolerance: 1e-10,
+            acceleration_tolerance: Some(params.newton_tolerance),
             max_iterations: params.newton_budget.max(1),
             inexact_ok: true,
-            ..Default::default()
+            solver: params.linear_solver,
+            lump_bending: params.lump_bending,
         };
         Ok(ClothSim {
             layer: QuasistaticLayer::new(topo, rest, masses, qp)?,

@@ -71,7 +71,8 @@ fn energy_never_increases_when_nothing_drives_the_cloth() {
     let (topo, rest, m) = RestState::from_mesh(&g, &f, 0.15).unwrap();
     // a tight Newton tolerance: the energy test is about the integrator, not the solve
     let params = SimParams {
-        newton_tolerance: 1e-9,
+        newton_tolerance: 1e-6,
+        newton_budget: 50,
         ..SimParams::default()
     };
     let mut sim = ClothSim::new(&topo, &f, &rest, &m, params).unwrap();
@@ -88,7 +89,8 @@ fn energy_never_increases_when_nothing_drives_the_cloth() {
     for step in 0..100 {
         sim.step(&mut x, &mut v, None).unwrap();
         let en = sim.energy(&x, &v);
-        // round-off of the Newton solve (tolerance 1e-8 of the force scale) allows 1e-9 of e0
+        // round-off of the Newton solve (residual forces of 1e-6 m/s² per unit mass) allows
+        // 1e-9 of e0
         assert!(
             en <= e + 1e-9 * e0,
             "step {step}: energy rose from {e} to {en}"

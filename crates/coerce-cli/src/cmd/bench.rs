@@ -172,7 +172,11 @@ pub fn run(b: Bench) -> anyhow::Result<()> {
             let mut rows = Vec::new();
             println!("| solver | μ | Newton its | factorizations | forward ms | backward ms | one factorization ms | forward / factorization | backward / factorization |");
             println!("|---|---|---|---|---|---|---|---|---|");
-            for solver in [LinearSolver::Cholesky, LinearSolver::Pcg] {
+            for solver in [
+                LinearSolver::Cholesky,
+                LinearSolver::CholeskyReuse,
+                LinearSolver::Pcg,
+            ] {
                 let layer = QuasistaticLayer::new(
                     &inst.topo,
                     &inst.rest,

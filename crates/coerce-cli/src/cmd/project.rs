@@ -241,7 +241,8 @@ pub fn run(p: Project) -> anyhow::Result<()> {
             let solver = match solver.as_str() {
                 "cholesky" => coerce_physics::quasistatic::LinearSolver::Cholesky,
                 "pcg" => coerce_physics::quasistatic::LinearSolver::Pcg,
-                s => bail!("unknown --solver `{s}` (cholesky, pcg)"),
+                "reuse" => coerce_physics::quasistatic::LinearSolver::CholeskyReuse,
+                s => bail!("unknown --solver `{s}` (cholesky, reuse, pcg)"),
             };
             let params = QuasistaticParams {
                 material,
@@ -271,7 +272,7 @@ pub fn run(p: Project) -> anyhow::Result<()> {
             let max_stretch = ratios.iter().cloned().fold(f64::NEG_INFINITY, f64::max) - 1.0;
             let e = st.energy;
             let stats = json!({
-                "solver": match solver { coerce_physics::quasistatic::LinearSolver::Cholesky => "newton-cholesky", _ => "newton-pcg" },
+                "solver": match solver { coerce_physics::quasistatic::LinearSolver::Cholesky => "newton-cholesky", coerce_physics::quasistatic::LinearSolver::CholeskyReuse => "newton-cholesky-reuse", coerce_physics::quasistatic::LinearSolver::Pcg => "newton-pcg" },
                 "iterations": st.newton_iterations,
                 "newton_iterations": st.newton_iterations,
                 "fixed_hessian_iterations": st.fixed_hessian_iterations,

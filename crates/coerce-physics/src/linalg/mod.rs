@@ -7,5 +7,5 @@ mod pattern;
 mod pcg;
 
 pub use cholesky::{Llt, SymbolicLlt};
-pub use pattern::{BlockPattern, Mat3};
-pub use pcg::{pcg, PcgInfo};
+pub use pattern::{BlockPattern, LumpedPattern, Mat3};
+pub use pcg::{pcg, pcg_with, PcgInfo};

@@ -175,3 +175,119 @@ impl BlockPattern {
         self.diag.iter().map(|&k| values[k]).collect()
     }
 }
+
+/// A coarser pattern that keeps some of a [`BlockPattern`]'s pairs and lumps the others onto
+/// the diagonal: the off-diagonal block `C` of a dropped pair `(i, j)` is removed and
+/// `‖C‖_F · I` is added to both diagonal blocks. Since `‖C‖_F ≥ ‖C‖₂`, the result majorizes
+/// the original matrix (`A_lumped − A` is positive semi-definite), so it stays SPD and a
+/// Newton step taken with it is a descent step that does not overshoot along the dropped
+/// couplings.
+#[derive(Clone, Debug)]
+pub struct LumpedPattern {
+    /// The kept pattern.
+    pub pattern: BlockPattern,
+    /// For every entry of the kept pattern, its index in the full pattern.
+    source: Vec<usize>,
+    /// For every dropped pair: its vertices and the full-pattern index of each of the three
+    /// columns of its block (`(3j + b, 3i + a)` at `cols[a] + b`).
+    dropped: Vec<([usize; 2], [usize; 3])>,
+}
+
+impl LumpedPattern {
+    /// Keeps the pairs `p` of `full` with `keep(p)` (indices as given to
+    /// [`BlockPattern::new`]).
+    pub fn new(full: &BlockPattern, keep: impl Fn(usize) -> bool) -> Self {
+        let kept: Vec<[usize; 2]> = (0..full.pairs.len())
+            .filter(|&p| keep(p))
+            .map(|p| full.pairs[p])
+            .collect();
+        let pattern = BlockPattern::new(full.n, &kept);
+        let mut source = vec![usize::MAX; pattern.nnz()];
+        for c in 0..3 * full.n {
+            let (a0, a1) = (pattern.col_ptr[c], pattern.col_ptr[c + 1]);
+            let rows = &full.row_idx[full.col_ptr[c]..full.col_ptr[c + 1]];
+            for k in a0..a1 {
+                let r = pattern.row_idx[k];
+                let off = rows
+                    .binary_search(&r)
+                    .expect("kept entry in the full pattern");
+                source[k] = full.col_ptr[c] + off;
+            }
+        }
+        // a pair kept under another index (duplicate pairs) is not dropped
+        let kept_set: std::collections::HashSet<[usize; 2]> =
+            kept.iter().map(|&[i, j]| [i.min(j), i.max(j)]).collect();
+        let mut seen = std::collections::HashSet::new();
+        let mut dropped = Vec::new();
+        for p in (0..full.pairs.len()).filter(|&p| !keep(p)) {
+            let [i, j] = full.pairs[p];
+            let key = [i.min(j), i.max(j)];
+            if i == j || kept_set.contains(&key) || !seen.insert(key) {
+                continue;
+            }
+            dropped.push((key, full.pair[p]));
+        }
+        LumpedPattern {
+            pattern,
+            source,
+            dropped,
+        }
+    }
+
+    /// The lumped values (in [`LumpedPattern::pattern`]'s layout) of a matrix with the full
+    /// pattern's `values`.
+    pub fn lump(&self, values: &[f64]) -> Vec<f64> {
+        let mut out: Vec<f64> = self.source.iter().map(|&k| values[k]).collect();
+        for &([i, j], cols) in &self.dropped {
+            let f = cols
+                .iter()
+                .flat_map(|&c| (0..3).map(move |b| values[c + b].powi(2)))
+                .sum::<f64>()
+                .sqrt();
+            self.pattern.add_diag_scalar(&mut out, i, f);
+            self.pattern.add_diag_scalar(&mut out, j, f);
+        }
+        out
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn lumping_majorizes_any_symmetric_matrix() {
+        // 4 vertices, pairs 01 12 23 and 02 13 (the last two dropped)
+        let pairs = [[0, 1], [1, 2], [2, 3], [0, 2], [3, 1]];
+        let full = BlockPattern::new(4, &pairs);
+        let lp = LumpedPattern::new(&full, |p| p < 3);
+        assert_eq!(lp.pattern.nnz() + 2 * 9, full.nnz());
+        let mut seed = 0.37f64;
+        let mut rnd = || {
+            seed = (seed * 997.0 + 0.123).fract();
+            2.0 * seed - 1.0
+        };
+        let vals: Vec<f64> = (0..full.nnz()).map(|_| rnd()).collect();
+        let lumped = lp.lump(&vals);
+        for _ in 0..50 {
+            let v: Vec<f64> = (0..12).map(|_| rnd()).collect();
+            let (mut a, mut b) = (vec![0.0; 12], vec![0.0; 12]);
+            full.mul(&vals, &v, &mut a);
+            lp.pattern.mul(&lumped, &v, &mut b);
+            let q: f64 = v
+                .iter()
+                .zip(b.iter().zip(&a))
+                .map(|(x, (p, q))| x * (p - q))
+                .sum();
+            assert!(q >= -1e-12, "vᵀ(Ã − A)v = {q}");
+        }
+        // the kept couplings are copied exactly
+        let v: Vec<f64> = (0..12).map(|k| if k < 3 { 1.0 } else { 0.0 }).collect();
+        let (mut a, mut b) = (vec![0.0; 12], vec![0.0; 12]);
+        full.mul(&vals, &v, &mut a);
+        lp.pattern.mul(&lumped, &v, &mut b);
+        for k in 3..6 {
+            assert_eq!(a[k], b[k]);
+        }
+    }
+}

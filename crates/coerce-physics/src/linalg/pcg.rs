@@ -1,4 +1,5 @@
-//! Conjugate gradients with a block-Jacobi (3×3) preconditioner on a [`BlockPattern`] matrix.
+//! Conjugate gradients on a [`BlockPattern`] matrix, with a block-Jacobi (3×3) or any other
+//! preconditioner.
 
 use super::BlockPattern;
 
@@ -9,6 +10,8 @@ pub struct PcgInfo {
     pub iterations: usize,
     /// Final relative residual `‖b − A x‖₂ / ‖b‖₂`.
     pub residual: f64,
+    /// A search direction had non-positive curvature: the matrix is not positive definite.
+    pub breakdown: bool,
 }
 
 fn inv3(m: [[f64; 3]; 3]) -> [[f64; 3]; 3] {
@@ -36,7 +39,7 @@ fn inv3(m: [[f64; 3]; 3]) -> [[f64; 3]; 3] {
 }
 
 /// Solves `A x = b` (A SPD, lower-triangle `values` in `p`'s layout) to relative residual
-/// `tol`, starting from `x` = 0.
+/// `tol`, starting from `x` = 0, with the block-Jacobi preconditioner.
 pub fn pcg(
     p: &BlockPattern,
     values: &[f64],
@@ -54,6 +57,21 @@ pub fn pcg(
             }
         }
     };
+    pcg_with(p, values, b, tol, max_iter, prec)
+}
+
+/// Preconditioned conjugate gradients with any SPD preconditioner `prec(r, z)` (z = P⁻¹ r),
+/// for example a Cholesky factorization of a nearby matrix. Stops early, with
+/// [`PcgInfo::breakdown`] set, when a search direction has non-positive curvature (A not
+/// positive definite along it).
+pub fn pcg_with(
+    p: &BlockPattern,
+    values: &[f64],
+    b: &[f64],
+    tol: f64,
+    max_iter: usize,
+    mut prec: impl FnMut(&[f64], &mut [f64]),
+) -> (Vec<f64>, PcgInfo) {
     let dot = |a: &[f64], b: &[f64]| a.iter().zip(b).map(|(x, y)| x * y).sum::<f64>();
     let bnorm = dot(b, b).sqrt();
     let mut x = vec![0.0; b.len()];
@@ -63,6 +81,7 @@ pub fn pcg(
             PcgInfo {
                 iterations: 0,
                 residual: 0.0,
+                breakdown: false,
             },
         );
     }
@@ -75,7 +94,18 @@ pub fn pcg(
     let mut res = 1.0;
     for it in 0..max_iter {
         p.mul(values, &d, &mut q);
-        let alpha = rz / dot(&d, &q);
+        let curvature = dot(&d, &q);
+        if !(curvature > 0.0) {
+            return (
+                x,
+                PcgInfo {
+                    iterations: it,
+                    residual: res,
+                    breakdown: true,
+                },
+            );
+        }
+        let alpha = rz / curvature;
         for k in 0..x.len() {
             x[k] += alpha * d[k];
             r[k] -= alpha * q[k];
@@ -87,6 +117,7 @@ pub fn pcg(
                 PcgInfo {
                     iterations: it + 1,
                     residual: res,
+                    breakdown: false,
                 },
             );
         }
@@ -103,6 +134,7 @@ pub fn pcg(
         PcgInfo {
             iterations: max_iter,
             residual: res,
+            breakdown: false,
         },
     )
 }

@@ -20,7 +20,7 @@ mod newton;
 pub use newton::ExternalPotential;
 
 use crate::error::check_input;
-use crate::linalg::{Llt, SymbolicLlt};
+use crate::linalg::{Llt, LumpedPattern, SymbolicLlt};
 use crate::springs::SpringModel;
 pub use crate::springs::{EnergyTerms, Material, Stiffness};
 use crate::{PhysicsError, Result};
@@ -35,6 +35,10 @@ pub enum LinearSolver {
     Cholesky,
     /// Block-Jacobi preconditioned conjugate gradients with inexact Newton tolerances.
     Pcg,
+    /// Sparse Cholesky whose factor is kept across Newton iterations as the preconditioner of
+    /// conjugate gradients on the current Hessian (inexact Newton tolerances), and replaced by
+    /// a fresh factorization only when CG does not converge within a few iterations.
+    CholeskyReuse,
 }
 
 /// Parameters of the quasistatic solve.
@@ -53,6 +57,18 @@ pub struct QuasistaticParams {
     /// reached, instead of an error: for time integrators that give each step a fixed Newton
     /// budget (the simulator). Off for the physics layers.
     pub inexact_ok: bool,
+    /// Newton matrices without the bending pairs' couplings: their off-diagonal blocks are
+    /// lumped onto the diagonal (a majorizer of the Hessian, see
+    /// [`crate::linalg::LumpedPattern`]), so each factorization has the mesh-edge pattern
+    /// only, about three times cheaper on the shirt, at the price of linear convergence in the
+    /// weak bending terms. For the simulator, whose steps carry a large mass term; the adjoint
+    /// always uses the full Hessian.
+    pub lump_bending: bool,
+    /// Converge instead when every vertex's residual force over its mass,
+    /// `max_a |∂E/∂x_ia| / m_i`, is at most this (an acceleration: m/s² for SI inputs). For
+    /// the simulator, whose forces that matter (gravity) are tiny against the stiffness-based
+    /// force scale of `tolerance`.
+    pub acceleration_tolerance: Option<f64>,
 }
 
 impl Default for QuasistaticParams {
@@ -63,6 +79,8 @@ impl Default for QuasistaticParams {
             max_iterations: 200,
             solver: LinearSolver::Cholesky,
             inexact_ok: false,
+            lump_bending: false,
+            acceleration_tolerance: None,
         }
     }
 }
@@ -102,6 +120,8 @@ pub struct QuasistaticLayer {
     pub(crate) model: SpringModel,
     pub(crate) masses: Vec<f64>,
     pub(crate) symbolic: SymbolicLlt,
+    /// With [`QuasistaticParams::lump_bending`]: the edge-only Newton pattern and its analysis.
+    pub(crate) lumped: Option<(LumpedPattern, SymbolicLlt)>,
     pub(crate) params: QuasistaticParams,
     /// Mean rest edge length.
     pub(crate) length_scale: f64,
@@ -168,6 +188,15 @@ impl QuasistaticLayer {
         }
         let model = SpringModel::new(topo, rest, masses, &params.material)?;
         let symbolic = SymbolicLlt::new(&model.pattern)?;
+        let lumped = if params.lump_bending {
+            // the pattern's pairs are the mesh edges followed by the bending pairs
+            let ne = topo.edges.len();
+            let lp = LumpedPattern::new(&model.pattern, |p| p < ne);
+            let sym = SymbolicLlt::new(&lp.pattern)?;
+            Some((lp, sym))
+        } else {
+            None
+        };
         let length_scale =
             rest.edge_lengths.iter().sum::<f64>() / rest.edge_lengths.len().max(1) as f64;
         let mut vertex_stiffness = vec![0.0; topo.n_vertices];
@@ -184,6 +213,7 @@ impl QuasistaticLayer {
             model,
             masses: masses.to_vec(),
             symbolic,
+            lumped,
             params,
             length_scale,
             vertex_stiffness,

@@ -10,7 +10,7 @@
 //! to stderr.
 
 use super::{LinearSolver, QuasistaticLayer, QuasistaticStats};
-use crate::linalg::{pcg, Llt};
+use crate::linalg::{pcg, pcg_with, Llt};
 use crate::{PhysicsError, Result};
 use std::time::Instant;
 
@@ -29,6 +29,9 @@ pub trait ExternalPotential: Sync {
     /// `−K` off the diagonal. `K` must be positive semi-definite. None by default.
     fn add_edge_hessian(&self, _x: &[f64], _add: &mut dyn FnMut(usize, &crate::linalg::Mat3)) {}
 }
+
+/// CG iterations allowed with a kept factorization before it is replaced by a fresh one.
+const REUSE_CG_ITERATIONS: usize = 12;
 
 type Ext<'a> = Option<&'a dyn ExternalPotential>;
 
@@ -75,6 +78,23 @@ impl QuasistaticLayer {
 
     pub(crate) fn factor_hessian(&self, x: &[f64], mu: &[f64], fix: bool, ext: Ext) -> Result<Llt> {
         self.symbolic.factor(&self.hessian_values(x, mu, fix, ext))
+    }
+
+    /// The Newton matrix's factorization: the Hessian's, or with
+    /// [`super::QuasistaticParams::lump_bending`] that of its edge-only majorizer.
+    fn newton_factor(&self, x: &[f64], mu: &[f64], fix: bool, ext: Ext) -> Result<Llt> {
+        match &self.lumped {
+            None => self.factor_hessian(x, mu, fix, ext),
+            Some((lp, sym)) => sym.factor(&lp.lump(&self.hessian_values(x, mu, fix, ext))),
+        }
+    }
+
+    /// Solves with a factorization from [`Self::newton_factor`].
+    fn newton_solve(&self, f: &Llt, rhs: &mut [f64]) {
+        match &self.lumped {
+            None => self.symbolic.solve_in_place(f, rhs),
+            Some((_, sym)) => sym.solve_in_place(f, rhs),
+        }
     }
 
     /// Force scale F: largest per-vertex stiffness times the mean rest edge length.
@@ -125,6 +145,8 @@ impl QuasistaticLayer {
         let mut last_exact: Option<Llt> = None;
         // iteration at which the exact Hessian may be tried again after it failed
         let mut exact_after = 0usize;
+        // the factorization kept as a preconditioner (LinearSolver::CholeskyReuse)
+        let mut reused: Option<Llt> = None;
         for it in 0..p.max_iterations {
             let g = self.gradient(&x, r_hat, mu, ext);
             let res = g.iter().fold(0.0f64, |m, v| m.max(v.abs())) / fscale;
@@ -134,7 +156,14 @@ impl QuasistaticLayer {
                     "force residual at Newton iteration {it}"
                 )));
             }
-            if res <= p.tolerance {
+            let done = match p.acceleration_tolerance {
+                Some(a) => g
+                    .chunks_exact(3)
+                    .zip(&self.masses)
+                    .all(|(f, m)| f.iter().all(|v| v.abs() <= a * m)),
+                None => res <= p.tolerance,
+            };
+            if done {
                 stats.newton_iterations = it;
                 stats.energy = self.energy_terms(&x, r_hat, mu);
                 stats.forward_seconds = t0.elapsed().as_secs_f64();
@@ -149,32 +178,66 @@ impl QuasistaticLayer {
             // Newton direction d = −H⁻¹ g
             let mut d: Vec<f64>;
             let mut exact_used = false;
+            // a fresh factorization: the exact Hessian when it is tried and positive
+            // definite, the definiteness-fixed one otherwise
+            let factor = |stats: &mut QuasistaticStats, exact_after: &mut usize| {
+                if try_exact {
+                    stats.factorizations += 1;
+                    if let Ok(f) = self.newton_factor(&x, mu, false, ext) {
+                        return Ok((f, true));
+                    }
+                    *exact_after = it + 3;
+                }
+                stats.factorizations += 1;
+                self.newton_factor(&x, mu, true, ext).map(|f| (f, false))
+            };
             match p.solver {
                 LinearSolver::Cholesky => {
-                    let mut llt = None;
-                    if try_exact {
-                        stats.factorizations += 1;
-                        if let Ok(f) = self.factor_hessian(&x, mu, false, ext) {
-                            llt = Some(f);
-                            exact_used = true;
-                        } else {
-                            exact_after = it + 3;
-                        }
-                    }
-                    let f = match llt {
-                        Some(f) => f,
-                        None => {
-                            stats.factorizations += 1;
-                            self.factor_hessian(&x, mu, true, ext)?
-                        }
-                    };
+                    let (f, exact) = factor(&mut stats, &mut exact_after)?;
+                    exact_used = exact;
                     d = g.iter().map(|v| -v).collect();
-                    self.symbolic.solve_in_place(&f, &mut d);
-                    last_exact = if exact_used && res <= 1e-6 {
+                    self.newton_solve(&f, &mut d);
+                    last_exact = if exact_used && res <= 1e-6 && self.lumped.is_none() {
                         Some(f)
                     } else {
                         None
                     };
+                }
+                LinearSolver::CholeskyReuse => {
+                    let rhs: Vec<f64> = g.iter().map(|v| -v).collect();
+                    let tol = (0.5f64).min(res.sqrt()).max(1e-12);
+                    let mut sol = None;
+                    if let Some(f) = &reused {
+                        let vals = self.hessian_values(&x, mu, !try_exact, ext);
+                        let (s, info) = pcg_with(
+                            &self.model.pattern,
+                            &vals,
+                            &rhs,
+                            tol,
+                            REUSE_CG_ITERATIONS,
+                            |r, z| {
+                                z.copy_from_slice(r);
+                                self.newton_solve(f, z);
+                            },
+                        );
+                        stats.cg_iterations += info.iterations;
+                        if !info.breakdown && info.residual <= tol {
+                            sol = Some(s);
+                            exact_used = try_exact;
+                        }
+                    }
+                    d = match sol {
+                        Some(s) => s,
+                        None => {
+                            let (f, exact) = factor(&mut stats, &mut exact_after)?;
+                            exact_used = exact;
+                            let mut s = rhs;
+                            self.newton_solve(&f, &mut s);
+                            reused = Some(f);
+                            s
+                        }
+                    };
+                    last_exact = None;
                 }
                 LinearSolver::Pcg => {
                     let vals = self.hessian_values(&x, mu, !try_exact, ext);
@@ -249,7 +312,9 @@ impl QuasistaticLayer {
             }
             if std::env::var_os("COERCE_NEWTON_TRACE").is_some() {
                 eprintln!(
-                    "newton {it}: res {res:.3e} alpha {alpha:.3e} exact {exact_used} E {e:.12e}"
+                    "newton {it}: res {res:.3e} alpha {alpha:.3e} exact {exact_used} E {e:.12e} factorizations {} cg {}",
+                    stats.factorizations,
+                    stats.cg_iterations
                 );
             }
             if alpha < 1.0 {

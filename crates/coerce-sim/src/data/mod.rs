@@ -89,7 +89,7 @@ impl DataSpec {
             val: 200,
             test: 200,
             seed: 0,
-            pose_scale: 0.6,
+            pose_scale: 0.45,
             body_resolution: 0.012,
             eps: 0.1,
             max_penetration: 1e-3,
