@@ -174,6 +174,22 @@ fn stats(a: StatsArgs) -> anyhow::Result<()> {
             col(&|r| r.sim.newton_iterations as f64),
         ),
         ("wall time (s)", col(&|r| r.seconds)),
+        (
+            "  of it: drive, last attempt (s)",
+            col(&|r| r.sim.drive_wall_seconds),
+        ),
+        (
+            "  of it: settle, last attempt (s)",
+            col(&|r| r.sim.settle_wall_seconds),
+        ),
+        (
+            "  of it: final projection, last attempt (s)",
+            col(&|r| r.sim.finalize_wall_seconds),
+        ),
+        (
+            "inexact implicit steps",
+            col(&|r| r.sim.inexact_steps as f64),
+        ),
         ("attempts", col(&|r| r.attempts as f64)),
     ];
     let settled = all.iter().filter(|r| r.sim.settled).count();

@@ -400,6 +400,77 @@ fn pipeline(
             r.gt_stretching, r.gt_compression
         );
     }
+    // Figs. 5 and 9: mean test-set energies before and after the postprocesses
+    if let Some(gt) = get(base_rows, "test", "network") {
+        let qs_key = format!("quasistatic-mu{}", a.mu);
+        let qs_rows = find(&qs_key).map(|r| &r.rows[..]);
+        let mut bars: Vec<(String, f64, f64)> =
+            vec![("ground truth".into(), gt.gt_stretching, gt.gt_compression)];
+        let push = |bars: &mut Vec<(String, f64, f64)>,
+                    label: String,
+                    rows: Option<&[Row]>,
+                    output: &str| {
+            if let Some(r) = rows.and_then(|rows| get(rows, "test", output)) {
+                bars.push((label, r.stretching, r.compression));
+            }
+        };
+        push(&mut bars, "network".into(), Some(base_rows), "network");
+        push(
+            &mut bars,
+            "inextensibility postprocess".into(),
+            Some(base_rows),
+            "network + inextensible",
+        );
+        push(
+            &mut bars,
+            "inextensibility prior + postprocess".into(),
+            Some(inext_rows),
+            "network + inextensible",
+        );
+        let n5 = bars.len();
+        push(
+            &mut bars,
+            format!("quasistatic postprocess (μ = {})", a.mu),
+            Some(base_rows),
+            "network + quasistatic",
+        );
+        push(
+            &mut bars,
+            format!("quasistatic prior + postprocess (μ = {})", a.mu),
+            qs_rows,
+            "network + quasistatic",
+        );
+        for (file, title, k) in [
+            (
+                "energies_inextensible.svg",
+                "Edge-spring energies, test-set mean (Fig. 5)",
+                n5,
+            ),
+            (
+                "energies_quasistatic.svg",
+                "Edge-spring energies, test-set mean (Fig. 9)",
+                bars.len(),
+            ),
+        ] {
+            let chart = coerce_render::BarChart {
+                title: title.into(),
+                y_label: "energy (J)".into(),
+                series: bars[..k].iter().map(|b| b.0.clone()).collect(),
+                groups: vec![
+                    ("stretching".into(), bars[..k].iter().map(|b| b.1).collect()),
+                    (
+                        "compression".into(),
+                        bars[..k].iter().map(|b| b.2).collect(),
+                    ),
+                ],
+            };
+            write_text(&a.out.join(file), &chart.to_svg()?)?;
+        }
+        let _ = writeln!(
+            md,
+            "## Energies before and after (Figs. 5 and 9)\n\n![energies, inextensibility](energies_inextensible.svg)\n![energies, quasistatic](energies_quasistatic.svg)\n"
+        );
+    }
     // figures: the first test sample
     let test = &ds.splits[2];
     if test.len > 0 {
@@ -450,6 +521,46 @@ fn pipeline(
             shots.iter().map(|(_, x)| (&x[..], stretch(x))).collect();
         draw_strip(&bx, body.faces(), &g.faces, &items)?
             .save_png(&a.out.join("test0_stretch.png"))?;
+        // textured close-ups of the chest: a pattern-space checkerboard shows in-plane
+        // distortion; one camera framed on the truth's torso for every shot
+        let gt = &shots[0].1;
+        let cx = gt.chunks_exact(3).map(|p| p[0]).sum::<f64>() / n as f64;
+        let top = gt.chunks_exact(3).map(|p| p[1]).fold(f64::MIN, f64::max);
+        let torso: Vec<f64> = gt
+            .chunks_exact(3)
+            .filter(|p| (p[0] - cx).abs() < 0.11 && p[1] > top - 0.22)
+            .flatten()
+            .copied()
+            .collect();
+        let cam = Camera::framing(View::Front, &torso, 260, 260);
+        let tex = |uv: [f64; 2]| coerce_render::checkerboard(uv, 0.03);
+        let mut strip: Option<Image> = None;
+        for (_, x) in &shots {
+            let mut img = Image::new(cam.width_px, cam.height_px);
+            img.draw(
+                &cam,
+                &Layer {
+                    positions: &bx,
+                    faces: body.faces(),
+                    paint: Paint::Flat([0.8, 0.72, 0.62]),
+                },
+            )?;
+            img.draw(
+                &cam,
+                &Layer {
+                    positions: x,
+                    faces: &g.faces,
+                    paint: Paint::Texture(&g.corner_uv, &tex),
+                },
+            )?;
+            strip = Some(match strip {
+                None => img,
+                Some(s) => s.beside(&img),
+            });
+        }
+        if let Some(s) = strip {
+            s.save_png(&a.out.join("test0_closeup.png"))?;
+        }
         if full {
             // Fig. 7: the quasistatic postprocess of the baseline at each μ, beside the truth
             let mut sweep: Vec<(Vec<f64>, String)> =
@@ -498,7 +609,7 @@ fn pipeline(
         }
         let _ = writeln!(
             md,
-            "## Stretch colour maps (Figs. 4 and 8)\n\nFirst test sample, left to right: {}. White = rest length, red = 1.25× stretched, blue = 0.75× compressed.\n\n![test sample 0](test0_stretch.png)\n",
+            "## Stretch colour maps (Figs. 4 and 8)\n\nFirst test sample, left to right: {}. White = rest length, red = 1.25× stretched, blue = 0.75× compressed.\n\n![test sample 0](test0_stretch.png)\n\nClose-ups of the chest in the same order, with a pattern-space checkerboard (3 cm squares): distorted squares are in-plane stretch or shear.\n\n![test sample 0, close-ups](test0_closeup.png)\n",
             shots.iter().map(|s| s.0).collect::<Vec<_>>().join(", ")
         );
     }

@@ -51,7 +51,8 @@ pub enum Project {
         /// Uniform axial bending spring constant (default: 1 s⁻² × mean vertex mass).
         #[arg(long)]
         k_axial: Option<f64>,
-        /// Linear solver of the Newton iterations: cholesky or pcg.
+        /// Linear solver of the Newton iterations: cholesky, reuse (the factor kept as the
+        /// preconditioner of CG across iterations) or pcg (block-Jacobi).
         #[arg(long, default_value = "cholesky")]
         solver: String,
     },
