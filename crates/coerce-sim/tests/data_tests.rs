@@ -97,6 +97,22 @@ fn same_seed_same_data_whatever_the_sharding_or_interruptions() {
         .unwrap_err()
         .to_string();
     assert!(e.contains("another --out"), "{e}");
+    // and so is one whose samples came from a simulator with other parameters
+    let meta_path = d.join("meta.json");
+    let meta = std::fs::read_to_string(&meta_path).unwrap();
+    let fp = data::simulator_fingerprint(&coerce_sim::SimParams {
+        eps: spec2.eps,
+        ..Default::default()
+    });
+    assert!(
+        meta.contains(&fp),
+        "meta.json records the simulator: {meta}"
+    );
+    std::fs::write(&meta_path, meta.replace(&fp, "0123456789abcdef")).unwrap();
+    let e = data::generate(&d, &spec2, 0, 1, &|_, _| {})
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("other parameters"), "{e}");
 
     // what was written loads, and r_T = r̃ + F d_local
     let ds = DataSet::load(&a).unwrap();
