@@ -58,6 +58,8 @@ pub fn dataset(garment: &str, count: usize, seed: u64) -> Result<DataSet> {
             n_vertices: n,
             n_faces: g.faces.len(),
             dof_names: (0..20).map(|j| format!("dof{j}")).collect(),
+            // not simulated
+            simulator: String::new(),
         },
         faces: g.faces.clone(),
         corner_uv: g.corner_uv.clone(),

@@ -144,6 +144,9 @@ impl SelfRepulsion {
                 .max((pos(x, b) - pos(x, c)).length());
         }
         let cell = (ext / self.faces.len() as f64).max(2.0 * margin);
+        // cell (i, j, k) packed into one u64, 21 bits per axis: sorting plain integers is
+        // several times faster than sorting coordinate triples, and within a cell the faces
+        // keep their increasing order, so the output is the same
         let key = |p: DVec3| -> [i64; 3] {
             [
                 (p.x / cell).floor() as i64,
@@ -151,7 +154,11 @@ impl SelfRepulsion {
                 (p.z / cell).floor() as i64,
             ]
         };
-        let mut cells: Vec<([i64; 3], u32)> = Vec::with_capacity(4 * self.faces.len());
+        let pack = |[i, j, k]: [i64; 3]| -> u64 {
+            let b = |v: i64| ((v + (1 << 20)) as u64) & 0x1f_ffff;
+            (b(i) << 42) | (b(j) << 21) | b(k)
+        };
+        let mut cells: Vec<(u64, u32)> = Vec::with_capacity(4 * self.faces.len());
         let mut boxes = Vec::with_capacity(self.faces.len());
         for (f, &[a, b, c]) in self.faces.iter().enumerate() {
             let (pa, pb, pc) = (pos(x, a), pos(x, b), pos(x, c));
@@ -162,7 +169,7 @@ impl SelfRepulsion {
             for i in kl[0]..=kh[0] {
                 for j in kl[1]..=kh[1] {
                     for k in kl[2]..=kh[2] {
-                        cells.push(([i, j, k], f as u32));
+                        cells.push((pack([i, j, k]), f as u32));
                     }
                 }
             }
@@ -171,7 +178,7 @@ impl SelfRepulsion {
         let mut out = Vec::new();
         for v in 0..n {
             let p = pos(x, v);
-            let kv = key(p);
+            let kv = pack(key(p));
             let start = cells.partition_point(|(c, _)| *c < kv);
             for &(c, f) in &cells[start..] {
                 if c != kv {
