@@ -77,6 +77,7 @@ impl Camera {
 }
 
 /// How a layer is coloured.
+#[derive(Clone, Copy)]
 pub enum Paint<'a> {
     /// One colour for the whole mesh.
     Flat([f32; 3]),

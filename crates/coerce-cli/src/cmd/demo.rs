@@ -110,12 +110,25 @@ fn draw_strip(
     faces: &[[usize; 3]],
     items: &[(&[f64], Vec<[f32; 3]>)],
 ) -> anyhow::Result<Image> {
+    let cam = Camera::framing(View::Front, bx, 300, 400);
+    let paints: Vec<(&[f64], Paint)> = items.iter().map(|(x, c)| (*x, Paint::Vertex(c))).collect();
+    draw_strip_with(&cam, bx, body_faces, faces, &paints)
+}
+
+/// The shirt at each of `items` (positions, paint) on the posed body, seen by `cam`, side by
+/// side.
+fn draw_strip_with(
+    cam: &Camera,
+    bx: &[f64],
+    body_faces: &[[usize; 3]],
+    faces: &[[usize; 3]],
+    items: &[(&[f64], Paint)],
+) -> anyhow::Result<Image> {
     let mut strip: Option<Image> = None;
-    for (x, colors) in items {
-        let cam = Camera::framing(View::Front, bx, 300, 400);
+    for (x, paint) in items {
         let mut img = Image::new(cam.width_px, cam.height_px);
         img.draw(
-            &cam,
+            cam,
             &Layer {
                 positions: bx,
                 faces: body_faces,
@@ -123,11 +136,11 @@ fn draw_strip(
             },
         )?;
         img.draw(
-            &cam,
+            cam,
             &Layer {
                 positions: x,
                 faces,
-                paint: Paint::Vertex(colors),
+                paint: *paint,
             },
         )?;
         strip = Some(match strip {
@@ -534,33 +547,12 @@ fn pipeline(
             .collect();
         let cam = Camera::framing(View::Front, &torso, 260, 260);
         let tex = |uv: [f64; 2]| coerce_render::checkerboard(uv, 0.03);
-        let mut strip: Option<Image> = None;
-        for (_, x) in &shots {
-            let mut img = Image::new(cam.width_px, cam.height_px);
-            img.draw(
-                &cam,
-                &Layer {
-                    positions: &bx,
-                    faces: body.faces(),
-                    paint: Paint::Flat([0.8, 0.72, 0.62]),
-                },
-            )?;
-            img.draw(
-                &cam,
-                &Layer {
-                    positions: x,
-                    faces: &g.faces,
-                    paint: Paint::Texture(&g.corner_uv, &tex),
-                },
-            )?;
-            strip = Some(match strip {
-                None => img,
-                Some(s) => s.beside(&img),
-            });
-        }
-        if let Some(s) = strip {
-            s.save_png(&a.out.join("test0_closeup.png"))?;
-        }
+        let paints: Vec<(&[f64], Paint)> = shots
+            .iter()
+            .map(|(_, x)| (&x[..], Paint::Texture(&g.corner_uv, &tex)))
+            .collect();
+        draw_strip_with(&cam, &bx, body.faces(), &g.faces, &paints)?
+            .save_png(&a.out.join("test0_closeup.png"))?;
         if full {
             // Fig. 7: the quasistatic postprocess of the baseline at each μ, beside the truth
             let mut sweep: Vec<(Vec<f64>, String)> =
