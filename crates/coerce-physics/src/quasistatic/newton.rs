@@ -191,11 +191,14 @@ impl QuasistaticLayer {
                 stats.factorizations += 1;
                 self.newton_factor(&x, mu, true, ext).map(|f| (f, false))
             };
+            // right-hand side −g, and the inexact-Newton CG tolerance of the iterative solvers
+            let rhs: Vec<f64> = g.iter().map(|v| -v).collect();
+            let cg_tol = (0.5f64).min(res.sqrt()).max(1e-12);
             match p.solver {
                 LinearSolver::Cholesky => {
                     let (f, exact) = factor(&mut stats, &mut exact_after)?;
                     exact_used = exact;
-                    d = g.iter().map(|v| -v).collect();
+                    d = rhs;
                     self.newton_solve(&f, &mut d);
                     last_exact = if exact_used && res <= 1e-6 && self.lumped.is_none() {
                         Some(f)
@@ -204,8 +207,6 @@ impl QuasistaticLayer {
                     };
                 }
                 LinearSolver::CholeskyReuse => {
-                    let rhs: Vec<f64> = g.iter().map(|v| -v).collect();
-                    let tol = (0.5f64).min(res.sqrt()).max(1e-12);
                     let mut sol = None;
                     if let Some(f) = &reused {
                         let vals = self.hessian_values(&x, mu, !try_exact, ext);
@@ -213,7 +214,7 @@ impl QuasistaticLayer {
                             &self.model.pattern,
                             &vals,
                             &rhs,
-                            tol,
+                            cg_tol,
                             REUSE_CG_ITERATIONS,
                             |r, z| {
                                 z.copy_from_slice(r);
@@ -221,7 +222,7 @@ impl QuasistaticLayer {
                             },
                         );
                         stats.cg_iterations += info.iterations;
-                        if !info.breakdown && info.residual <= tol {
+                        if !info.breakdown && info.residual <= cg_tol {
                             sol = Some(s);
                             exact_used = try_exact;
                         }
@@ -242,9 +243,7 @@ impl QuasistaticLayer {
                 LinearSolver::Pcg => {
                     let vals = self.hessian_values(&x, mu, !try_exact, ext);
                     exact_used = try_exact;
-                    let rhs: Vec<f64> = g.iter().map(|v| -v).collect();
-                    let tol = (0.5f64).min(res.sqrt()).max(1e-12);
-                    let (sol, info) = pcg(&self.model.pattern, &vals, &rhs, tol, 2000);
+                    let (sol, info) = pcg(&self.model.pattern, &vals, &rhs, cg_tol, 2000);
                     stats.cg_iterations += info.iterations;
                     d = sol;
                     last_exact = None;
