@@ -16,8 +16,7 @@ use rayon::prelude::*;
 /// and `n = c/|c|`, `∂n/∂c = (I − n nᵀ)/|c|`; for a covector `γ` on `c`, `b` receives
 /// `e₂ × γ`, the third corner `γ × e₁`, and `a` minus their sum.
 pub fn normal_loss(faces: &[[usize; 3]], r: &[f64], t: &[f64], w: f64, g: &mut [f64]) -> f64 {
-    use glam::DVec3;
-    let p = |x: &[f64], i: usize| DVec3::new(x[3 * i], x[3 * i + 1], x[3 * i + 2]);
+    let p = coerce_mesh::vec3;
     let nf = faces.len().max(1) as f64;
     let mut loss = 0.0;
     for f in faces {

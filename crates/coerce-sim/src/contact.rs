@@ -5,6 +5,7 @@
 //! Hessian is taken as `k_i ∇φ ∇φᵀ` (Gauss–Newton, positive semi-definite). After the solve,
 //! [`BodyContact::project`] moves any vertex still inside the body back onto the surface.
 
+use coerce_mesh::vec3 as pos;
 use coerce_physics::linalg::Mat3;
 use coerce_physics::quasistatic::ExternalPotential;
 use glam::DVec3;
@@ -62,10 +63,6 @@ impl<'a> BodyContact<'a> {
             cache: Default::default(),
         }
     }
-}
-
-fn pos(x: &[f64], i: usize) -> DVec3 {
-    DVec3::new(x[3 * i], x[3 * i + 1], x[3 * i + 2])
 }
 
 impl ExternalPotential for BodyContact<'_> {

@@ -239,13 +239,7 @@ impl Scene {
         let t2 = Instant::now();
         st.final_corrections = self.sim.finalize(&mut x, Some(&posed));
         let pen = (0..x.len() / 3)
-            .map(|i| {
-                -crate::Sdf::eval(
-                    &posed,
-                    glam::DVec3::new(x[3 * i], x[3 * i + 1], x[3 * i + 2]),
-                )
-                .0
-            })
+            .map(|i| -crate::Sdf::eval(&posed, coerce_mesh::vec3(&x, i)).0)
             .fold(0.0, f64::max);
         st.final_speed = last.max_speed;
         st.max_penetration = pen;
@@ -265,7 +259,7 @@ fn trace_stretch(topo: &Topology, rest: &RestState, x: &[f64], body: &dyn crate:
     eprintln!("before the final projection: {over} edges over 1.1");
     for &e in idx.iter().take(8) {
         let [i, j] = topo.edges[e];
-        let p = |k: usize| glam::DVec3::new(x[3 * k], x[3 * k + 1], x[3 * k + 2]);
+        let p = |k: usize| coerce_mesh::vec3(x, k);
         eprintln!(
             "  edge {e} ({i}, {j}) ratio {:.3} at {:.3?}, sdf {:.4} {:.4}",
             r[e],

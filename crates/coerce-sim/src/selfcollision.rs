@@ -7,6 +7,7 @@
 //! apart. It keeps folds and armpits from passing through themselves as long as no vertex
 //! crosses a triangle within one step; it does not untangle an already crossed state.
 
+use coerce_mesh::vec3 as pos;
 use coerce_physics::linalg::Mat3;
 use coerce_physics::quasistatic::ExternalPotential;
 use glam::DVec3;
@@ -22,10 +23,6 @@ pub struct SelfRepulsion {
     pub thickness: f64,
     /// Gauss–Seidel passes.
     pub passes: usize,
-}
-
-fn pos(x: &[f64], i: usize) -> DVec3 {
-    DVec3::new(x[3 * i], x[3 * i + 1], x[3 * i + 2])
 }
 
 /// Barycentric coordinates of the point of triangle `abc` closest to `p`.

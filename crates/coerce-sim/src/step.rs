@@ -2,7 +2,7 @@
 
 use crate::contact::{BodyContact, Sdf};
 use crate::{Result, SimError};
-use coerce_mesh::{RestState, Topology};
+use coerce_mesh::{vec3, RestState, Topology};
 use coerce_physics::linalg::Mat3;
 use coerce_physics::quasistatic::ExternalPotential;
 use coerce_physics::quasistatic::{LinearSolver, Material, Stiffness};
@@ -167,8 +167,8 @@ impl ClothSim {
         let springs = self.layer.model().energy(x) + self.strain.energy(x);
         let mut e = springs;
         for (i, m) in self.masses.iter().enumerate() {
-            let p = DVec3::new(x[3 * i], x[3 * i + 1], x[3 * i + 2]);
-            let w = DVec3::new(v[3 * i], v[3 * i + 1], v[3 * i + 2]);
+            let p = vec3(x, i);
+            let w = vec3(v, i);
             e += 0.5 * m * w.length_squared() - m * self.params.gravity.dot(p);
         }
         e
@@ -251,8 +251,8 @@ impl ClothSim {
         }
         st.max_penetration = pen;
         for i in 0..n {
-            let xi = DVec3::new(xv[3 * i], xv[3 * i + 1], xv[3 * i + 2]);
-            let mut vi = (xi - DVec3::new(x[3 * i], x[3 * i + 1], x[3 * i + 2])) / dt;
+            let xi = vec3(&xv, i);
+            let mut vi = (xi - vec3(x, i)) / dt;
             if let Some(nrm) = normals[i] {
                 st.contacts += 1;
                 let vn = vi.dot(nrm);

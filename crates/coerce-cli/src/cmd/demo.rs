@@ -8,7 +8,7 @@
 //! (Fig. 7) and the μ_i heat map (Fig. 10). Every stage resumes from what the folder already
 //! holds.
 
-use super::eval::{evaluate, markdown, Row};
+use super::eval::{evaluate_outputs, markdown, Output, Row};
 use super::write_text;
 use coerce_body::{BodyModel, Pose, ProceduralBody};
 use coerce_net::prior::Prior;
@@ -33,11 +33,15 @@ pub struct ReproduceArgs {
     #[arg(long, default_value = "results")]
     out: PathBuf,
     /// Epochs of the baseline network.
-    #[arg(long, default_value_t = 100)]
+    #[arg(long, default_value_t = 30)]
     epochs: usize,
     /// Epochs of each prior run (fine-tuned from the baseline).
-    #[arg(long, default_value_t = 20)]
+    #[arg(long, default_value_t = 2)]
     prior_epochs: usize,
+    /// Minibatch size of every run (the same as `coerce train`'s default, so a baseline
+    /// trained with `coerce train` can be put in `OUT/runs/baseline` and reused).
+    #[arg(long, default_value_t = 16)]
+    batch_size: usize,
 }
 
 /// Runs `coerce reproduce`.
@@ -50,7 +54,15 @@ pub fn reproduce(a: ReproduceArgs) -> anyhow::Result<()> {
     if let Some(n) = a.train {
         spec.train = n;
     }
-    pipeline(&a.out, spec, a.epochs, a.prior_epochs, 0.1, true)
+    pipeline(
+        &a.out,
+        spec,
+        a.epochs,
+        a.prior_epochs,
+        a.batch_size,
+        0.1,
+        true,
+    )
 }
 
 /// Arguments of `coerce demo`.
@@ -100,6 +112,55 @@ fn train_run(
         start.elapsed().as_secs_f64()
     );
     Ok(t)
+}
+
+/// Rows saved by `evaluate_cached`, with what they were computed from.
+#[derive(serde::Serialize, serde::Deserialize)]
+struct CachedRows {
+    key: String,
+    rows: Vec<Row>,
+}
+
+/// `evaluate_outputs`, reusing the rows an earlier call saved in `dir/eval_{tag}.json` when
+/// they belong to the same best checkpoint, μ and outputs (so a stopped `reproduce` does not
+/// evaluate again what it already has).
+fn evaluate_cached(
+    t: &Trainer,
+    dir: &Path,
+    tag: &str,
+    mu: &Mu,
+    outputs: &[Output],
+) -> anyhow::Result<Vec<Row>> {
+    let mu_bits: Vec<u64> = match mu {
+        Mu::Global(m) => vec![m.to_bits()],
+        Mu::PerVertex(v) => v.iter().map(|m| m.to_bits()).collect(),
+    };
+    let mut h: u64 = 0xcbf29ce484222325;
+    for b in mu_bits {
+        h = (h ^ b).wrapping_mul(0x100000001b3);
+    }
+    let key = format!(
+        "best epoch {} val {:016x} mu {h:016x} outputs {outputs:?}",
+        t.state.best_epoch,
+        t.state.best_val.to_bits()
+    );
+    let path = dir.join(format!("eval_{tag}.json"));
+    if let Ok(text) = std::fs::read_to_string(&path) {
+        if let Ok(c) = serde_json::from_str::<CachedRows>(&text) {
+            if c.key == key {
+                return Ok(c.rows);
+            }
+        }
+    }
+    let rows = evaluate_outputs(t, mu, outputs)?;
+    write_text(
+        &path,
+        &serde_json::to_string_pretty(&CachedRows {
+            key,
+            rows: rows.clone(),
+        })?,
+    )?;
+    Ok(rows)
 }
 
 /// Front views of the shirt at `items` (positions, per-vertex colours) on the posed body,
@@ -162,6 +223,7 @@ pub fn run(a: Args) -> anyhow::Result<()> {
         DataSpec::demo(),
         a.epochs,
         a.prior_epochs,
+        8,
         a.mu,
         false,
     )
@@ -174,6 +236,7 @@ fn pipeline(
     spec: DataSpec,
     epochs: usize,
     prior_epochs: usize,
+    batch_size: usize,
     mu0: f64,
     full: bool,
 ) -> anyhow::Result<()> {
@@ -187,10 +250,11 @@ fn pipeline(
     std::fs::create_dir_all(&a.out)?;
     let dd = a.out.join("data");
     println!(
-        "[1/5] simulating the demo data set ({} / {} / {} samples of the coarse shirt) into {}",
+        "[1/5] simulating the data set ({} / {} / {} samples of the {} shirt) into {}",
         spec.train,
         spec.val,
         spec.test,
+        spec.garment,
         dd.display()
     );
     let rep = data::generate(&dd, &spec, 0, 1, &|d, n| {
@@ -208,7 +272,7 @@ fn pipeline(
     println!("[2/5] training the baseline network ({} epochs)", a.epochs);
     let base_cfg = TrainConfig {
         epochs: a.epochs,
-        batch_size: 8,
+        batch_size,
         ..TrainConfig::default()
     };
     let base = train_run(
@@ -289,11 +353,20 @@ fn pipeline(
     println!("[4/5] evaluating");
     let mut runs = Vec::new();
     for (key, label, t) in trained {
-        let mu = match t.cfg.mode {
-            Mode::Quasistatic => t.mu(),
-            _ => Mu::Global(a.mu),
+        // only the rows the report reads: each postprocess is one solve per example
+        let (mu, outputs) = match t.cfg.mode {
+            Mode::Baseline => (
+                Mu::Global(a.mu),
+                &[Output::Network, Output::Inextensible, Output::Quasistatic][..],
+            ),
+            Mode::Inextensible => (
+                Mu::Global(a.mu),
+                &[Output::Network, Output::Inextensible][..],
+            ),
+            Mode::Quasistatic => (t.mu(), &[Output::Network, Output::Quasistatic][..]),
         };
-        let rows = evaluate(&t, &mu)?;
+        let rows = evaluate_cached(&t, &runs_dir.join(&key), "report", &mu, outputs)?;
+        println!("      {label}: evaluated");
         runs.push(Run {
             key,
             name: label,
@@ -304,7 +377,19 @@ fn pipeline(
     // the baseline with the quasistatic postprocess at every μ of the table
     let mut post_only: Vec<(f64, Vec<Row>)> = Vec::new();
     for &m in &mus {
-        post_only.push((m, evaluate(&runs[0].trainer, &Mu::Global(m))?));
+        let rows = if m == a.mu {
+            runs[0].rows.clone()
+        } else {
+            evaluate_cached(
+                &runs[0].trainer,
+                &runs_dir.join("baseline"),
+                &format!("quasistatic-mu{m}"),
+                &Mu::Global(m),
+                &[Output::Quasistatic],
+            )?
+        };
+        println!("      baseline + quasistatic postprocess (μ = {m}): evaluated");
+        post_only.push((m, rows));
     }
     println!("[5/5] writing the report");
     let mut md = String::new();

@@ -7,7 +7,7 @@ use coerce_net::train::{errors, Mode, Trainer};
 use coerce_physics::springs::SpringModel;
 use coerce_physics::Mu;
 use rayon::prelude::*;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use std::path::PathBuf;
 
 /// Arguments of `coerce eval`.
@@ -29,7 +29,7 @@ pub struct Args {
 }
 
 /// One row of the evaluation.
-#[derive(Clone, Debug, Serialize)]
+#[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct Row {
     /// train, val or test.
     pub split: String,
@@ -55,8 +55,40 @@ pub struct Row {
     pub solver_failures: usize,
 }
 
+/// The outputs `evaluate_outputs` can measure.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Output {
+    /// The network alone.
+    Network,
+    /// The network followed by the inextensibility postprocess (Eq. 1).
+    Inextensible,
+    /// The network followed by the quasistatic postprocess (Sec. 5).
+    Quasistatic,
+}
+
+impl Output {
+    /// The row label (`Row::output`).
+    pub fn label(self) -> &'static str {
+        match self {
+            Output::Network => "network",
+            Output::Inextensible => "network + inextensible",
+            Output::Quasistatic => "network + quasistatic",
+        }
+    }
+}
+
 /// Evaluates a trained network on every split: alone and followed by each postprocess.
 pub fn evaluate(t: &Trainer, mu: &Mu) -> anyhow::Result<Vec<Row>> {
+    evaluate_outputs(
+        t,
+        mu,
+        &[Output::Network, Output::Inextensible, Output::Quasistatic],
+    )
+}
+
+/// Evaluates a trained network on every split for the chosen outputs only (each
+/// postprocess costs one solve per example, so a caller that needs one row saves the rest).
+pub fn evaluate_outputs(t: &Trainer, mu: &Mu, outputs: &[Output]) -> anyhow::Result<Vec<Row>> {
     let spec = &t.data.meta.spec;
     let g = coerce_sim::data::garment(&spec.garment)?;
     let topo = g.topology()?;
@@ -82,11 +114,13 @@ pub fn evaluate(t: &Trainer, mu: &Mu) -> anyhow::Result<Vec<Row>> {
         for c in idx.chunks(32) {
             preds.extend(t.predict(split, c)?);
         }
-        for (label, prior) in [
-            ("network", None),
-            ("network + inextensible", Some(&inext)),
-            ("network + quasistatic", Some(&qs)),
-        ] {
+        for &o in outputs {
+            let label = o.label();
+            let prior = match o {
+                Output::Network => None,
+                Output::Inextensible => Some(&inext),
+                Output::Quasistatic => Some(&qs),
+            };
             let outs: Vec<anyhow::Result<[f64; 8]>> = preds
                 .par_iter()
                 .enumerate()

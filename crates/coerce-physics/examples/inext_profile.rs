@@ -1,0 +1,32 @@
+//! Profiling driver: the inextensibility forward pass on the 55 × 54 grid of `coerce bench
+//! inextensible`, repeated (`cargo run --release -p coerce-physics --example inext_profile
+//! [repeats]`, e.g. under `perf record`).
+use coerce_mesh::{RestState, Topology};
+use coerce_physics::bench::{grid_sheet, smooth_displacement};
+use coerce_physics::{InextensibilityLayer, InextensibleParams};
+use std::time::Instant;
+
+fn main() {
+    let reps: usize = std::env::args()
+        .nth(1)
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(5);
+    let (nx, ny) = (55, 54);
+    let h = 0.55 / (nx - 1) as f64;
+    let (x, f) = grid_sheet(nx, ny, h);
+    let topo = Topology::new(x.len() / 3, &f).unwrap();
+    let rest = RestState::from_positions(&topo, &f, &x).unwrap();
+    let masses = rest.masses(&topo, &f, 0.15);
+    let layer =
+        InextensibilityLayer::new(&topo, &rest, &masses, InextensibleParams::default()).unwrap();
+    let rh = smooth_displacement(&x, 0.55, 0.3, 7);
+    for _ in 0..reps {
+        let t = Instant::now();
+        let sol = layer.forward(&rh).unwrap();
+        println!(
+            "forward {:.1} ms, {} iterations",
+            t.elapsed().as_secs_f64() * 1e3,
+            sol.stats.iterations
+        );
+    }
+}
