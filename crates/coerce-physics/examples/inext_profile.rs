@@ -20,13 +20,17 @@ fn main() {
     let layer =
         InextensibilityLayer::new(&topo, &rest, &masses, InextensibleParams::default()).unwrap();
     let rh = smooth_displacement(&x, 0.55, 0.3, 7);
+    let g = coerce_physics::bench::random_vec(rh.len(), 3);
     for _ in 0..reps {
         let t = Instant::now();
         let sol = layer.forward(&rh).unwrap();
+        let fw = t.elapsed().as_secs_f64() * 1e3;
+        let t = Instant::now();
+        sol.vjp(&g).unwrap();
         println!(
-            "forward {:.1} ms, {} iterations",
-            t.elapsed().as_secs_f64() * 1e3,
-            sol.stats.iterations
+            "forward {fw:.1} ms, {} iterations; backward {:.1} ms",
+            sol.stats.iterations,
+            t.elapsed().as_secs_f64() * 1e3
         );
     }
 }

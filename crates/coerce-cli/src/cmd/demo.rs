@@ -103,7 +103,30 @@ fn train_run(
         t.model = b.model.clone();
     }
     let start = Instant::now();
-    t.fit(dir, &mut |_| {}, &mut |_, _| {})?;
+    let bar = indicatif::ProgressBar::new(0);
+    bar.set_style(
+        indicatif::ProgressStyle::with_template("      {prefix} {bar:30} {pos}/{len} batches")
+            .unwrap(),
+    );
+    bar.set_prefix(format!("{name}: epoch {}", t.state.epoch + 1));
+    let epochs = t.cfg.epochs;
+    t.fit(
+        dir,
+        &mut |log| {
+            bar.suspend(|| {
+                println!(
+                    "      {name}: epoch {}/{epochs}, val SqrtMSE {:.2} mm ({:.0} s)",
+                    log.epoch, log.val_sqrt_mse_mm, log.seconds
+                )
+            });
+            bar.set_prefix(format!("{name}: epoch {}", log.epoch + 1));
+        },
+        &mut |done, total| {
+            bar.set_length(total as u64);
+            bar.set_position(done as u64);
+        },
+    )?;
+    bar.finish_and_clear();
     t.resume(dir, true)?;
     println!(
         "      {name}: best validation SqrtMSE {:.2} mm at epoch {} ({:.0} s)",

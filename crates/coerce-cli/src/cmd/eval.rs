@@ -104,6 +104,12 @@ pub fn evaluate_outputs(t: &Trainer, mu: &Mu, outputs: &[Output]) -> anyhow::Res
     let qs = Prior::quasistatic(&topo, &rest, masses)?;
     let n = t.n();
     let mut rows = Vec::new();
+    let total: usize = t.data.splits.iter().map(|s| s.len).sum::<usize>() * outputs.len();
+    let bar = indicatif::ProgressBar::new(total as u64);
+    bar.set_style(
+        indicatif::ProgressStyle::with_template("      evaluating {bar:30} {pos}/{len} {msg}")
+            .unwrap(),
+    );
     for (si, split) in t.data.splits.iter().enumerate() {
         if split.len == 0 {
             continue;
@@ -116,6 +122,7 @@ pub fn evaluate_outputs(t: &Trainer, mu: &Mu, outputs: &[Output]) -> anyhow::Res
         }
         for &o in outputs {
             let label = o.label();
+            bar.set_message(format!("{}: {label}", coerce_sim::data::SPLITS[si]));
             let prior = match o {
                 Output::Network => None,
                 Output::Inextensible => Some(&inext),
@@ -129,6 +136,7 @@ pub fn evaluate_outputs(t: &Trainer, mu: &Mu, outputs: &[Output]) -> anyhow::Res
                         None => r.clone(),
                         Some(p) => p.apply(r, mu)?,
                     };
+                    bar.inc(1);
                     let tgt = &split.r_t[3 * n * k..3 * n * (k + 1)];
                     let (s, m) = errors(&x, tgt);
                     let e = springs.energy_terms(&x);
@@ -176,6 +184,7 @@ pub fn evaluate_outputs(t: &Trainer, mu: &Mu, outputs: &[Output]) -> anyhow::Res
             });
         }
     }
+    bar.finish_and_clear();
     Ok(rows)
 }
 

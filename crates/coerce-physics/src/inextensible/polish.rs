@@ -220,7 +220,7 @@ impl InextensibilityLayer {
         let mut nu = vec![0.0; active.len()];
         let mut y = vec![0.0; g.len()];
         let mut prev_cmax = f64::INFINITY;
-        for _ in 0..30 {
+        for _it in 0..30 {
             let mut rhs = g.to_vec();
             for (k, &(e, _)) in active.iter().enumerate() {
                 let [i, j] = self.edges[e];
@@ -243,6 +243,12 @@ impl InextensibilityLayer {
             let ymax = y.iter().fold(0.0f64, |m, v| m.max(v.abs())).max(1e-300);
             // converged, or at the round-off floor of the solve (no more progress)
             if cmax <= 1e-15 * ymax || cmax >= 0.5 * prev_cmax {
+                if std::env::var_os("COERCE_IPM_TRACE").is_some() {
+                    eprintln!(
+                        "tangent solve: {} solves, |Cy| {cmax:.1e} (|y| {ymax:.1e})",
+                        _it + 1
+                    );
+                }
                 break;
             }
             prev_cmax = cmax;
