@@ -411,6 +411,41 @@ fn data_train_eval_predict_end_to_end() {
         assert!(r["sqrt_mse_mm"].as_f64().unwrap() > 0.0);
         assert!(r["max_dist_mm"].as_f64().unwrap() >= r["sqrt_mse_mm"].as_f64().unwrap());
     }
+    // only the rows asked for, with the same numbers
+    let sub = d.join("eval-sub");
+    run_ok(
+        bin()
+            .args([
+                "eval",
+                "--postprocess",
+                "inextensible",
+                "--split",
+                "test",
+                "--run",
+            ])
+            .arg(&run)
+            .arg("--out")
+            .arg(&sub),
+    );
+    let js2: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(sub.join("eval.json")).unwrap()).unwrap();
+    let sub_rows = js2.as_array().unwrap();
+    assert_eq!(sub_rows.len(), 2, "test × (network, inextensible)");
+    for r in sub_rows {
+        assert_eq!(r["split"], "test");
+        let full = rows
+            .iter()
+            .find(|f| f["split"] == "test" && f["output"] == r["output"])
+            .unwrap();
+        assert_eq!(full["sqrt_mse_mm"], r["sqrt_mse_mm"]);
+    }
+    let o = bin()
+        .args(["eval", "--split", "everything", "--run"])
+        .arg(&run)
+        .output()
+        .unwrap();
+    assert!(!o.status.success());
+    assert!(String::from_utf8_lossy(&o.stderr).contains("unknown split"));
     let obj = d.join("shirt.obj");
     run_ok(
         bin()

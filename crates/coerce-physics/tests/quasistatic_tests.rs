@@ -379,3 +379,66 @@ fn regression_isolated_vertex_made_the_hessian_singular() {
         "identity Jacobian for the isolated vertex"
     );
 }
+
+#[test]
+fn regression_compressed_prediction_crept_one_short_newton_step_at_a_time() {
+    // Network outputs are compressed in places (their compression energy is many times the
+    // truth's), and a compressed region must buckle out of plane. The definiteness-fixed
+    // Hessian overestimates the curvature there, so plain Newton steps were too short and the
+    // solve crept: 158 iterations on a `paper` prediction at μ = 1, and past the 200-iteration
+    // limit on the first case below. Extending accepted full steps must converge, in fewer
+    // iterations, to an equilibrium.
+    let solve = |extrapolate: bool, shrink: f64, seed: u64, noise: f64| {
+        let (layer, x) = shirt_layer(QuasistaticParams {
+            extrapolate,
+            ..Default::default()
+        });
+        // shrink the shirt in its plane about its centre, then distort it and add noise
+        let n = x.len() / 3;
+        let c: Vec<f64> = (0..3)
+            .map(|a| (0..n).map(|i| x[3 * i + a]).sum::<f64>() / n as f64)
+            .collect();
+        let mut xs = x.clone();
+        for i in 0..n {
+            for a in 0..2 {
+                xs[3 * i + a] = c[a] + shrink * (x[3 * i + a] - c[a]);
+            }
+        }
+        let mut rh = prediction(&xs, seed);
+        for (v, r) in rh.iter_mut().zip(random_vec(3 * n, seed + 100)) {
+            *v += noise * r;
+        }
+        layer
+            .forward(&rh, &Mu::Global(1.0))
+            .map(|s| (s.r_star.clone(), s.stats.clone()))
+    };
+    // 20 % compression: plain Newton does not converge in 200 iterations
+    let plain = solve(false, 0.8, 3, 0.0);
+    let (_, ext) = solve(true, 0.8, 3, 0.0).expect("extrapolated Newton converges");
+    println!(
+        "20 % compression: plain {}, extrapolated {} iterations (residual {:.1e})",
+        match &plain {
+            Ok((_, s)) => format!("{} iterations", s.newton_iterations),
+            Err(e) => format!("failed ({e})"),
+        },
+        ext.newton_iterations,
+        ext.residual
+    );
+    assert!(ext.converged && ext.residual <= 1e-10);
+    if let Ok((_, p)) = &plain {
+        assert!(ext.newton_iterations < p.newton_iterations);
+    }
+    // 10 % compression and 3 mm noise: both converge, to the same equilibrium
+    let (xp, p) = solve(false, 0.9, 5, 0.003).unwrap();
+    let (xe, e) = solve(true, 0.9, 5, 0.003).unwrap();
+    let dmax = xp
+        .iter()
+        .zip(&xe)
+        .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
+    println!(
+        "10 % compression + noise: plain {} iterations, extrapolated {}; max |Δr*| {dmax:.2e} m",
+        p.newton_iterations, e.newton_iterations
+    );
+    assert!(e.newton_iterations < p.newton_iterations);
+    assert!(dmax < 1e-6, "different equilibria: {dmax:.2e} m");
+}

@@ -139,6 +139,9 @@ impl ClothSim {
             inexact_ok: true,
             solver: params.linear_solver,
             lump_bending: params.lump_bending,
+            // the simulator's steps are dominated by the mass term; kept off so that the data
+            // sets generated before the option existed stay reproducible
+            extrapolate: false,
         };
         Ok(ClothSim {
             layer: QuasistaticLayer::new(topo, rest, masses, qp)?,

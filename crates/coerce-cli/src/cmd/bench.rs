@@ -38,6 +38,14 @@ pub enum Bench {
         /// Write the figures as JSON.
         #[arg(long)]
         json: Option<PathBuf>,
+        /// A prediction of the `paper` shirt (OBJ, vertex order of `coerce garment --preset
+        /// paper`) to use as r̂ instead of the synthetic distortion, e.g.
+        /// docs/bench_inputs/paper_baseline_prediction.obj (a trained network's output).
+        #[arg(long)]
+        input: Option<PathBuf>,
+        /// Turn off the extrapolation of full Newton steps (QuasistaticParams::extrapolate).
+        #[arg(long)]
+        no_extrapolate: bool,
     },
 }
 
@@ -164,11 +172,31 @@ pub fn run(b: Bench) -> anyhow::Result<()> {
                 write_text(&p, &serde_json::to_string_pretty(&rows)?)?;
             }
         }
-        Bench::Quasistatic { repeat, json: out } => {
+        Bench::Quasistatic {
+            repeat,
+            json: out,
+            input,
+            no_extrapolate,
+        } => {
             let mut inst = instances(true)?.remove(0);
-            // a network-like input: the inflated shirt with a smooth distortion
-            inst.x = tshirt(TShirtPreset::Paper)?.pillow_positions(0.1);
-            let rh = smooth_displacement(&inst.x, inst.size, 0.15, 3);
+            let rh = match &input {
+                Some(path) => {
+                    let m = coerce_mesh::obj::read_obj(path)?.mesh()?;
+                    anyhow::ensure!(
+                        m.n_vertices() == inst.topo.n_vertices,
+                        "{} has {} vertices, the paper shirt {}",
+                        path.display(),
+                        m.n_vertices(),
+                        inst.topo.n_vertices
+                    );
+                    m.positions
+                }
+                None => {
+                    // a synthetic input: the inflated shirt with a smooth distortion
+                    inst.x = tshirt(TShirtPreset::Paper)?.pillow_positions(0.1);
+                    smooth_displacement(&inst.x, inst.size, 0.15, 3)
+                }
+            };
             let mut rows = Vec::new();
             println!("| solver | μ | Newton its | factorizations | forward ms | backward ms | one factorization ms | forward / factorization | backward / factorization |");
             println!("|---|---|---|---|---|---|---|---|---|");
@@ -183,6 +211,7 @@ pub fn run(b: Bench) -> anyhow::Result<()> {
                     &inst.masses,
                     QuasistaticParams {
                         solver,
+                        extrapolate: !no_extrapolate,
                         ..Default::default()
                     },
                 )?;
@@ -191,7 +220,16 @@ pub fn run(b: Bench) -> anyhow::Result<()> {
                     let mut last = None;
                     for _ in 0..repeat {
                         let t = Instant::now();
-                        let sol = layer.forward(&rh, &Mu::Global(mu))?;
+                        let sol = match layer.forward(&rh, &Mu::Global(mu)) {
+                            Ok(s) => s,
+                            Err(e) => {
+                                // a failure is a result of the benchmark, not its end
+                                println!("| {solver:?} | {mu} | failed: {e} | | | | | | |");
+                                rows.push(json!({"solver": format!("{solver:?}"), "mu": mu,
+                                    "error": e.to_string()}));
+                                break;
+                            }
+                        };
                         f.push(t.elapsed().as_secs_f64());
                         let t = Instant::now();
                         sol.vjp(&rh)?;
@@ -202,7 +240,7 @@ pub fn run(b: Bench) -> anyhow::Result<()> {
                         fac.push(t.elapsed().as_secs_f64());
                         last = Some(sol.stats.clone());
                     }
-                    let s = last.unwrap();
+                    let Some(s) = last else { continue };
                     let (fm, bm, cm) = (median(f), median(bw), median(fac));
                     println!(
                         "| {solver:?} | {mu} | {} | {} | {:.1} | {:.2} | {:.1} | {:.1} | {:.2} |",

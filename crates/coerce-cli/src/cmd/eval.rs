@@ -26,6 +26,22 @@ pub struct Args {
     /// Where to write eval.md, eval.csv and eval.json (default: the run folder).
     #[arg(long)]
     out: Option<PathBuf>,
+    /// Postprocesses to measure besides the network alone (repeatable; default both). Each
+    /// costs one solve per example: the quasistatic one takes seconds per `paper` prediction.
+    #[arg(long, value_enum)]
+    postprocess: Vec<PostArg>,
+    /// Splits to evaluate (repeatable: train, val, test; default all).
+    #[arg(long)]
+    split: Vec<String>,
+}
+
+/// A postprocess named on the command line.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum PostArg {
+    /// The inextensibility postprocess.
+    Inextensible,
+    /// The quasistatic postprocess.
+    Quasistatic,
 }
 
 /// One row of the evaluation.
@@ -77,18 +93,26 @@ impl Output {
     }
 }
 
-/// Evaluates a trained network on every split: alone and followed by each postprocess.
-pub fn evaluate(t: &Trainer, mu: &Mu) -> anyhow::Result<Vec<Row>> {
-    evaluate_outputs(
-        t,
-        mu,
-        &[Output::Network, Output::Inextensible, Output::Quasistatic],
-    )
-}
-
 /// Evaluates a trained network on every split for the chosen outputs only (each
 /// postprocess costs one solve per example, so a caller that needs one row saves the rest).
 pub fn evaluate_outputs(t: &Trainer, mu: &Mu, outputs: &[Output]) -> anyhow::Result<Vec<Row>> {
+    evaluate_splits(t, mu, outputs, &[])
+}
+
+/// [`evaluate_outputs`] on the named splits only (all when `splits` is empty).
+pub fn evaluate_splits(
+    t: &Trainer,
+    mu: &Mu,
+    outputs: &[Output],
+    splits: &[String],
+) -> anyhow::Result<Vec<Row>> {
+    for s in splits {
+        anyhow::ensure!(
+            coerce_sim::data::SPLITS.contains(&s.as_str()),
+            "unknown split {s:?} (train, val, test)"
+        );
+    }
+    let wanted = |name: &str| splits.is_empty() || splits.iter().any(|s| s == name);
     let spec = &t.data.meta.spec;
     let g = coerce_sim::data::garment(&spec.garment)?;
     let topo = g.topology()?;
@@ -104,17 +128,25 @@ pub fn evaluate_outputs(t: &Trainer, mu: &Mu, outputs: &[Output]) -> anyhow::Res
     let qs = Prior::quasistatic(&topo, &rest, masses)?;
     let n = t.n();
     let mut rows = Vec::new();
-    let total: usize = t.data.splits.iter().map(|s| s.len).sum::<usize>() * outputs.len();
+    let total: usize = t
+        .data
+        .splits
+        .iter()
+        .enumerate()
+        .filter(|(si, _)| wanted(coerce_sim::data::SPLITS[*si]))
+        .map(|(_, s)| s.len)
+        .sum::<usize>()
+        * outputs.len();
     let bar = indicatif::ProgressBar::new(total as u64);
     bar.set_style(
         indicatif::ProgressStyle::with_template("      evaluating {bar:30} {pos}/{len} {msg}")
             .unwrap(),
     );
     for (si, split) in t.data.splits.iter().enumerate() {
-        if split.len == 0 {
+        let name = coerce_sim::data::SPLITS[si];
+        if split.len == 0 || !wanted(name) {
             continue;
         }
-        let name = coerce_sim::data::SPLITS[si];
         let idx: Vec<usize> = (0..split.len).collect();
         let mut preds = Vec::new();
         for c in idx.chunks(32) {
@@ -244,7 +276,14 @@ pub fn run_mu(t: &Trainer, mu: Option<f64>) -> Mu {
 pub fn run(a: Args) -> anyhow::Result<()> {
     let t = super::train::load_run_with(&a.run, a.data.as_deref())?;
     let mu = run_mu(&t, a.mu);
-    let rows = evaluate(&t, &mu)?;
+    let mut outputs = vec![Output::Network];
+    if a.postprocess.is_empty() || a.postprocess.contains(&PostArg::Inextensible) {
+        outputs.push(Output::Inextensible);
+    }
+    if a.postprocess.is_empty() || a.postprocess.contains(&PostArg::Quasistatic) {
+        outputs.push(Output::Quasistatic);
+    }
+    let rows = evaluate_splits(&t, &mu, &outputs, &a.split)?;
     let out = a.out.unwrap_or_else(|| a.run.clone());
     let md = format!(
         "# Evaluation of {}\n\nMode {:?}, μ of the quasistatic postprocess {}.\n\n{}",

@@ -69,6 +69,11 @@ pub struct QuasistaticParams {
     /// the simulator, whose forces that matter (gravity) are tiny against the stiffness-based
     /// force scale of `tolerance`.
     pub acceleration_tolerance: Option<f64>,
+    /// Extend an accepted full Newton step taken with the definiteness-fixed Hessian by
+    /// doubling it (up to 16×) while the energy keeps decreasing. Network outputs are full of
+    /// compressed, still-buckling regions where the fixed Hessian overestimates the curvature
+    /// and plain Newton creeps (150+ iterations on a `paper` prediction at μ = 1).
+    pub extrapolate: bool,
 }
 
 impl Default for QuasistaticParams {
@@ -81,6 +86,7 @@ impl Default for QuasistaticParams {
             inexact_ok: false,
             lump_bending: false,
             acceleration_tolerance: None,
+            extrapolate: true,
         }
     }
 }

@@ -4,7 +4,10 @@
 //! 2005: compressed springs lose their negative transverse stiffness), which is always SPD
 //! thanks to the zero-length springs. Close to it (relative residual below 1e-4) the exact
 //! Hessian is tried, for quadratic convergence; if it is not positive definite the fixed one
-//! is used again.
+//! is used again. An accepted full step with the fixed Hessian is extended by doubling while
+//! the energy keeps falling ([`super::QuasistaticParams::extrapolate`]): in compressed regions
+//! that still have to buckle, the fixed Hessian's curvature is too high and its steps too
+//! short.
 //!
 //! Setting `COERCE_NEWTON_TRACE` prints every iteration (residual, step, Hessian used, energy)
 //! to stderr.
@@ -29,6 +32,9 @@ pub trait ExternalPotential: Sync {
     /// `−K` off the diagonal. `K` must be positive semi-definite. None by default.
     fn add_edge_hessian(&self, _x: &[f64], _add: &mut dyn FnMut(usize, &crate::linalg::Mat3)) {}
 }
+
+/// Doublings of an accepted full step tried by [`QuasistaticParams::extrapolate`].
+const MAX_EXTRAPOLATIONS: usize = 4;
 
 /// CG iterations allowed with a kept factorization before it is replaced by a fresh one.
 const REUSE_CG_ITERATIONS: usize = 12;
@@ -288,6 +294,27 @@ impl QuasistaticLayer {
                     break;
                 }
                 alpha *= 0.5;
+            }
+            // A full step that the definiteness fix made too short (a compressed region still
+            // buckling: its true curvature is below the fixed Hessian's) is extended while the
+            // energy keeps falling; otherwise such regions creep by one short step per
+            // factorization.
+            if accepted && alpha == 1.0 && p.extrapolate && !exact_used {
+                for _ in 0..MAX_EXTRAPOLATIONS {
+                    let a2 = 2.0 * alpha;
+                    let trial: Vec<f64> = x
+                        .iter()
+                        .zip(&d)
+                        .map(|(a, b)| a + (a2 - alpha) * b)
+                        .collect();
+                    let et = self.total_energy(&trial, r_hat, mu, ext);
+                    if !(et < e) || (e - et).abs() <= 1e-12 * e.abs() {
+                        break;
+                    }
+                    x = trial;
+                    e = et;
+                    alpha = a2;
+                }
             }
             if !accepted {
                 // at round-off level the energy cannot decrease any more
