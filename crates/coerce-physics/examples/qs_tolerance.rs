@@ -1,6 +1,6 @@
 //! How the quasistatic solve's tolerance trades iterations for accuracy on a given
 //! prediction: `cargo run --release -p coerce-physics --example qs_tolerance REST.obj PRED.obj
-//! [mu]`. Prints Newton iterations, time and the distance to the tightest solve.
+//! [mu] [density]`. Prints Newton iterations, time and the distance to the tightest solve.
 use coerce_mesh::obj::read_obj;
 use coerce_physics::{Mu, QuasistaticLayer, QuasistaticParams};
 use std::time::Instant;
@@ -16,6 +16,7 @@ fn main() {
         .mesh()
         .unwrap();
     let mu: f64 = args.get(3).and_then(|s| s.parse().ok()).unwrap_or(1.0);
+    let density: f64 = args.get(4).and_then(|s| s.parse().ok()).unwrap_or(1.0);
     let mut sols = Vec::new();
     for (tol, extrapolate) in [
         (1e-10, true),
@@ -31,8 +32,8 @@ fn main() {
             extrapolate,
             ..Default::default()
         };
-        let l =
-            QuasistaticLayer::from_rest_mesh(&rest.positions, &rest.faces, 1.0, params).unwrap();
+        let l = QuasistaticLayer::from_rest_mesh(&rest.positions, &rest.faces, density, params)
+            .unwrap();
         let t = Instant::now();
         let s = l.forward(&pred.positions, &Mu::Global(mu)).unwrap();
         let ms = t.elapsed().as_secs_f64() * 1e3;

@@ -442,3 +442,44 @@ fn regression_compressed_prediction_crept_one_short_newton_step_at_a_time() {
     assert!(e.newton_iterations < p.newton_iterations);
     assert!(dmax < 1e-6, "different equilibria: {dmax:.2e} m");
 }
+
+#[test]
+fn shifted_exact_hessian_reaches_a_local_minimum_in_fewer_iterations() {
+    use coerce_physics::quasistatic::NewtonMatrix;
+    // the 20 %-compressed case of the test above
+    let run = |newton_matrix| {
+        let (layer, x) = shirt_layer(QuasistaticParams {
+            newton_matrix,
+            ..Default::default()
+        });
+        let n = x.len() / 3;
+        let c: Vec<f64> = (0..3)
+            .map(|a| (0..n).map(|i| x[3 * i + a]).sum::<f64>() / n as f64)
+            .collect();
+        let mut xs = x.clone();
+        for i in 0..n {
+            for a in 0..2 {
+                xs[3 * i + a] = c[a] + 0.8 * (x[3 * i + a] - c[a]);
+            }
+        }
+        let rh = prediction(&xs, 3);
+        let s = layer.forward(&rh, &Mu::Global(1.0)).unwrap();
+        // a minimum, not a saddle: the exact Hessian at the solution is SPD
+        let h = layer.factor_hessian_at(&s.r_star, &vec![1.0; n]);
+        (s.stats.clone(), h.is_ok())
+    };
+    let (fix, fix_min) = run(NewtonMatrix::DefinitenessFix);
+    let (shift, shift_min) = run(NewtonMatrix::ShiftedExact);
+    println!(
+        "definiteness fix: {} iterations, {} factorizations, E {:.6e}; shifted exact: {} iterations, {} factorizations, E {:.6e}",
+        fix.newton_iterations,
+        fix.factorizations,
+        fix.energy.total(),
+        shift.newton_iterations,
+        shift.factorizations,
+        shift.energy.total()
+    );
+    assert!(fix.converged && shift.converged && shift.residual <= 1e-10);
+    assert!(fix_min && shift_min, "ended at a saddle");
+    assert!(shift.newton_iterations < fix.newton_iterations);
+}

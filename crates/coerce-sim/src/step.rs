@@ -142,6 +142,7 @@ impl ClothSim {
             // the simulator's steps are dominated by the mass term; kept off so that the data
             // sets generated before the option existed stay reproducible
             extrapolate: false,
+            newton_matrix: coerce_physics::quasistatic::NewtonMatrix::DefinitenessFix,
         };
         Ok(ClothSim {
             layer: QuasistaticLayer::new(topo, rest, masses, qp)?,

@@ -46,6 +46,9 @@ pub enum Bench {
         /// Turn off the extrapolation of full Newton steps (QuasistaticParams::extrapolate).
         #[arg(long)]
         no_extrapolate: bool,
+        /// Newton matrix NewtonMatrix::ShiftedExact instead of the definiteness fix.
+        #[arg(long)]
+        shifted: bool,
     },
 }
 
@@ -177,6 +180,7 @@ pub fn run(b: Bench) -> anyhow::Result<()> {
             json: out,
             input,
             no_extrapolate,
+            shifted,
         } => {
             let mut inst = instances(true)?.remove(0);
             let rh = match &input {
@@ -212,6 +216,11 @@ pub fn run(b: Bench) -> anyhow::Result<()> {
                     QuasistaticParams {
                         solver,
                         extrapolate: !no_extrapolate,
+                        newton_matrix: if shifted {
+                            coerce_physics::quasistatic::NewtonMatrix::ShiftedExact
+                        } else {
+                            coerce_physics::quasistatic::NewtonMatrix::DefinitenessFix
+                        },
                         ..Default::default()
                     },
                 )?;

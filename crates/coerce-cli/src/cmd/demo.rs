@@ -92,11 +92,19 @@ struct Run {
 fn train_run(
     name: &str,
     cfg: TrainConfig,
-    ds: &DataSet,
+    (ds, data_dir): (&DataSet, &Path),
     dir: &Path,
     init: Option<&Trainer>,
 ) -> anyhow::Result<Trainer> {
     let mut t = Trainer::new(cfg, ds.clone())?;
+    // like `coerce train`: the run folder names its data, so `coerce eval --run` works on it
+    std::fs::create_dir_all(dir)?;
+    write_text(
+        &dir.join("data.json"),
+        &serde_json::to_string_pretty(&serde_json::json!({
+            "data": std::fs::canonicalize(data_dir)?.display().to_string()
+        }))?,
+    )?;
     if Trainer::has_checkpoint(dir) {
         t.resume(dir, false)?;
     } else if let Some(b) = init {
@@ -301,7 +309,7 @@ fn pipeline(
     let base = train_run(
         "baseline",
         base_cfg.clone(),
-        &ds,
+        (&ds, &dd),
         &runs_dir.join("baseline"),
         None,
     )?;
@@ -367,7 +375,7 @@ fn pipeline(
         let t = train_run(
             label,
             prior_cfg(*mode, *mu, *learn),
-            &ds,
+            (&ds, &dd),
             &runs_dir.join(key),
             Some(&trained[0].2),
         )?;

@@ -74,6 +74,28 @@ pub struct QuasistaticParams {
     /// compressed, still-buckling regions where the fixed Hessian overestimates the curvature
     /// and plain Newton creeps (150+ iterations on a `paper` prediction at μ = 1).
     pub extrapolate: bool,
+    /// The Newton matrix far from the solution (close to it the exact Hessian is always tried
+    /// first).
+    pub newton_matrix: NewtonMatrix,
+}
+
+/// The SPD matrix of a Newton step where the exact Hessian may be indefinite.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum NewtonMatrix {
+    /// The per-spring definiteness fix of Teran et al. 2005: a compressed spring's negative
+    /// transverse stiffness `k (1 − l̄/l)(I − n nᵀ)` is dropped. Always SPD (the zero-length
+    /// springs), but where a compressed region still has to buckle it overestimates the
+    /// curvature, and Newton creeps.
+    DefinitenessFix,
+    /// The exact Hessian plus `τ · diag(k_i)` (`k_i` the summed spring stiffness at vertex
+    /// `i`), with the smallest `τ` that factors, adapted across iterations (÷3 after a
+    /// success, ×10 after a failure; after six failures the definiteness fix is used). Keeps
+    /// the negative curvature that drives buckling; only with the Cholesky solvers (PCG falls
+    /// back to the definiteness fix), at the price of a failed factorization now and then.
+    /// About half the iterations of the fix on network outputs, but it may end in another
+    /// local minimum than the fix would, and neighbouring inputs may end in different ones
+    /// (a finite-difference check of dE/dμ failed at 3e-5): not the default.
+    ShiftedExact,
 }
 
 impl Default for QuasistaticParams {
@@ -87,6 +109,7 @@ impl Default for QuasistaticParams {
             lump_bending: false,
             acceleration_tolerance: None,
             extrapolate: true,
+            newton_matrix: NewtonMatrix::DefinitenessFix,
         }
     }
 }

@@ -12,7 +12,7 @@
 //! Setting `COERCE_NEWTON_TRACE` prints every iteration (residual, step, Hessian used, energy)
 //! to stderr.
 
-use super::{LinearSolver, QuasistaticLayer, QuasistaticStats};
+use super::{LinearSolver, NewtonMatrix, QuasistaticLayer, QuasistaticStats};
 use crate::linalg::{pcg, pcg_with, Llt};
 use crate::{PhysicsError, Result};
 use std::time::Instant;
@@ -33,7 +33,15 @@ pub trait ExternalPotential: Sync {
     fn add_edge_hessian(&self, _x: &[f64], _add: &mut dyn FnMut(usize, &crate::linalg::Mat3)) {}
 }
 
-/// Doublings of an accepted full step tried by [`QuasistaticParams::extrapolate`].
+/// First relative shift τ of [`NewtonMatrix::ShiftedExact`] (times each vertex's summed
+/// spring stiffness k_i); divided by 3 after each SPD factorization, multiplied by 10 after
+/// each failed one.
+const INITIAL_SHIFT: f64 = 1e-2;
+const MIN_SHIFT: f64 = 1e-8;
+/// Shifts tried per iteration before falling back to the definiteness fix.
+const MAX_SHIFTS: usize = 6;
+
+/// Doublings of an accepted full step tried by [`super::QuasistaticParams::extrapolate`].
 const MAX_EXTRAPOLATIONS: usize = 4;
 
 /// CG iterations allowed with a kept factorization before it is replaced by a fresh one.
@@ -153,6 +161,8 @@ impl QuasistaticLayer {
         let mut exact_after = 0usize;
         // the factorization kept as a preconditioner (LinearSolver::CholeskyReuse)
         let mut reused: Option<Llt> = None;
+        // the relative shift of NewtonMatrix::ShiftedExact, adapted across iterations
+        let tau = std::cell::Cell::new(INITIAL_SHIFT);
         for it in 0..p.max_iterations {
             let g = self.gradient(&x, r_hat, mu, ext);
             let res = g.iter().fold(0.0f64, |m, v| m.max(v.abs())) / fscale;
@@ -187,6 +197,31 @@ impl QuasistaticLayer {
             // a fresh factorization: the exact Hessian when it is tried and positive
             // definite, the definiteness-fixed one otherwise
             let factor = |stats: &mut QuasistaticStats, exact_after: &mut usize| {
+                if p.newton_matrix == NewtonMatrix::ShiftedExact
+                    && self.lumped.is_none()
+                    && !try_exact
+                {
+                    // the exact Hessian plus the smallest shift τ·diag(k_i) found SPD
+                    let base = self.hessian_values(&x, mu, false, ext);
+                    for _ in 0..MAX_SHIFTS {
+                        let mut v = base.clone();
+                        let t = tau.get();
+                        for i in 0..self.model.n {
+                            self.model.pattern.add_diag_scalar(
+                                &mut v,
+                                i,
+                                t * self.vertex_stiffness[i],
+                            );
+                        }
+                        stats.factorizations += 1;
+                        if let Ok(f) = self.symbolic.factor(&v) {
+                            tau.set((t / 3.0).max(MIN_SHIFT));
+                            return Ok((f, false));
+                        }
+                        tau.set(t * 10.0);
+                    }
+                    // no SPD shift found: the definiteness fix below
+                }
                 if try_exact {
                     stats.factorizations += 1;
                     if let Ok(f) = self.newton_factor(&x, mu, false, ext) {
