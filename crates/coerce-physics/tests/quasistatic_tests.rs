@@ -380,6 +380,26 @@ fn regression_isolated_vertex_made_the_hessian_singular() {
     );
 }
 
+/// A prediction with compressed regions: the shirt `x` shrunk in its plane by `shrink` about its
+/// centre, distorted like [`prediction`], plus uniform noise of amplitude `noise` (m).
+fn compressed_prediction(x: &[f64], shrink: f64, seed: u64, noise: f64) -> Vec<f64> {
+    let n = x.len() / 3;
+    let c: Vec<f64> = (0..3)
+        .map(|a| (0..n).map(|i| x[3 * i + a]).sum::<f64>() / n as f64)
+        .collect();
+    let mut xs = x.to_vec();
+    for i in 0..n {
+        for a in 0..2 {
+            xs[3 * i + a] = c[a] + shrink * (x[3 * i + a] - c[a]);
+        }
+    }
+    let mut rh = prediction(&xs, seed);
+    for (v, r) in rh.iter_mut().zip(random_vec(3 * n, seed + 100)) {
+        *v += noise * r;
+    }
+    rh
+}
+
 #[test]
 fn regression_compressed_prediction_crept_one_short_newton_step_at_a_time() {
     // Network outputs are compressed in places (their compression energy is many times the
@@ -393,21 +413,7 @@ fn regression_compressed_prediction_crept_one_short_newton_step_at_a_time() {
             extrapolate,
             ..Default::default()
         });
-        // shrink the shirt in its plane about its centre, then distort it and add noise
-        let n = x.len() / 3;
-        let c: Vec<f64> = (0..3)
-            .map(|a| (0..n).map(|i| x[3 * i + a]).sum::<f64>() / n as f64)
-            .collect();
-        let mut xs = x.clone();
-        for i in 0..n {
-            for a in 0..2 {
-                xs[3 * i + a] = c[a] + shrink * (x[3 * i + a] - c[a]);
-            }
-        }
-        let mut rh = prediction(&xs, seed);
-        for (v, r) in rh.iter_mut().zip(random_vec(3 * n, seed + 100)) {
-            *v += noise * r;
-        }
+        let rh = compressed_prediction(&x, shrink, seed, noise);
         layer
             .forward(&rh, &Mu::Global(1.0))
             .map(|s| (s.r_star.clone(), s.stats.clone()))
@@ -453,16 +459,7 @@ fn shifted_exact_hessian_reaches_a_local_minimum_in_fewer_iterations() {
             ..Default::default()
         });
         let n = x.len() / 3;
-        let c: Vec<f64> = (0..3)
-            .map(|a| (0..n).map(|i| x[3 * i + a]).sum::<f64>() / n as f64)
-            .collect();
-        let mut xs = x.clone();
-        for i in 0..n {
-            for a in 0..2 {
-                xs[3 * i + a] = c[a] + 0.8 * (x[3 * i + a] - c[a]);
-            }
-        }
-        let rh = prediction(&xs, 3);
+        let rh = compressed_prediction(&x, 0.8, 3, 0.0);
         let s = layer.forward(&rh, &Mu::Global(1.0)).unwrap();
         // a minimum, not a saddle: the exact Hessian at the solution is SPD
         let h = layer.factor_hessian_at(&s.r_star, &vec![1.0; n]);
