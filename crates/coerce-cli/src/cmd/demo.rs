@@ -162,18 +162,12 @@ fn evaluate_cached(
     mu: &Mu,
     outputs: &[Output],
 ) -> anyhow::Result<Vec<Row>> {
-    let mu_bits: Vec<u64> = match mu {
-        Mu::Global(m) => vec![m.to_bits()],
-        Mu::PerVertex(v) => v.iter().map(|m| m.to_bits()).collect(),
-    };
-    let mut h: u64 = 0xcbf29ce484222325;
-    for b in mu_bits {
-        h = (h ^ b).wrapping_mul(0x100000001b3);
-    }
+    // f64's Debug form round-trips, so equal strings mean equal μ
     let key = format!(
-        "best epoch {} val {:016x} mu {h:016x} outputs {outputs:?}",
+        "best epoch {} val {:016x} mu {} outputs {outputs:?}",
         t.state.best_epoch,
-        t.state.best_val.to_bits()
+        t.state.best_val.to_bits(),
+        coerce_sim::data::fingerprint(&format!("{mu:?}"))
     );
     let path = dir.join(format!("eval_{tag}.json"));
     if let Ok(text) = std::fs::read_to_string(&path) {

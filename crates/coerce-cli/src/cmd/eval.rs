@@ -154,7 +154,7 @@ pub fn evaluate_splits(
         }
         for &o in outputs {
             let label = o.label();
-            bar.set_message(format!("{}: {label}", coerce_sim::data::SPLITS[si]));
+            bar.set_message(format!("{name}: {label}"));
             let prior = match o {
                 Output::Network => None,
                 Output::Inextensible => Some(&inext),

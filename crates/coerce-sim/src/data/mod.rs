@@ -153,8 +153,13 @@ pub struct Meta {
 /// A fingerprint (FNV-1a of their printed form) of simulator parameters: a resumed or sharded
 /// job refuses to add samples made with other parameters to a data set.
 pub fn simulator_fingerprint(p: &SimParams) -> String {
+    fingerprint(&format!("{p:?}"))
+}
+
+/// FNV-1a of `text`, as 16 hex digits: a cheap, stable key for "made from the same inputs".
+pub fn fingerprint(text: &str) -> String {
     let mut h: u64 = 0xcbf2_9ce4_8422_2325;
-    for b in format!("{p:?}").bytes() {
+    for b in text.bytes() {
         h ^= b as u64;
         h = h.wrapping_mul(0x0100_0000_01b3);
     }
