@@ -3,6 +3,11 @@
 //! quasistatic equilibrium r*(r̂, μ) (Sec. 5), and the gradient of that loss with respect to
 //! r̂ (and μ) through the layers' vector–Jacobian products (Eqs. 7–11, 14–16). The examples of
 //! a batch run in parallel.
+//!
+//! The quasistatic solve is nonconvex and, on network outputs, long (tens of Newton iterations,
+//! docs/BENCHMARKS.md): [`WarmStarts`] keeps each training example's last equilibrium so that
+//! the next epoch's solve of the same example starts there, where its prediction has moved
+//! little.
 
 use crate::{NetError, Result};
 use coerce_mesh::{RestState, Topology};
@@ -10,6 +15,8 @@ use coerce_physics::inextensible::{InextensibilityLayer, InextensibleParams};
 use coerce_physics::quasistatic::QuasistaticParams;
 use coerce_physics::{Mu, QuasistaticLayer};
 use rayon::prelude::*;
+use std::path::Path;
+use std::sync::Mutex;
 
 /// The face-normal loss of [31]: `w · mean_f ‖n_f(r) − n_f(t)‖²` with `n_f` the unit normal
 /// of face `f`, and its gradient with respect to `r` added to `g`. With `c = (b − a) × (c − a)`
@@ -68,6 +75,130 @@ pub struct ExampleGrad {
     pub g_mu_i: Vec<f64>,
     /// Solver time (s).
     pub seconds: f64,
+    /// Solver iterations (Newton or interior-point; 0 without a layer).
+    pub iterations: usize,
+    /// Whether the solve started from a kept solution (and converged from it).
+    pub warm: bool,
+}
+
+/// One kept solution per example (f32, empty = none), for warm-starting the quasistatic solve
+/// of the same example in the next epoch. Stored in single precision: a start only, the solve
+/// converges from it to its tolerance; the same values are written to and read from
+/// checkpoints, so a resumed run starts exactly where the uninterrupted one would.
+pub struct WarmStarts {
+    slots: Mutex<Vec<Vec<f32>>>,
+}
+
+const WARM_MAGIC: &[u8; 8] = b"COEWARM1";
+
+impl WarmStarts {
+    /// `count` empty slots.
+    pub fn new(count: usize) -> WarmStarts {
+        WarmStarts {
+            slots: Mutex::new(vec![Vec::new(); count]),
+        }
+    }
+
+    fn lock(&self) -> std::sync::MutexGuard<'_, Vec<Vec<f32>>> {
+        self.slots.lock().unwrap_or_else(|e| e.into_inner())
+    }
+
+    /// Number of slots.
+    pub fn len(&self) -> usize {
+        self.lock().len()
+    }
+
+    /// Whether there are no slots.
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// How many slots hold a solution.
+    pub fn filled(&self) -> usize {
+        self.lock().iter().filter(|v| !v.is_empty()).count()
+    }
+
+    /// The kept solution of example `k`, if any.
+    pub fn get(&self, k: usize) -> Option<Vec<f64>> {
+        let s = self.lock();
+        s.get(k)
+            .filter(|v| !v.is_empty())
+            .map(|v| v.iter().map(|&x| x as f64).collect())
+    }
+
+    /// Keeps `r` for example `k` (an empty `r` clears the slot).
+    pub fn set(&self, k: usize, r: &[f64]) {
+        if let Some(slot) = self.lock().get_mut(k) {
+            *slot = r.iter().map(|&x| x as f32).collect();
+        }
+    }
+
+    /// Writes the slots to `path` atomically: magic, slot count (u64), then per slot its length
+    /// (u64) and values (f32), little-endian.
+    pub fn write(&self, path: &Path) -> Result<()> {
+        let s = self.lock();
+        let total: usize = s.iter().map(|v| 8 + 4 * v.len()).sum();
+        let mut out = Vec::with_capacity(16 + total);
+        out.extend_from_slice(WARM_MAGIC);
+        out.extend_from_slice(&(s.len() as u64).to_le_bytes());
+        for v in s.iter() {
+            out.extend_from_slice(&(v.len() as u64).to_le_bytes());
+            for x in v {
+                out.extend_from_slice(&x.to_le_bytes());
+            }
+        }
+        coerce_mesh::obj::write_atomic(path, &out).map_err(|e| NetError::Io {
+            path: path.display().to_string(),
+            msg: e.to_string(),
+        })
+    }
+
+    /// Reads what [`WarmStarts::write`] wrote; `count` slots of `len` values each (or empty)
+    /// are expected, anything else is an error naming the file.
+    pub fn read(path: &Path, count: usize, len: usize) -> Result<WarmStarts> {
+        let bad = |msg: String| NetError::Io {
+            path: path.display().to_string(),
+            msg,
+        };
+        let b = std::fs::read(path).map_err(|e| bad(e.to_string()))?;
+        let mut at = 0usize;
+        let mut take = |n: usize| -> Result<&[u8]> {
+            let r = b
+                .get(at..at + n)
+                .ok_or_else(|| bad(format!("truncated at byte {at}")))?;
+            at += n;
+            Ok(r)
+        };
+        if take(8)? != WARM_MAGIC {
+            return Err(bad("not a warm-start file".into()));
+        }
+        let u64_at = |s: &[u8]| u64::from_le_bytes(s.try_into().unwrap_or([0; 8])) as usize;
+        let c = u64_at(take(8)?);
+        if c != count {
+            return Err(bad(format!("{c} slots, expected {count}")));
+        }
+        let mut slots = Vec::with_capacity(count);
+        for k in 0..count {
+            let l = u64_at(take(8)?);
+            if l != 0 && l != len {
+                return Err(bad(format!("slot {k} holds {l} values, expected {len}")));
+            }
+            let v: Vec<f32> = take(4 * l)?
+                .chunks_exact(4)
+                .map(|c| f32::from_le_bytes([c[0], c[1], c[2], c[3]]))
+                .collect();
+            if v.iter().any(|x| !x.is_finite()) {
+                return Err(bad(format!("slot {k} holds a non-finite value")));
+            }
+            slots.push(v);
+        }
+        if at != b.len() {
+            return Err(bad(format!("{} bytes after the last slot", b.len() - at)));
+        }
+        Ok(WarmStarts {
+            slots: Mutex::new(slots),
+        })
+    }
 }
 
 impl Prior {
@@ -112,17 +243,20 @@ impl Prior {
 
     /// Loss and gradient for one example (the vertex loss only).
     pub fn example(&self, r_hat: &[f64], r_t: &[f64], mu: &Mu) -> Result<ExampleGrad> {
-        self.example_with(r_hat, r_t, mu, None)
+        self.example_with(r_hat, r_t, mu, None, None)
     }
 
     /// Loss and gradient for one example, with the face-normal loss of weight `w` on the same
-    /// output when `normals = Some((faces, w))`.
+    /// output when `normals = Some((faces, w))`. The quasistatic solve starts from `init` when
+    /// given (a kept solution), and from r̂ when that fails or when `init` is `None`; the other
+    /// layers ignore `init`.
     pub fn example_with(
         &self,
         r_hat: &[f64],
         r_t: &[f64],
         mu: &Mu,
         normals: Option<(&[[usize; 3]], f64)>,
+        init: Option<&[f64]>,
     ) -> Result<ExampleGrad> {
         if r_hat.len() != r_t.len() {
             return Err(NetError::Input(format!(
@@ -149,22 +283,32 @@ impl Prior {
             }
             (loss, g)
         };
-        let (r, loss, g_r_hat, g_mu_i) = match self {
+        let mut warm = false;
+        let (r, loss, g_r_hat, g_mu_i, iterations) = match self {
             Prior::None => {
                 let (loss, g) = loss_grad(r_hat);
-                (r_hat.to_vec(), loss, g, Vec::new())
+                (r_hat.to_vec(), loss, g, Vec::new(), 0)
             }
             Prior::Inextensible(l) => {
                 let sol = l.forward(r_hat)?;
                 let (loss, g) = loss_grad(&sol.r_star);
                 let gr = sol.vjp(&g)?;
-                (sol.r_star, loss, gr, Vec::new())
+                let it = sol.stats.iterations;
+                (sol.r_star, loss, gr, Vec::new(), it)
             }
             Prior::Quasistatic(l) => {
-                let sol = l.forward(r_hat, mu)?;
+                let from_init = init.map(|x| l.forward_from(r_hat, mu, x));
+                let sol = match from_init {
+                    Some(Ok(s)) => {
+                        warm = true;
+                        s
+                    }
+                    _ => l.forward(r_hat, mu)?,
+                };
                 let (loss, g) = loss_grad(&sol.r_star);
                 let gr = sol.vjp(&g)?;
-                (sol.r_star.clone(), loss, gr.r_hat, gr.mu_i)
+                let it = sol.stats.newton_iterations;
+                (sol.r_star.clone(), loss, gr.r_hat, gr.mu_i, it)
             }
         };
         Ok(ExampleGrad {
@@ -173,22 +317,71 @@ impl Prior {
             g_r_hat,
             g_mu_i,
             seconds: t.elapsed().as_secs_f64(),
+            iterations,
+            warm,
         })
     }
 
-    /// [`Prior::example`] over a batch, in parallel; one result per example (a solver that
-    /// fails on one example does not fail the batch).
+    /// [`Prior::apply`] starting the quasistatic solve from `init` when given (falling back to
+    /// r̂ when that fails); returns the output and the solver iterations.
+    pub fn apply_from(
+        &self,
+        r_hat: &[f64],
+        mu: &Mu,
+        init: Option<&[f64]>,
+    ) -> Result<(Vec<f64>, usize)> {
+        Ok(match self {
+            Prior::None => (r_hat.to_vec(), 0),
+            Prior::Inextensible(l) => {
+                let s = l.forward(r_hat)?;
+                (s.r_star, s.stats.iterations)
+            }
+            Prior::Quasistatic(l) => {
+                let s = match init.map(|x| l.forward_from(r_hat, mu, x)) {
+                    Some(Ok(s)) => s,
+                    _ => l.forward(r_hat, mu)?,
+                };
+                (s.r_star, s.stats.newton_iterations)
+            }
+        })
+    }
+
+    /// Whether [`WarmStarts`] change anything for this layer (only the quasistatic solve takes
+    /// a start).
+    pub fn takes_warm_starts(&self) -> bool {
+        matches!(self, Prior::Quasistatic(_))
+    }
+
+    /// [`Prior::example_with`] over a batch, in parallel; one result per example (a solver that
+    /// fails on one example does not fail the batch). With `warm = Some((starts, ids))`, example
+    /// `j` starts from the kept solution of slot `ids[j]` and its result is kept there (a
+    /// failure clears the slot).
     pub fn batch(
         &self,
         r_hats: &[Vec<f64>],
         r_ts: &[&[f64]],
         mu: &Mu,
         normals: Option<(&[[usize; 3]], f64)>,
+        warm: Option<(&WarmStarts, &[usize])>,
     ) -> Vec<Result<ExampleGrad>> {
-        r_hats
+        let warm = warm.filter(|_| self.takes_warm_starts());
+        let inits: Vec<Option<Vec<f64>>> = (0..r_hats.len())
+            .map(|j| warm.and_then(|(w, ids)| w.get(ids[j])))
+            .collect();
+        let out: Vec<Result<ExampleGrad>> = r_hats
             .par_iter()
             .zip(r_ts.par_iter())
-            .map(|(a, b)| self.example_with(a, b, mu, normals))
-            .collect()
+            .zip(inits.par_iter())
+            .map(|((a, b), i)| self.example_with(a, b, mu, normals, i.as_deref()))
+            .collect();
+        if let Some((w, ids)) = warm {
+            for (j, r) in out.iter().enumerate() {
+                match r {
+                    Ok(g) => w.set(ids[j], &g.r),
+                    Err(_) => w.set(ids[j], &[]),
+                }
+            }
+        }
+        out
     }
 }

@@ -9,10 +9,15 @@
 //! (weights, optimizer state, epoch, μ and its optimizer state) are written to a fresh folder
 //! and swapped in by renames, and a run resumes from its last checkpoint. Same seed, same
 //! weights: initialization is seeded and the batch order comes from `(seed, epoch)`.
+//!
+//! With the quasistatic prior, each training and validation example's equilibrium is kept
+//! ([`WarmStarts`]) and the next epoch's solve of that example starts from it
+//! ([`TrainConfig::warm_start`]); the kept solutions are part of the checkpoint, so resuming
+//! stays exact.
 
 use crate::model::{ClothNet, MapTensors, NetConfig};
 use crate::pattern::PatternMap;
-use crate::prior::Prior;
+use crate::prior::{Prior, WarmStarts};
 use crate::{NetError, Result};
 use burn::module::Module;
 use burn::optim::{AdamConfig, GradientsParams, ModuleOptimizer, OptimizerRecord};
@@ -83,6 +88,14 @@ pub struct TrainConfig {
     /// float type is switched for the whole process).
     #[serde(default)]
     pub f64: bool,
+    /// Quasistatic prior: start each example's solve from its equilibrium of the previous
+    /// epoch (falling back to r̂ when that fails). Off: every solve starts from r̂.
+    #[serde(default = "yes")]
+    pub warm_start: bool,
+}
+
+fn yes() -> bool {
+    true
 }
 
 impl Default for TrainConfig {
@@ -108,6 +121,7 @@ impl Default for TrainConfig {
                 panels: 0,
             },
             f64: false,
+            warm_start: true,
         }
     }
 }
@@ -153,6 +167,12 @@ pub struct EpochLog {
     /// Training examples whose physics solve failed this epoch (left out of their batch).
     #[serde(default)]
     pub solver_failures: usize,
+    /// Mean solver iterations per training example this epoch (Newton or interior-point).
+    #[serde(default)]
+    pub mean_iterations: f64,
+    /// Training examples whose solve started from a kept solution this epoch.
+    #[serde(default)]
+    pub warm_started: usize,
 }
 
 /// SqrtMSE and MaxDist of one prediction (m): `sqrt(mean_i ‖r_i − t_i‖²)`, `max_i ‖r_i − t_i‖`.
@@ -188,6 +208,13 @@ pub struct Trainer {
     device: Device,
     targets: Vec<Vec<f32>>,
     failures: std::sync::atomic::AtomicUsize,
+    /// Kept equilibria of the training examples (warm starts).
+    pub warm_train: WarmStarts,
+    /// Kept equilibria of the validation examples.
+    pub warm_val: WarmStarts,
+    /// Solver iterations, solves and warm-started solves of training examples since the last
+    /// epoch's log.
+    counts: [std::sync::atomic::AtomicUsize; 3],
 }
 
 fn io(path: &Path, e: impl std::fmt::Display) -> NetError {
@@ -231,6 +258,8 @@ impl Trainer {
             Mode::Quasistatic => Prior::quasistatic(&topo, &rest, &data.masses)?,
         };
         let map = PatternMap::for_dataset(&data, r);
+        let data_val_len = data.splits.get(1).map_or(0, |s| s.len);
+        let data_train_len = data.splits[0].len;
         let device = crate::device(cfg.f64)?;
         device.seed(cfg.seed);
         let model = ClothNet::new(&cfg.net, &device);
@@ -295,6 +324,9 @@ impl Trainer {
             device,
             targets,
             failures: std::sync::atomic::AtomicUsize::new(0),
+            warm_train: WarmStarts::new(data_train_len),
+            warm_val: WarmStarts::new(data_val_len),
+            counts: Default::default(),
         })
     }
 
@@ -504,8 +536,17 @@ impl Trainer {
         // mean is over the others)
         let normals = (self.cfg.normal_loss_weight > 0.0)
             .then_some((&self.data.faces[..], self.cfg.normal_loss_weight));
-        let results = self.prior.batch(&r_hats, &r_ts, &mu, normals);
+        let warm = self.cfg.warm_start.then_some((&self.warm_train, idx));
+        let results = self.prior.batch(&r_hats, &r_ts, &mu, normals, warm);
         let failed = results.iter().filter(|r| r.is_err()).count();
+        {
+            use std::sync::atomic::Ordering::Relaxed;
+            for r in results.iter().flatten() {
+                self.counts[0].fetch_add(r.iterations, Relaxed);
+                self.counts[1].fetch_add(1, Relaxed);
+                self.counts[2].fetch_add(r.warm as usize, Relaxed);
+            }
+        }
         if failed == b {
             return Err(results.into_iter().find_map(|r| r.err()).unwrap());
         }
@@ -515,6 +556,8 @@ impl Trainer {
             g_r_hat: vec![0.0; 3 * n],
             g_mu_i: Vec::new(),
             seconds: 0.0,
+            iterations: 0,
+            warm: false,
         };
         let grads: Vec<crate::prior::ExampleGrad> = results
             .into_iter()
@@ -565,6 +608,18 @@ impl Trainer {
     /// Mean SqrtMSE and MaxDist (m) of the mode's output (r̂, or the layer's result) over
     /// `split`.
     pub fn evaluate(&self, split: &Split, through_prior: bool) -> Result<(f64, f64)> {
+        self.evaluate_warm(split, through_prior, None)
+    }
+
+    /// [`Trainer::evaluate`], the quasistatic solves starting from (and keeping their results
+    /// in) `warm`, one slot per example of `split`.
+    pub fn evaluate_warm(
+        &self,
+        split: &Split,
+        through_prior: bool,
+        warm: Option<&WarmStarts>,
+    ) -> Result<(f64, f64)> {
+        let warm = warm.filter(|w| w.len() == split.len && self.prior.takes_warm_starts());
         let n = self.n();
         let mu = self.mu();
         let (mut s, mut m) = (0.0, 0.0);
@@ -574,12 +629,17 @@ impl Trainer {
             let outs: Vec<Result<Vec<f64>>> = {
                 use rayon::prelude::*;
                 rh.par_iter()
-                    .map(|r| {
-                        if through_prior {
-                            self.prior.apply(r, &mu)
-                        } else {
-                            Ok(r.clone())
+                    .zip(chunk.par_iter())
+                    .map(|(r, &k)| {
+                        if !through_prior {
+                            return Ok(r.clone());
                         }
+                        let init = warm.and_then(|w| w.get(k));
+                        let out = self.prior.apply_from(r, &mu, init.as_deref());
+                        if let Some(w) = warm {
+                            w.set(k, out.as_ref().map_or(&[][..], |o| &o.0[..]));
+                        }
+                        out.map(|o| o.0)
                     })
                     .collect()
             };
@@ -644,7 +704,8 @@ impl Trainer {
             let through = self.cfg.mode != Mode::Baseline;
             let val = &self.data.splits[1];
             let (vs, vm) = if val.len > 0 {
-                self.evaluate(val, through)?
+                let warm = self.cfg.warm_start.then_some(&self.warm_val);
+                self.evaluate_warm(val, through, warm)?
             } else {
                 (f64::NAN, f64::NAN)
             };
@@ -659,6 +720,13 @@ impl Trainer {
                 physics_seconds: phys,
                 examples_per_second: steps as f64 / secs,
                 solver_failures: self.failures.swap(0, std::sync::atomic::Ordering::Relaxed),
+                mean_iterations: {
+                    let take =
+                        |i: usize| self.counts[i].swap(0, std::sync::atomic::Ordering::Relaxed);
+                    let (it, solves) = (take(0), take(1));
+                    it as f64 / solves.max(1) as f64
+                },
+                warm_started: self.counts[2].swap(0, std::sync::atomic::Ordering::Relaxed),
             };
             let better = !(1e3 * vs >= self.state.best_val);
             if better {
@@ -693,6 +761,10 @@ impl Trainer {
                     .map_err(|e| io(&tmp, format!("{e:?}")))?;
             }
             write_json(&tmp.join("state.json"), &self.state)?;
+            if with_optim && self.keeps_warm_starts() {
+                self.warm_train.write(&tmp.join("warm_train.bin"))?;
+                self.warm_val.write(&tmp.join("warm_val.bin"))?;
+            }
             let fin = dir.join(name);
             let old = dir.join(format!(".{name}.old"));
             let _ = std::fs::remove_dir_all(&old);
@@ -758,7 +830,26 @@ impl Trainer {
                 std::mem::replace(&mut self.optim, AdamConfig::new().init()).load_record(o);
         }
         self.state = read_json(&c.join("state.json"))?;
+        if !best && self.keeps_warm_starts() {
+            // checkpoints from before warm starts have none: the next solves start cold
+            let len = 3 * self.n();
+            for (name, split, slot) in [
+                ("warm_train.bin", 0, &mut self.warm_train),
+                ("warm_val.bin", 1, &mut self.warm_val),
+            ] {
+                let p = c.join(name);
+                if p.exists() {
+                    let count = self.data.splits.get(split).map_or(0, |s| s.len);
+                    *slot = WarmStarts::read(&p, count, len)?;
+                }
+            }
+        }
         Ok(())
+    }
+
+    /// Whether this run keeps (and checkpoints) warm starts.
+    fn keeps_warm_starts(&self) -> bool {
+        self.cfg.warm_start && self.prior.takes_warm_starts()
     }
 
     /// Whether `dir` holds a checkpoint to resume from.

@@ -182,3 +182,84 @@ fn learned_mu_moves_toward_the_value_that_minimizes_validation_error() {
     );
     assert!(e1 < 0.3 * e0);
 }
+
+#[test]
+fn warm_starts_cut_the_newton_iterations_of_later_epochs() {
+    // the same run with and without warm starts: the first epoch is identical (nothing is kept
+    // yet), later epochs start every training example from its previous equilibrium and need
+    // fewer Newton iterations, for the same validation error
+    let base = std::env::temp_dir().join(format!("coerce-net-warm-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&base);
+    let data = synthetic(6, 3);
+    let mut logs = Vec::new();
+    for warm in [false, true] {
+        let mut cfg = tiny(Mode::Quasistatic);
+        cfg.epochs = 3;
+        cfg.mu = 0.1;
+        cfg.warm_start = warm;
+        let mut t = Trainer::new(cfg, data.clone()).unwrap();
+        let mut l = Vec::new();
+        t.fit(
+            &base.join(format!("{warm}")),
+            &mut |e| l.push(e.clone()),
+            &mut |_, _| {},
+        )
+        .unwrap();
+        assert_eq!(
+            t.warm_train.filled(),
+            if warm { t.data.splits[0].len } else { 0 }
+        );
+        logs.push(l);
+    }
+    let (cold, warm) = (&logs[0], &logs[1]);
+    for (c, w) in cold.iter().zip(warm) {
+        println!(
+            "epoch {}: Newton iterations per example cold {:.2}, warm {:.2} ({} warm-started); val SqrtMSE {:.4} / {:.4} mm",
+            c.epoch, c.mean_iterations, w.mean_iterations, w.warm_started, c.val_sqrt_mse_mm, w.val_sqrt_mse_mm
+        );
+    }
+    assert_eq!(cold[0].mean_iterations, warm[0].mean_iterations);
+    assert_eq!(cold[0].warm_started, 0);
+    assert_eq!(warm[0].warm_started, 0);
+    assert!(cold[0].mean_iterations > 2.0);
+    for e in 1..3 {
+        assert_eq!(warm[e].warm_started, 6);
+        assert_eq!(cold[e].warm_started, 0);
+        assert!(
+            warm[e].mean_iterations < 0.7 * cold[e].mean_iterations,
+            "epoch {}: {} vs {}",
+            e + 1,
+            warm[e].mean_iterations,
+            cold[e].mean_iterations
+        );
+        let rel =
+            (warm[e].val_sqrt_mse_mm - cold[e].val_sqrt_mse_mm).abs() / cold[e].val_sqrt_mse_mm;
+        assert!(rel < 1e-3, "epoch {}: validation differs by {rel:e}", e + 1);
+    }
+    let _ = std::fs::remove_dir_all(&base);
+}
+
+#[test]
+fn a_truncated_warm_start_file_is_an_error_naming_it() {
+    use coerce_net::prior::WarmStarts;
+    let dir = std::env::temp_dir().join(format!("coerce-net-warmfile-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let p = dir.join("warm.bin");
+    let w = WarmStarts::new(3);
+    w.set(1, &[1.0, 2.0, 3.0]);
+    w.write(&p).unwrap();
+    let back = WarmStarts::read(&p, 3, 3).unwrap();
+    assert_eq!(back.get(1), Some(vec![1.0, 2.0, 3.0]));
+    assert_eq!(back.get(0), None);
+    assert_eq!(back.filled(), 1);
+    // wrong expectations and a cut file are errors that name the file
+    for (count, len) in [(4, 3), (3, 6)] {
+        let e = WarmStarts::read(&p, count, len).err().unwrap().to_string();
+        assert!(e.contains("warm.bin"), "{e}");
+    }
+    let b = std::fs::read(&p).unwrap();
+    std::fs::write(&p, &b[..b.len() - 2]).unwrap();
+    let e = WarmStarts::read(&p, 3, 3).err().unwrap().to_string();
+    assert!(e.contains("truncated") && e.contains("warm.bin"), "{e}");
+    let _ = std::fs::remove_dir_all(&dir);
+}

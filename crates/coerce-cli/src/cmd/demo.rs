@@ -122,8 +122,13 @@ fn train_run(
         dir,
         &mut |log| {
             bar.suspend(|| {
+                let its = if log.mean_iterations > 0.0 {
+                    format!(", {:.1} solver iterations per example", log.mean_iterations)
+                } else {
+                    String::new()
+                };
                 println!(
-                    "      {name}: epoch {}/{epochs}, val SqrtMSE {:.2} mm ({:.0} s)",
+                    "      {name}: epoch {}/{epochs}, val SqrtMSE {:.2} mm ({:.0} s{its})",
                     log.epoch, log.val_sqrt_mse_mm, log.seconds
                 )
             });

@@ -62,6 +62,10 @@ pub struct TrainArgs {
     /// Strain limit ε of the inextensibility prior.
     #[arg(long, default_value_t = 0.1)]
     eps: f64,
+    /// Quasistatic prior: start every solve from the prediction instead of from the example's
+    /// equilibrium of the previous epoch.
+    #[arg(long)]
+    cold_start: bool,
 }
 
 pub fn mode(s: &str) -> anyhow::Result<Mode> {
@@ -97,6 +101,7 @@ pub fn train(a: TrainArgs) -> anyhow::Result<()> {
         normal_loss_weight: a.normal_loss,
         seed: a.seed,
         max_train: a.max_train,
+        warm_start: !a.cold_start,
         ..TrainConfig::default()
     };
     cfg.net.resolution = a.resolution;
@@ -138,14 +143,16 @@ pub fn train(a: TrainArgs) -> anyhow::Result<()> {
         &mut |log| {
             bar.suspend(|| {
                 println!(
-                "epoch {}/{epochs}: train {:.2} mm, val SqrtMSE {:.2} mm MaxDist {:.2} mm, μ {:.4}, {:.1} ex/s ({:.0}% in physics)",
+                "epoch {}/{epochs}: train {:.2} mm, val SqrtMSE {:.2} mm MaxDist {:.2} mm, μ {:.4}, {:.1} ex/s ({:.0}% in physics, {:.1} solver iterations per example, {} warm-started)",
                 log.epoch,
                 log.train_sqrt_mse_mm,
                 log.val_sqrt_mse_mm,
                 log.val_max_dist_mm,
                 log.mu,
                 log.examples_per_second,
-                100.0 * log.physics_seconds / log.seconds / rayon::current_num_threads() as f64
+                100.0 * log.physics_seconds / log.seconds / rayon::current_num_threads() as f64,
+                log.mean_iterations,
+                log.warm_started
             );
             });
             bar.set_prefix(format!("{}", log.epoch + 1));
