@@ -1,5 +1,10 @@
 //! Sparse Cholesky `A = L Lᵀ` through faer: symbolic analysis (AMD ordering, elimination tree,
 //! supernodes) once per pattern, numeric factorization per matrix.
+//!
+//! The pattern is permuted once, at analysis, into the fill-reducing order and faer is given
+//! that permuted pattern with the identity ordering. Each factorization then only gathers the
+//! values into place (one indexed copy), where a symbolic object holding the ordering would
+//! have faer rebuild the permuted matrix, pattern included, on every call.
 
 use super::BlockPattern;
 use crate::{PhysicsError, Result};
@@ -17,8 +22,13 @@ use faer::{Conj, MatMut, Par, Side};
 #[derive(Debug)]
 pub struct SymbolicLlt {
     symbolic: SymbolicCholesky<usize>,
+    /// The lower triangle of `P A Pᵀ` (P the fill-reducing ordering), rows sorted per column.
     col_ptr: Vec<usize>,
     row_idx: Vec<usize>,
+    /// `gather[k]`: the index, in the pattern's own value order, of permuted value `k`.
+    gather: Vec<usize>,
+    /// `fwd[k]`: the original unknown at permuted position `k`.
+    fwd: Vec<usize>,
 }
 
 /// A numeric factorization produced by [`SymbolicLlt::factor`].
@@ -81,19 +91,53 @@ impl SymbolicLlt {
     pub fn new(p: &BlockPattern) -> Result<Self> {
         let n = 3 * p.n_vertices();
         let (fwd, inv) = block_amd(p)?;
-        let sym = SymbolicSparseColMatRef::new_checked(n, n, p.col_ptr(), None, p.row_idx());
-        let perm = faer::perm::PermRef::new_checked(&fwd, &inv, n);
+        // the lower triangle of P A Pᵀ: entry (r, c), r ≥ c, of A lands at
+        // (max(inv r, inv c), min(inv r, inv c))
+        let (cp, ri) = (p.col_ptr(), p.row_idx());
+        let mut entries: Vec<(usize, usize, usize)> = Vec::with_capacity(ri.len());
+        for c in 0..n {
+            for (k, &r) in ri.iter().enumerate().take(cp[c + 1]).skip(cp[c]) {
+                let (a, b) = (inv[r], inv[c]);
+                entries.push((a.min(b), a.max(b), k));
+            }
+        }
+        entries.sort_unstable();
+        let mut col_ptr = vec![0usize; n + 1];
+        for &(c, _, _) in &entries {
+            col_ptr[c + 1] += 1;
+        }
+        for c in 0..n {
+            col_ptr[c + 1] += col_ptr[c];
+        }
+        let row_idx: Vec<usize> = entries.iter().map(|e| e.1).collect();
+        let gather: Vec<usize> = entries.iter().map(|e| e.2).collect();
+        // with the identity ordering faer's symbolic analysis reads its input as the upper
+        // triangle whatever the side (the numeric factorization takes the lower one): give it
+        // the transpose
+        let mut upper: Vec<(usize, usize)> = entries.iter().map(|e| (e.1, e.0)).collect();
+        upper.sort_unstable();
+        let mut up_ptr = vec![0usize; n + 1];
+        for &(c, _) in &upper {
+            up_ptr[c + 1] += 1;
+        }
+        for c in 0..n {
+            up_ptr[c + 1] += up_ptr[c];
+        }
+        let up_idx: Vec<usize> = upper.iter().map(|e| e.1).collect();
+        let sym = SymbolicSparseColMatRef::new_checked(n, n, &up_ptr, None, &up_idx);
         let symbolic = factorize_symbolic_cholesky(
             sym,
             Side::Lower,
-            SymmetricOrdering::Custom(perm),
+            SymmetricOrdering::Identity,
             CholeskySymbolicParams::default(),
         )
         .map_err(|e| PhysicsError::Factorization(format!("symbolic analysis: {e:?}")))?;
         Ok(SymbolicLlt {
             symbolic,
-            col_ptr: p.col_ptr().to_vec(),
-            row_idx: p.row_idx().to_vec(),
+            col_ptr,
+            row_idx,
+            gather,
+            fwd,
         })
     }
 
@@ -106,9 +150,17 @@ impl SymbolicLlt {
     /// matrix is not numerically positive definite.
     pub fn factor(&self, values: &[f64]) -> Result<Llt> {
         let n = self.symbolic.nrows();
+        if values.len() != self.gather.len() {
+            return Err(PhysicsError::Factorization(format!(
+                "{} values for a pattern of {}",
+                values.len(),
+                self.gather.len()
+            )));
+        }
+        let permuted: Vec<f64> = self.gather.iter().map(|&k| values[k]).collect();
         let a = SparseColMatRef::new(
             SymbolicSparseColMatRef::new_checked(n, n, &self.col_ptr, None, &self.row_idx),
-            values,
+            &permuted[..],
         );
         let mut l_values = vec![0.0; self.symbolic.len_val()];
         let req = self
@@ -135,7 +187,11 @@ impl SymbolicLlt {
         let req = self.symbolic.solve_in_place_scratch::<f64>(1, Par::Seq);
         let mut buf = MemBuffer::new(req);
         let l = LltRef::new(&self.symbolic, &llt.l_values);
-        let m = MatMut::from_column_major_slice_mut(rhs, n, 1);
+        let mut y: Vec<f64> = self.fwd.iter().map(|&k| rhs[k]).collect();
+        let m = MatMut::from_column_major_slice_mut(&mut y, n, 1);
         l.solve_in_place_with_conj(Conj::No, m, Par::Seq, MemStack::new(&mut buf));
+        for (k, &o) in self.fwd.iter().enumerate() {
+            rhs[o] = y[k];
+        }
     }
 }
