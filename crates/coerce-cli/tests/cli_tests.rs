@@ -271,6 +271,71 @@ fn project_quasistatic_contract() {
 }
 
 #[test]
+fn quasistatic_warm_start_from_a_previous_result() {
+    // the next frame of an animation: a slightly moved prediction, solved from the previous
+    // frame's result, reaches the equilibrium that a cold solve reaches, in fewer iterations
+    let dir = tmp("qs_init");
+    let (rest, pred, _) = inputs(&dir, 4);
+    let g = tshirt(TShirtPreset::Coarse).unwrap();
+    let p1 = read_obj(&pred).unwrap().positions;
+    let p2 = smooth_displacement(&p1, 0.6, 0.01, 9);
+    let pred2 = dir.join("pred2.obj");
+    write_obj(&pred2, &g.obj_data(&p2)).unwrap();
+    let solve = |input: &Path, out: &str, init: Option<&Path>| {
+        let (o, st) = (dir.join(out), dir.join(format!("{out}.json")));
+        let mut c = bin();
+        c.args(["project", "quasistatic", "--mu", "0.1", "--rest"])
+            .arg(&rest)
+            .arg("--input")
+            .arg(input)
+            .arg("--out")
+            .arg(&o)
+            .arg("--stats-json")
+            .arg(&st);
+        if let Some(i) = init {
+            c.arg("--init").arg(i);
+        }
+        run_ok(&mut c);
+        let s: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(&st).unwrap()).unwrap();
+        (read_obj(&o).unwrap().positions, s)
+    };
+    let (_, _) = solve(&pred, "frame1.obj", None);
+    let (cold, sc) = solve(&pred2, "frame2_cold.obj", None);
+    let (warm, sw) = solve(&pred2, "frame2_warm.obj", Some(&dir.join("frame1.obj")));
+    let its = |s: &serde_json::Value| s["newton_iterations"].as_u64().unwrap();
+    let diff = cold
+        .iter()
+        .zip(&warm)
+        .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
+    println!(
+        "Newton iterations cold {}, warm {}; largest difference {diff:.2e} m",
+        its(&sc),
+        its(&sw)
+    );
+    assert_eq!(sw["warm_start"], serde_json::json!(true));
+    assert_eq!(sc["warm_start"], serde_json::json!(false));
+    assert!(its(&sw) < its(&sc));
+    assert!(diff < 1e-6, "{diff}");
+    // a start with other faces is refused
+    let small = dir.join("small.obj");
+    std::fs::write(&small, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n").unwrap();
+    let o = bin()
+        .args(["project", "quasistatic", "--mu", "0.1", "--rest"])
+        .arg(&rest)
+        .arg("--input")
+        .arg(&pred2)
+        .arg("--out")
+        .arg(dir.join("x.obj"))
+        .arg("--init")
+        .arg(&small)
+        .output()
+        .unwrap();
+    assert!(!o.status.success());
+    assert!(String::from_utf8_lossy(&o.stderr).contains("--init"));
+}
+
+#[test]
 fn bad_input_gives_clear_errors() {
     let dir = tmp("bad");
     let (rest, pred, _) = inputs(&dir, 3);

@@ -55,6 +55,12 @@ pub enum Project {
         /// preconditioner of CG across iterations) or pcg (block-Jacobi).
         #[arg(long, default_value = "cholesky")]
         solver: String,
+        /// Start Newton from this mesh (same faces) instead of from the input: e.g. the
+        /// previous frame's result when postprocessing an animation, or a previous solve of a
+        /// nearby prediction. The equilibrium is a local minimum: another start may reach
+        /// another one.
+        #[arg(long)]
+        init: Option<PathBuf>,
     },
 }
 
@@ -227,8 +233,26 @@ pub fn run(p: Project) -> anyhow::Result<()> {
             k_bend,
             k_axial,
             solver,
+            init,
         } => {
             let l = load(&io)?;
+            let start = match &init {
+                Some(p) => {
+                    let m =
+                        read_obj(p).with_context(|| format!("reading --init {}", p.display()))?;
+                    if m.positions.len() != l.input.positions.len() || m.faces != l.input.faces {
+                        bail!(
+                            "--init has {} vertices and {} triangles, --input {} and {} (the faces must be the same)",
+                            m.positions.len() / 3,
+                            m.faces.len(),
+                            l.input.positions.len() / 3,
+                            l.input.faces.len()
+                        );
+                    }
+                    m.positions
+                }
+                None => l.input.positions.clone(),
+            };
             if !(mu > 0.0 && mu.is_finite()) {
                 bail!("--mu must be a positive number, got {mu}");
             }
@@ -252,7 +276,7 @@ pub fn run(p: Project) -> anyhow::Result<()> {
             };
             let layer = QuasistaticLayer::new(&l.topo, &l.rest_state, &l.masses, params)?;
             let sol = layer
-                .forward(&l.input.positions, &Mu::Global(mu))
+                .forward_from(&l.input.positions, &Mu::Global(mu), &start)
                 .context("the quasistatic solve failed")?;
             let st = &sol.stats;
             let (mut loss, mut grad, mut dmu, mut bwd) = (None, None, None, 0.0);
@@ -293,6 +317,7 @@ pub fn run(p: Project) -> anyhow::Result<()> {
                 "dE_dmu": dmu,
                 "loss": loss,
                 "mu": mu,
+                "warm_start": init.is_some(),
                 "vertices": l.topo.n_vertices,
                 "edges": l.topo.edges.len(),
             });
