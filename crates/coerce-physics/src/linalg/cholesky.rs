@@ -195,3 +195,58 @@ impl SymbolicLlt {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::linalg::Mat3;
+
+    /// The factor of the permuted pattern solves the matrix in the caller's order. Random,
+    /// non-symmetric 3×3 off-diagonal blocks on an irregular pattern (edges and bending pairs)
+    /// catch a gather or a transposition done wrong.
+    #[test]
+    fn solve_through_the_permuted_pattern_matches_the_matrix() {
+        let (x, f) = crate::bench::grid_sheet(9, 7, 0.1);
+        let topo = coerce_mesh::Topology::new(x.len() / 3, &f).unwrap();
+        let mut pairs = topo.edges.clone();
+        pairs.extend(topo.hinges.iter().map(|h| [h.cd[0], h.cd[1]]));
+        let p = BlockPattern::new(topo.n_vertices, &pairs);
+        let s = SymbolicLlt::new(&p).unwrap();
+        let mut v = vec![0.0; p.nnz()];
+        let mut seed = 1u64;
+        let mut rnd = || {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (seed >> 33) as f64 / (1u64 << 31) as f64 - 0.5
+        };
+        for e in 0..pairs.len() {
+            let mut b: Mat3 = [[0.0; 3]; 3];
+            for r in b.iter_mut() {
+                for c in r.iter_mut() {
+                    *c = rnd();
+                }
+            }
+            p.add_pair(&mut v, e, &b);
+        }
+        // diagonally dominant: SPD
+        for i in 0..topo.n_vertices {
+            p.add_diag_scalar(&mut v, i, 20.0);
+        }
+        let n3 = 3 * topo.n_vertices;
+        let b: Vec<f64> = (0..n3).map(|_| rnd()).collect();
+        let llt = s.factor(&v).unwrap();
+        let mut xs = b.clone();
+        s.solve_in_place(&llt, &mut xs);
+        let mut ax = vec![0.0; n3];
+        p.mul(&v, &xs, &mut ax);
+        let res = ax
+            .iter()
+            .zip(&b)
+            .fold(0.0f64, |m, (a, c)| m.max((a - c).abs()));
+        println!("‖Ax − b‖∞ = {res:.2e}");
+        assert!(res < 1e-12, "{res}");
+        // a wrong number of values is an error, not a panic
+        assert!(s.factor(&v[1..]).is_err());
+    }
+}
