@@ -49,6 +49,10 @@ pub enum Bench {
         /// Newton matrix NewtonMatrix::ShiftedExact instead of the definiteness fix.
         #[arg(long)]
         shifted: bool,
+        /// Newton matrices on the edge pattern, the bending couplings lumped onto the diagonal
+        /// (QuasistaticParams::lump_bending, the simulator's setting).
+        #[arg(long)]
+        lump_bending: bool,
     },
 }
 
@@ -181,6 +185,7 @@ pub fn run(b: Bench) -> anyhow::Result<()> {
             input,
             no_extrapolate,
             shifted,
+            lump_bending,
         } => {
             let mut inst = instances(true)?.remove(0);
             let rh = match &input {
@@ -216,6 +221,7 @@ pub fn run(b: Bench) -> anyhow::Result<()> {
                     QuasistaticParams {
                         solver,
                         extrapolate: !no_extrapolate,
+                        lump_bending,
                         newton_matrix: if shifted {
                             coerce_physics::quasistatic::NewtonMatrix::ShiftedExact
                         } else {
