@@ -33,6 +33,13 @@ fn inputs(dir: &Path, seed: u64) -> (PathBuf, PathBuf, PathBuf) {
     (r, p, t)
 }
 
+/// Writes `dir/small.obj`, a one-triangle mesh (faces that match no shirt).
+fn one_triangle(dir: &Path) -> PathBuf {
+    let p = dir.join("small.obj");
+    std::fs::write(&p, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n").unwrap();
+    p
+}
+
 fn run_ok(cmd: &mut Command) -> String {
     let out = cmd.output().unwrap();
     assert!(
@@ -318,8 +325,7 @@ fn quasistatic_warm_start_from_a_previous_result() {
     assert!(its(&sw) < its(&sc));
     assert!(diff < 1e-6, "{diff}");
     // a start with other faces is refused
-    let small = dir.join("small.obj");
-    std::fs::write(&small, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n").unwrap();
+    let small = one_triangle(&dir);
     let o = bin()
         .args(["project", "quasistatic", "--mu", "0.1", "--rest"])
         .arg(&rest)
@@ -355,8 +361,7 @@ fn bad_input_gives_clear_errors() {
     let e = String::from_utf8_lossy(&o.stderr);
     assert!(e.contains("bad.obj:3") && e.contains("non-finite"), "{e}");
     // a prediction with other faces
-    let small = dir.join("small.obj");
-    std::fs::write(&small, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n").unwrap();
+    let small = one_triangle(&dir);
     let o = bin()
         .args(["project", "quasistatic", "--mu", "0.1", "--rest"])
         .arg(&rest)

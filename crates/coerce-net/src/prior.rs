@@ -52,6 +52,20 @@ pub fn normal_loss(faces: &[[usize; 3]], r: &[f64], t: &[f64], w: f64, g: &mut [
     loss
 }
 
+/// The quasistatic solve from `init` when given, else (or when that fails) from r̂; whether
+/// the start was used.
+fn solve_quasistatic<'a>(
+    l: &'a QuasistaticLayer,
+    r_hat: &[f64],
+    mu: &Mu,
+    init: Option<&[f64]>,
+) -> Result<(coerce_physics::quasistatic::QuasistaticSolution<'a>, bool)> {
+    match init.map(|x| l.forward_from(r_hat, mu, x)) {
+        Some(Ok(s)) => Ok((s, true)),
+        _ => Ok((l.forward(r_hat, mu)?, false)),
+    }
+}
+
 /// Which layer sits between the network and the loss.
 pub enum Prior {
     /// None: the vertex loss on r̂.
@@ -234,11 +248,7 @@ impl Prior {
 
     /// Applies the layer to one prediction without gradients.
     pub fn apply(&self, r_hat: &[f64], mu: &Mu) -> Result<Vec<f64>> {
-        Ok(match self {
-            Prior::None => r_hat.to_vec(),
-            Prior::Inextensible(l) => l.forward(r_hat)?.r_star,
-            Prior::Quasistatic(l) => l.forward(r_hat, mu)?.r_star,
-        })
+        self.apply_from(r_hat, mu, None)
     }
 
     /// Loss and gradient for one example (the vertex loss only).
@@ -297,14 +307,8 @@ impl Prior {
                 (sol.r_star, loss, gr, Vec::new(), it)
             }
             Prior::Quasistatic(l) => {
-                let from_init = init.map(|x| l.forward_from(r_hat, mu, x));
-                let sol = match from_init {
-                    Some(Ok(s)) => {
-                        warm = true;
-                        s
-                    }
-                    _ => l.forward(r_hat, mu)?,
-                };
+                let sol;
+                (sol, warm) = solve_quasistatic(l, r_hat, mu, init)?;
                 let (loss, g) = loss_grad(&sol.r_star);
                 let gr = sol.vjp(&g)?;
                 let it = sol.stats.newton_iterations;
@@ -323,26 +327,12 @@ impl Prior {
     }
 
     /// [`Prior::apply`] starting the quasistatic solve from `init` when given (falling back to
-    /// r̂ when that fails); returns the output and the solver iterations.
-    pub fn apply_from(
-        &self,
-        r_hat: &[f64],
-        mu: &Mu,
-        init: Option<&[f64]>,
-    ) -> Result<(Vec<f64>, usize)> {
+    /// r̂ when that fails).
+    pub fn apply_from(&self, r_hat: &[f64], mu: &Mu, init: Option<&[f64]>) -> Result<Vec<f64>> {
         Ok(match self {
-            Prior::None => (r_hat.to_vec(), 0),
-            Prior::Inextensible(l) => {
-                let s = l.forward(r_hat)?;
-                (s.r_star, s.stats.iterations)
-            }
-            Prior::Quasistatic(l) => {
-                let s = match init.map(|x| l.forward_from(r_hat, mu, x)) {
-                    Some(Ok(s)) => s,
-                    _ => l.forward(r_hat, mu)?,
-                };
-                (s.r_star, s.stats.newton_iterations)
-            }
+            Prior::None => r_hat.to_vec(),
+            Prior::Inextensible(l) => l.forward(r_hat)?.r_star,
+            Prior::Quasistatic(l) => solve_quasistatic(l, r_hat, mu, init)?.0.r_star,
         })
     }
 

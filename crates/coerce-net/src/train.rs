@@ -637,9 +637,9 @@ impl Trainer {
                         let init = warm.and_then(|w| w.get(k));
                         let out = self.prior.apply_from(r, &mu, init.as_deref());
                         if let Some(w) = warm {
-                            w.set(k, out.as_ref().map_or(&[][..], |o| &o.0[..]));
+                            w.set(k, out.as_deref().unwrap_or(&[]));
                         }
-                        out.map(|o| o.0)
+                        out
                     })
                     .collect()
             };
