@@ -10,7 +10,8 @@
 //! `tolerance`: how the tolerance trades Newton iterations for accuracy (iterations, time and
 //! the distance to the tightest solve). `warm`: would warm starts help the quasistatic prior in
 //! training? The prediction is moved by a smooth displacement, as one training step would move
-//! it, and solved from scratch and from the previous solution. μ defaults to 1, the density
+//! it, and solved from scratch and from the previous solution; the warm solve and its backward
+//! pass are timed for each linear solver. μ defaults to 1, the density
 //! (kg/m², for the lumped masses) to 0.15.
 use coerce_mesh::obj::read_obj;
 use coerce_mesh::TriMesh;
@@ -90,13 +91,28 @@ fn tolerance(rest: &TriMesh, pred: &TriMesh, mu: f64, density: f64) {
 }
 
 fn warm(rest: &TriMesh, pred: &TriMesh, mu: Mu, density: f64) {
-    let l = QuasistaticLayer::from_rest_mesh(
-        &rest.positions,
-        &rest.faces,
-        density,
-        QuasistaticParams::default(),
-    )
-    .unwrap();
+    use coerce_physics::quasistatic::LinearSolver;
+    let solvers = [
+        LinearSolver::Cholesky,
+        LinearSolver::Pcg,
+        LinearSolver::Auto,
+    ];
+    let layers: Vec<QuasistaticLayer> = solvers
+        .iter()
+        .map(|&solver| {
+            QuasistaticLayer::from_rest_mesh(
+                &rest.positions,
+                &rest.faces,
+                density,
+                QuasistaticParams {
+                    solver,
+                    ..Default::default()
+                },
+            )
+            .unwrap()
+        })
+        .collect();
+    let l = &layers[0];
     let r0 = pred.positions.clone();
     let s0 = l.forward(&r0, &mu).unwrap();
     println!(
@@ -124,5 +140,21 @@ fn warm(rest: &TriMesh, pred: &TriMesh, mu: Mu, density: f64) {
             warm.stats.newton_iterations,
             diff * 1e3
         );
+        // the warm solve and its backward pass, as a training step does them, per solver
+        for (solver, layer) in solvers.iter().zip(&layers) {
+            let t = Instant::now();
+            let w = layer.forward_from(&r1, &mu, &s0.r_star).unwrap();
+            let fwd = t.elapsed().as_secs_f64();
+            let t = Instant::now();
+            w.vjp(&r1).unwrap();
+            println!(
+                "    {solver:?}: warm {} Newton iterations, {} factorizations, {} CG iterations: forward {:.1} ms, backward {:.1} ms",
+                w.stats.newton_iterations,
+                w.stats.factorizations,
+                w.stats.cg_iterations,
+                fwd * 1e3,
+                t.elapsed().as_secs_f64() * 1e3
+            );
+        }
     }
 }

@@ -75,7 +75,10 @@ fn energy_forces_and_hessian_match_finite_differences() {
 
 #[test]
 fn solution_is_stationary_and_solvers_agree() {
-    let (layer, x) = shirt_layer(QuasistaticParams::default());
+    let (layer, x) = shirt_layer(QuasistaticParams {
+        solver: LinearSolver::Cholesky,
+        ..Default::default()
+    });
     let rh = prediction(&x, 3);
     for mu in [1.0, 0.1, 0.01] {
         let sol = layer.forward(&rh, &Mu::Global(mu)).unwrap();
@@ -95,6 +98,8 @@ fn solution_is_stationary_and_solvers_agree() {
     for (name, solver, lump_bending, mu) in [
         ("pcg", LinearSolver::Pcg, false, 0.1),
         ("cholesky-reuse", LinearSolver::CholeskyReuse, false, 0.1),
+        ("auto", LinearSolver::Auto, false, 0.1),
+        ("auto, small μ", LinearSolver::Auto, false, 0.001),
         (
             "cholesky, lumped bending",
             LinearSolver::Cholesky,
@@ -143,6 +148,70 @@ fn solution_is_stationary_and_solvers_agree() {
             / ga.r_hat.iter().fold(0.0f64, |m, v| m.max(v.abs()));
         println!("  adjoint difference {e:.2e} (relative)");
         assert!(e < 1e-5, "{name}: adjoint {e}");
+    }
+}
+
+#[test]
+fn auto_solver_keeps_pcg_while_it_is_cheap_and_hands_over_to_cholesky() {
+    let (layer, x) = shirt_layer(QuasistaticParams::default());
+    let rh = prediction(&x, 3);
+    let budget = layer.auto_cg_budget();
+    // a large μ: the zero-length springs dominate and block-Jacobi CG converges fast
+    let a = layer.forward(&rh, &Mu::Global(10.0)).unwrap();
+    println!("budget {budget}; μ = 10: {:?}", a.stats);
+    assert_eq!(a.stats.switched_to_cholesky, None);
+    assert_eq!(a.stats.factorizations, 0);
+    assert!(a.stats.cg_iterations <= budget * a.stats.newton_iterations);
+    // a small μ: a solve needs more than the budget, Cholesky takes over for good
+    let b = layer.forward(&rh, &Mu::Global(1e-3)).unwrap();
+    println!("μ = 0.001: {:?}", b.stats);
+    let k = b.stats.switched_to_cholesky.expect("a switch to Cholesky");
+    assert!(k < b.stats.newton_iterations);
+    // every Newton step from the switch on factors at least once
+    assert!(b.stats.factorizations >= b.stats.newton_iterations - k);
+    assert!(b.stats.cg_iterations <= budget * (k + 1));
+    assert!(b.stats.residual <= 1e-10);
+}
+
+#[test]
+fn regression_adjoint_solved_with_the_last_newton_iterates_hessian() {
+    // The adjoint reused the factorization of the last Newton iterate, a matrix close to but
+    // not equal to H(r*): gradients were off by up to 3e-5 relative (a CLI finite-difference
+    // check failed). η must solve H(r*) η = g to round-off, for every solver.
+    let (_, x) = shirt_layer(QuasistaticParams::default());
+    let rh = prediction(&x, 4);
+    for solver in [
+        LinearSolver::Cholesky,
+        LinearSolver::Auto,
+        LinearSolver::Pcg,
+    ] {
+        let (layer, _) = shirt_layer(QuasistaticParams {
+            solver,
+            ..Default::default()
+        });
+        for mu in [1.0, 0.1, 0.001] {
+            let sol = layer.forward(&rh, &Mu::Global(mu)).unwrap();
+            let g: Vec<f64> = sol.r_star.iter().zip(&x).map(|(a, b)| a - b).collect();
+            let gr = sol.vjp(&g).unwrap();
+            assert!(gr.exact_hessian);
+            // ∂E/∂r̂_i = μ m_i η_i
+            let eta: Vec<f64> = gr
+                .r_hat
+                .iter()
+                .enumerate()
+                .map(|(k, v)| v / (mu * layer.masses()[k / 3]))
+                .collect();
+            let mui = layer.mu_per_vertex(&Mu::Global(mu)).unwrap();
+            let h_eta = layer.hessian_times(&sol.r_star, &mui, false, &eta);
+            let gmax = g.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+            let res = h_eta
+                .iter()
+                .zip(&g)
+                .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()))
+                / gmax;
+            println!("{solver:?}, μ = {mu}: ‖H(r*) η − g‖∞ / ‖g‖∞ = {res:.2e}");
+            assert!(res <= 1e-10, "{solver:?}, μ = {mu}: {res:.2e}");
+        }
     }
 }
 

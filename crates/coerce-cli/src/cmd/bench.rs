@@ -213,6 +213,7 @@ pub fn run(b: Bench) -> anyhow::Result<()> {
                 LinearSolver::Cholesky,
                 LinearSolver::CholeskyReuse,
                 LinearSolver::Pcg,
+                LinearSolver::Auto,
             ] {
                 let layer = QuasistaticLayer::new(
                     &inst.topo,
@@ -267,7 +268,16 @@ pub fn run(b: Bench) -> anyhow::Result<()> {
                         fm / cm,
                         bm / cm
                     );
+                    if solver == LinearSolver::Auto {
+                        println!(
+                            "|  | (auto: CG budget {} per solve, PCG until Newton iteration {}, {} CG iterations) | | | | | | | |",
+                            layer.auto_cg_budget(),
+                            s.switched_to_cholesky.map_or("end".to_string(), |k| k.to_string()),
+                            s.cg_iterations
+                        );
+                    }
                     rows.push(json!({"solver": format!("{solver:?}"), "mu": mu, "newton_iterations": s.newton_iterations,
+                        "switched_to_cholesky": s.switched_to_cholesky, "auto_cg_budget": layer.auto_cg_budget(),
                         "factorizations": s.factorizations, "cg_iterations": s.cg_iterations, "forward_seconds": fm,
                         "backward_seconds": bm, "factorization_seconds": cm}));
                 }

@@ -52,8 +52,10 @@ pub enum Project {
         #[arg(long)]
         k_axial: Option<f64>,
         /// Linear solver of the Newton iterations: cholesky, reuse (the factor kept as the
-        /// preconditioner of CG across iterations) or pcg (block-Jacobi).
-        #[arg(long, default_value = "cholesky")]
+        /// preconditioner of CG across iterations), pcg (block-Jacobi) or auto (pcg while a
+        /// solve costs less than about two factorizations, then cholesky; the default, chosen
+        /// by measurement: docs/BENCHMARKS.md).
+        #[arg(long, default_value = "auto")]
         solver: String,
         /// Start Newton from this mesh (same faces) instead of from the input: e.g. the
         /// previous frame's result when postprocessing an animation, or a previous solve of a
@@ -267,7 +269,8 @@ pub fn run(p: Project) -> anyhow::Result<()> {
                 "cholesky" => coerce_physics::quasistatic::LinearSolver::Cholesky,
                 "pcg" => coerce_physics::quasistatic::LinearSolver::Pcg,
                 "reuse" => coerce_physics::quasistatic::LinearSolver::CholeskyReuse,
-                s => bail!("unknown --solver `{s}` (cholesky, reuse, pcg)"),
+                "auto" => coerce_physics::quasistatic::LinearSolver::Auto,
+                s => bail!("unknown --solver `{s}` (cholesky, reuse, pcg, auto)"),
             };
             let params = QuasistaticParams {
                 material,
@@ -297,7 +300,8 @@ pub fn run(p: Project) -> anyhow::Result<()> {
             let max_stretch = ratios.iter().cloned().fold(f64::NEG_INFINITY, f64::max) - 1.0;
             let e = st.energy;
             let stats = json!({
-                "solver": match solver { coerce_physics::quasistatic::LinearSolver::Cholesky => "newton-cholesky", coerce_physics::quasistatic::LinearSolver::CholeskyReuse => "newton-cholesky-reuse", coerce_physics::quasistatic::LinearSolver::Pcg => "newton-pcg" },
+                "solver": solver_name(solver),
+                "switched_to_cholesky": st.switched_to_cholesky,
                 "iterations": st.newton_iterations,
                 "newton_iterations": st.newton_iterations,
                 "fixed_hessian_iterations": st.fixed_hessian_iterations,
@@ -335,4 +339,15 @@ pub fn run(p: Project) -> anyhow::Result<()> {
         }
     }
     Ok(())
+}
+
+/// The `solver` field of STATS.json for a quasistatic solve.
+fn solver_name(s: coerce_physics::quasistatic::LinearSolver) -> &'static str {
+    use coerce_physics::quasistatic::LinearSolver as L;
+    match s {
+        L::Cholesky => "newton-cholesky",
+        L::CholeskyReuse => "newton-cholesky-reuse",
+        L::Pcg => "newton-pcg",
+        L::Auto => "newton-auto",
+    }
 }

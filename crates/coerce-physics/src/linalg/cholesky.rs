@@ -146,6 +146,35 @@ impl SymbolicLlt {
         self.symbolic.len_val()
     }
 
+    /// An estimate of one numeric factorization's multiply–adds, `Σ_j c_j²` over the columns
+    /// of L (`c_j` the nonzeros of column `j`): the cost model that
+    /// [`crate::quasistatic::LinearSolver::Auto`] weighs CG iterations against.
+    pub fn factor_flops(&self) -> f64 {
+        use faer::sparse::linalg::cholesky::SymbolicCholeskyRaw;
+        match self.symbolic.raw() {
+            SymbolicCholeskyRaw::Simplicial(s) => s
+                .col_ptr()
+                .windows(2)
+                .map(|w| ((w[1] - w[0]) as f64).powi(2))
+                .sum(),
+            SymbolicCholeskyRaw::Supernodal(s) => {
+                let (b, e, rp) = (
+                    s.supernode_begin(),
+                    s.supernode_end(),
+                    s.col_ptr_for_row_idx(),
+                );
+                (0..s.n_supernodes())
+                    .map(|k| {
+                        let w = e[k] - b[k];
+                        let r = rp[k + 1] - rp[k];
+                        // column c of the supernode holds (w − c) + r entries
+                        (0..w).map(|c| ((w - c + r) as f64).powi(2)).sum::<f64>()
+                    })
+                    .sum()
+            }
+        }
+    }
+
     /// Factors the matrix with lower-triangle `values` (in the pattern's order). Fails when the
     /// matrix is not numerically positive definite.
     pub fn factor(&self, values: &[f64]) -> Result<Llt> {

@@ -20,7 +20,7 @@ mod newton;
 pub use newton::ExternalPotential;
 
 use crate::error::check_input;
-use crate::linalg::{Llt, LumpedPattern, SymbolicLlt};
+use crate::linalg::{pcg_with, Llt, LumpedPattern, SymbolicLlt};
 use crate::springs::SpringModel;
 pub use crate::springs::{EnergyTerms, Material, Stiffness};
 use crate::{PhysicsError, Result};
@@ -39,6 +39,16 @@ pub enum LinearSolver {
     /// conjugate gradients on the current Hessian (inexact Newton tolerances), and replaced by
     /// a fresh factorization only when CG does not converge within a few iterations.
     CholeskyReuse,
+    /// Block-Jacobi PCG while it is cheap, Cholesky from the first Newton step where it is
+    /// not: each PCG solve may take at most [`QuasistaticLayer::auto_cg_budget`] CG
+    /// iterations (an estimate of one factorization's cost in CG iterations); a solve that
+    /// needs more (or meets negative curvature) is redone by Cholesky, and the remaining
+    /// Newton steps use Cholesky too. Deterministic: the switch depends on iteration counts,
+    /// never on timings. PCG wins where the zero-length springs dominate the Newton matrix
+    /// (large μ) and in the loose-tolerance early steps; Cholesky where CG needs hundreds of
+    /// iterations (small μ, the tight final steps), and its last exact-Hessian factor then
+    /// serves the backward pass.
+    Auto,
 }
 
 /// Parameters of the quasistatic solve.
@@ -51,7 +61,7 @@ pub struct QuasistaticParams {
     pub tolerance: f64,
     /// Newton iteration limit.
     pub max_iterations: usize,
-    /// Linear solver.
+    /// Linear solver ([`LinearSolver::Auto`] by default).
     pub solver: LinearSolver,
     /// Return the last iterate, with `stats.converged == false`, when the iteration limit is
     /// reached, instead of an error: for time integrators that give each step a fixed Newton
@@ -104,7 +114,7 @@ impl Default for QuasistaticParams {
             material: Material::default(),
             tolerance: 1e-10,
             max_iterations: 200,
-            solver: LinearSolver::Cholesky,
+            solver: LinearSolver::Auto,
             inexact_ok: false,
             lump_bending: false,
             acceleration_tolerance: None,
@@ -134,6 +144,9 @@ pub struct QuasistaticStats {
     pub factorizations: usize,
     /// Total CG iterations (PCG solver).
     pub cg_iterations: usize,
+    /// With [`LinearSolver::Auto`]: the Newton iteration at which PCG was given up for
+    /// Cholesky (`None`: PCG throughout, or another solver).
+    pub switched_to_cholesky: Option<usize>,
     /// Final relative force residual `‖∇E‖∞ / F`.
     pub residual: f64,
     /// Whether the tolerance was reached (false only with `inexact_ok`).
@@ -156,6 +169,8 @@ pub struct QuasistaticLayer {
     pub(crate) length_scale: f64,
     /// Per-vertex material stiffness sum (for the force scale).
     pub(crate) vertex_stiffness: Vec<f64>,
+    /// CG iterations one PCG solve of [`LinearSolver::Auto`] may take.
+    pub(crate) auto_cg_budget: usize,
 }
 
 /// The result of [`QuasistaticLayer::forward`]; keeps what the adjoint needs.
@@ -168,10 +183,20 @@ pub struct QuasistaticSolution<'a> {
     r_hat: Vec<f64>,
     mu: Vec<f64>,
     /// Exact-Hessian factorization from the last Newton step, when it was taken close enough
-    /// to r* to serve the adjoint.
+    /// to r* to precondition the adjoint solve.
     last_exact: Option<Llt>,
+    /// The exact Hessian at r* (values), for the preconditioned adjoint solve.
+    hessian_at_solution: OnceLock<Vec<f64>>,
+    /// A fresh factorization at r* (exact, or definiteness-fixed when the exact one is not
+    /// positive definite).
     factor: OnceLock<Result<(Llt, bool)>>,
 }
+
+/// Relative residual of the adjoint solve `H(r*) η = g` when it is done by CG preconditioned
+/// with the last Newton iterate's factorization.
+const ADJOINT_TOLERANCE: f64 = 1e-13;
+/// CG iterations allowed for it before a fresh factorization at r* is used instead.
+const ADJOINT_CG_ITERATIONS: usize = 20;
 
 /// Gradients returned by [`QuasistaticSolution::vjp`].
 #[derive(Clone, Debug)]
@@ -184,6 +209,24 @@ pub struct QuasistaticGrad {
     pub mu_i: Vec<f64>,
     /// True when the exact Hessian at r* was used (exact gradients).
     pub exact_hessian: bool,
+}
+
+/// Scale κ of [`auto_cg_budget`]. Chosen by measurement (docs/BENCHMARKS.md, "Which linear
+/// solver"): on the `paper` shirt it gives a budget of 128 CG iterations per solve, about two
+/// factorizations' worth (one factorization costs about 70 CG iterations there); of the
+/// sweep κ = 0.03, 0.05, 0.08, 0.12 (budgets 48–191) on a network output and on the
+/// synthetic input, 0.08 was fastest overall.
+const AUTO_FLOP_RATIO: f64 = 0.08;
+
+/// The CG budget of one [`LinearSolver::Auto`] solve: `κ · flops(L) / nnz(A)`, with
+/// `flops(L) = Σ_j c_j²` ([`SymbolicLlt::factor_flops`]), `nnz(A)` the scalar nonzeros of
+/// the full matrix (one sparse product per CG iteration) and κ = [`AUTO_FLOP_RATIO`];
+/// clamped to 10–2000.
+fn auto_cg_budget(factor_flops: f64, p: &crate::linalg::BlockPattern) -> usize {
+    let full = (2 * p.nnz()).saturating_sub(3 * p.n_vertices()).max(1) as f64;
+    (AUTO_FLOP_RATIO * factor_flops / full)
+        .round()
+        .clamp(10.0, 2000.0) as usize
 }
 
 impl QuasistaticLayer {
@@ -238,6 +281,7 @@ impl QuasistaticLayer {
                 vertex_stiffness[s.v[q]] += s.k * s.w[q].abs();
             }
         }
+        let auto_cg_budget = auto_cg_budget(symbolic.factor_flops(), &model.pattern);
         Ok(QuasistaticLayer {
             model,
             masses: masses.to_vec(),
@@ -246,6 +290,7 @@ impl QuasistaticLayer {
             params,
             length_scale,
             vertex_stiffness,
+            auto_cg_budget,
         })
     }
 
@@ -258,6 +303,12 @@ impl QuasistaticLayer {
     ) -> Result<Self> {
         let (topo, rest, m) = RestState::from_mesh(rest_positions, faces, density)?;
         Self::new(&topo, &rest, &m, params)
+    }
+
+    /// CG iterations one PCG solve of [`LinearSolver::Auto`] may take before Cholesky takes
+    /// over (see [`auto_cg_budget`]).
+    pub fn auto_cg_budget(&self) -> usize {
+        self.auto_cg_budget
     }
 
     /// Number of vertices.
@@ -349,6 +400,7 @@ impl QuasistaticLayer {
             r_hat: r_hat.to_vec(),
             mu,
             last_exact: out.last_exact,
+            hessian_at_solution: OnceLock::new(),
             factor: OnceLock::new(),
         })
     }
@@ -391,9 +443,6 @@ impl QuasistaticSolution<'_> {
     fn hessian_factor(&self) -> Result<&(Llt, bool)> {
         let l = self.layer;
         let f = self.factor.get_or_init(|| {
-            if let Some(f) = &self.last_exact {
-                return Ok((f.clone(), true));
-            }
             match l.factor_hessian(&self.r_star, &self.mu, false, None) {
                 Ok(f) => Ok((f, true)),
                 Err(_) => Ok((l.factor_hessian(&self.r_star, &self.mu, true, None)?, false)),
@@ -403,14 +452,44 @@ impl QuasistaticSolution<'_> {
             .map_err(|e| PhysicsError::Factorization(e.to_string()))
     }
 
+    /// Solves `H(r*) x = b`; returns `x` and whether H was the exact Hessian. With the last
+    /// Newton iterate's exact-Hessian factorization at hand (a matrix close to, but not equal
+    /// to, H(r*): using it directly left gradient errors of order 1e-5), CG on the exact
+    /// H(r*) preconditioned with it converges in a few iterations; otherwise, or if CG does
+    /// not get there, a fresh factorization at r* is used.
+    fn hessian_solve(&self, b: &[f64]) -> Result<(Vec<f64>, bool)> {
+        let l = self.layer;
+        if let Some(f) = &self.last_exact {
+            let vals = self
+                .hessian_at_solution
+                .get_or_init(|| l.hessian_values(&self.r_star, &self.mu, false, None));
+            let (x, info) = pcg_with(
+                &l.model.pattern,
+                vals,
+                b,
+                ADJOINT_TOLERANCE,
+                ADJOINT_CG_ITERATIONS,
+                |r, z| {
+                    z.copy_from_slice(r);
+                    l.symbolic.solve_in_place(f, z);
+                },
+            );
+            if !info.breakdown && info.residual <= ADJOINT_TOLERANCE {
+                return Ok((x, true));
+            }
+        }
+        let (f, exact) = self.hessian_factor()?;
+        let mut x = b.to_vec();
+        l.symbolic.solve_in_place(f, &mut x);
+        Ok((x, *exact))
+    }
+
     /// The adjoint (Eq. 14–16): one solve `H η = g` with the Hessian at r*, then the
     /// gradients for r̂, the global μ and every μ_i.
     pub fn vjp(&self, g: &[f64]) -> Result<QuasistaticGrad> {
         let l = self.layer;
         check_input("dE/dr*", g, 3 * l.model.n)?;
-        let (f, exact) = self.hessian_factor()?;
-        let mut eta = g.to_vec();
-        l.symbolic.solve_in_place(f, &mut eta);
+        let (eta, exact) = self.hessian_solve(g)?;
         let mut r_hat = vec![0.0; eta.len()];
         let mut mu_i = vec![0.0; l.model.n];
         for i in 0..l.model.n {
@@ -427,7 +506,7 @@ impl QuasistaticSolution<'_> {
             mu: mu_i.iter().sum(),
             r_hat,
             mu_i,
-            exact_hessian: *exact,
+            exact_hessian: exact,
         })
     }
 
@@ -437,14 +516,12 @@ impl QuasistaticSolution<'_> {
         let l = self.layer;
         check_input("dr_hat", dr_hat, 3 * l.model.n)?;
         check_input("dmu", dmu, l.model.n)?;
-        let (f, _) = self.hessian_factor()?;
-        let mut y: Vec<f64> = (0..dr_hat.len())
+        let y: Vec<f64> = (0..dr_hat.len())
             .map(|k| {
                 let i = k / 3;
                 l.masses[i] * (self.mu[i] * dr_hat[k] - dmu[i] * (self.r_star[k] - self.r_hat[k]))
             })
             .collect();
-        l.symbolic.solve_in_place(f, &mut y);
-        Ok(y)
+        Ok(self.hessian_solve(&y)?.0)
     }
 }

@@ -163,6 +163,9 @@ impl QuasistaticLayer {
         let mut reused: Option<Llt> = None;
         // the relative shift of NewtonMatrix::ShiftedExact, adapted across iterations
         let tau = std::cell::Cell::new(INITIAL_SHIFT);
+        // LinearSolver::Auto: still on PCG, and the step its solve found
+        let mut auto_pcg = true;
+        let mut auto_step: Option<Vec<f64>> = None;
         for it in 0..p.max_iterations {
             let g = self.gradient(&x, r_hat, mu, ext);
             let res = g.iter().fold(0.0f64, |m, v| m.max(v.abs())) / fscale;
@@ -235,8 +238,42 @@ impl QuasistaticLayer {
             // right-hand side −g, and the inexact-Newton CG tolerance of the iterative solvers
             let rhs: Vec<f64> = g.iter().map(|v| -v).collect();
             let cg_tol = (0.5f64).min(res.sqrt()).max(1e-12);
-            match p.solver {
-                LinearSolver::Cholesky => {
+            // LinearSolver::Auto: PCG within its budget; Cholesky when that is not enough
+            let mut solver = p.solver;
+            if solver == LinearSolver::Auto {
+                solver = if auto_pcg {
+                    // as LinearSolver::Pcg: on the exact Hessian, CG stopped by negative
+                    // curvature still gives a descent direction (truncated Newton)
+                    let vals = self.hessian_values(&x, mu, !try_exact, ext);
+                    let (sol, info) = pcg(
+                        &self.model.pattern,
+                        &vals,
+                        &rhs,
+                        cg_tol,
+                        self.auto_cg_budget,
+                    );
+                    stats.cg_iterations += info.iterations;
+                    if info.breakdown || info.residual <= cg_tol {
+                        auto_step = Some(sol);
+                    }
+                    if auto_step.is_some() {
+                        LinearSolver::Pcg
+                    } else {
+                        auto_pcg = false;
+                        stats.switched_to_cholesky = Some(it);
+                        LinearSolver::Cholesky
+                    }
+                } else {
+                    LinearSolver::Cholesky
+                };
+            }
+            match solver {
+                LinearSolver::Pcg if auto_step.is_some() => {
+                    d = auto_step.take().unwrap_or_default();
+                    exact_used = try_exact;
+                    last_exact = None;
+                }
+                LinearSolver::Cholesky | LinearSolver::Auto => {
                     let (f, exact) = factor(&mut stats, &mut exact_after)?;
                     exact_used = exact;
                     d = rhs;
