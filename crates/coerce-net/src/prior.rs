@@ -12,7 +12,7 @@
 use crate::{NetError, Result};
 use coerce_mesh::{RestState, Topology};
 use coerce_physics::inextensible::{InextensibilityLayer, InextensibleParams};
-use coerce_physics::quasistatic::QuasistaticParams;
+use coerce_physics::quasistatic::{LinearSolver, QuasistaticParams};
 use coerce_physics::{Mu, QuasistaticLayer};
 use rayon::prelude::*;
 use std::path::Path;
@@ -238,8 +238,19 @@ impl Prior {
     /// The quasistatic layer with the default material, solved to a relative force residual
     /// of 1e-8 (ample for a loss in millimetres).
     pub fn quasistatic(topo: &Topology, rest: &RestState, masses: &[f64]) -> Result<Prior> {
+        Self::quasistatic_with(topo, rest, masses, LinearSolver::default())
+    }
+
+    /// [`Prior::quasistatic`] with the given linear solver for the Newton iterations.
+    pub fn quasistatic_with(
+        topo: &Topology,
+        rest: &RestState,
+        masses: &[f64],
+        solver: LinearSolver,
+    ) -> Result<Prior> {
         let params = QuasistaticParams {
             tolerance: 1e-8,
+            solver,
             ..QuasistaticParams::default()
         };
         let l = QuasistaticLayer::new(topo, rest, masses, params)?;

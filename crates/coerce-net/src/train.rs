@@ -92,6 +92,54 @@ pub struct TrainConfig {
     /// epoch (falling back to r̂ when that fails). Off: every solve starts from r̂.
     #[serde(default = "yes")]
     pub warm_start: bool,
+    /// Linear solver of the quasistatic prior's Newton iterations.
+    #[serde(default)]
+    pub quasistatic_solver: QuasistaticSolver,
+}
+
+/// The quasistatic prior's linear solver (see
+/// [`coerce_physics::quasistatic::LinearSolver`]); serialized in lower case.
+#[derive(Clone, Copy, Debug, Default, Serialize, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "lowercase")]
+pub enum QuasistaticSolver {
+    /// PCG while cheap, then Cholesky (the physics layer's default).
+    #[default]
+    Auto,
+    /// Sparse Cholesky.
+    Cholesky,
+    /// Block-Jacobi PCG.
+    Pcg,
+    /// Cholesky kept as the preconditioner of CG.
+    Reuse,
+}
+
+impl QuasistaticSolver {
+    /// Parses `auto`, `cholesky`, `pcg` or `reuse`.
+    pub fn parse(s: &str) -> Result<Self> {
+        Ok(match s {
+            "auto" => Self::Auto,
+            "cholesky" => Self::Cholesky,
+            "pcg" => Self::Pcg,
+            "reuse" => Self::Reuse,
+            _ => {
+                return Err(NetError::Input(format!(
+                    "unknown quasistatic solver {s:?} (auto, cholesky, pcg, reuse)"
+                )))
+            }
+        })
+    }
+}
+
+impl From<QuasistaticSolver> for coerce_physics::quasistatic::LinearSolver {
+    fn from(s: QuasistaticSolver) -> Self {
+        use coerce_physics::quasistatic::LinearSolver as L;
+        match s {
+            QuasistaticSolver::Auto => L::Auto,
+            QuasistaticSolver::Cholesky => L::Cholesky,
+            QuasistaticSolver::Pcg => L::Pcg,
+            QuasistaticSolver::Reuse => L::CholeskyReuse,
+        }
+    }
 }
 
 fn yes() -> bool {
@@ -122,6 +170,7 @@ impl Default for TrainConfig {
             },
             f64: false,
             warm_start: true,
+            quasistatic_solver: QuasistaticSolver::Auto,
         }
     }
 }
@@ -255,7 +304,9 @@ impl Trainer {
         let prior = match cfg.mode {
             Mode::Baseline => Prior::None,
             Mode::Inextensible => Prior::inextensible(&topo, &rest, &data.masses, cfg.eps)?,
-            Mode::Quasistatic => Prior::quasistatic(&topo, &rest, &data.masses)?,
+            Mode::Quasistatic => {
+                Prior::quasistatic_with(&topo, &rest, &data.masses, cfg.quasistatic_solver.into())?
+            }
         };
         let map = PatternMap::for_dataset(&data, r);
         let data_val_len = data.splits.get(1).map_or(0, |s| s.len);

@@ -5,7 +5,7 @@
 mod common;
 use burn::module::{Module, ModuleVisitor, Param};
 use burn::prelude::*;
-use coerce_net::train::{Mode, MuLearning, TrainConfig, Trainer};
+use coerce_net::train::{Mode, MuLearning, QuasistaticSolver, TrainConfig, Trainer};
 use coerce_net::PatternMap;
 use coerce_physics::Mu;
 use common::*;
@@ -262,4 +262,47 @@ fn a_truncated_warm_start_file_is_an_error_naming_it() {
     let e = WarmStarts::read(&p, 3, 3).err().unwrap().to_string();
     assert!(e.contains("truncated") && e.contains("warm.bin"), "{e}");
     let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn the_quasistatic_solver_option_changes_the_cost_not_the_result() {
+    // one epoch with Cholesky and with the default (Auto): the same equilibria, so the same
+    // validation error; the option round-trips through the saved config, and configs written
+    // before it existed read as the default
+    let base = std::env::temp_dir().join(format!("coerce-net-solver-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&base);
+    let data = synthetic(6, 3);
+    let mut vals = Vec::new();
+    for solver in [QuasistaticSolver::Cholesky, QuasistaticSolver::Auto] {
+        let mut cfg = tiny(Mode::Quasistatic);
+        cfg.epochs = 1;
+        cfg.mu = 0.1;
+        cfg.quasistatic_solver = solver;
+        let json = serde_json::to_string(&cfg).unwrap();
+        let back: TrainConfig = serde_json::from_str(&json).unwrap();
+        assert_eq!(back.quasistatic_solver, solver);
+        let mut t = Trainer::new(cfg, data.clone()).unwrap();
+        let mut l = Vec::new();
+        t.fit(
+            &base.join(format!("{solver:?}")),
+            &mut |e| l.push(e.clone()),
+            &mut |_, _| {},
+        )
+        .unwrap();
+        println!("{solver:?}: {:?}", l[0]);
+        vals.push(l[0].val_sqrt_mse_mm);
+    }
+    let rel = (vals[0] - vals[1]).abs() / vals[0];
+    println!(
+        "validation SqrtMSE {:.6} / {:.6} mm, relative difference {rel:.1e}",
+        vals[0], vals[1]
+    );
+    assert!(rel < 1e-4, "{rel:e}");
+    // an old config: no `quasistatic_solver` field
+    let mut v = serde_json::to_value(tiny(Mode::Quasistatic)).unwrap();
+    v.as_object_mut().unwrap().remove("quasistatic_solver");
+    let old: TrainConfig = serde_json::from_value(v).unwrap();
+    assert_eq!(old.quasistatic_solver, QuasistaticSolver::Auto);
+    assert!(QuasistaticSolver::parse("lu").is_err());
+    let _ = std::fs::remove_dir_all(&base);
 }

@@ -38,6 +38,7 @@ fn main() {
         sp.linear_solver = match v.as_str() {
             "cholesky" => coerce_physics::quasistatic::LinearSolver::Cholesky,
             "pcg" => coerce_physics::quasistatic::LinearSolver::Pcg,
+            "auto" => coerce_physics::quasistatic::LinearSolver::Auto,
             _ => coerce_physics::quasistatic::LinearSolver::CholeskyReuse,
         };
     }

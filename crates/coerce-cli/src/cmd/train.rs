@@ -66,6 +66,10 @@ pub struct TrainArgs {
     /// equilibrium of the previous epoch.
     #[arg(long)]
     cold_start: bool,
+    /// Quasistatic prior: linear solver of the Newton iterations (auto, cholesky, pcg,
+    /// reuse; see `coerce project quasistatic --solver`).
+    #[arg(long, default_value = "auto")]
+    qs_solver: String,
 }
 
 pub fn mode(s: &str) -> anyhow::Result<Mode> {
@@ -102,6 +106,7 @@ pub fn train(a: TrainArgs) -> anyhow::Result<()> {
         seed: a.seed,
         max_train: a.max_train,
         warm_start: !a.cold_start,
+        quasistatic_solver: coerce_net::train::QuasistaticSolver::parse(&a.qs_solver)?,
         ..TrainConfig::default()
     };
     cfg.net.resolution = a.resolution;

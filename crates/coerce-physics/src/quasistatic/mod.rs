@@ -28,8 +28,8 @@ use coerce_mesh::{RestState, Topology};
 use rayon::prelude::*;
 use std::sync::OnceLock;
 
-/// Which linear solver the Newton iterations use.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+/// Which linear solver the Newton iterations use ([`LinearSolver::Auto`] by default).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum LinearSolver {
     /// Sparse Cholesky (faer), symbolic analysis once per mesh.
     Cholesky,
@@ -48,6 +48,7 @@ pub enum LinearSolver {
     /// (large μ) and in the loose-tolerance early steps; Cholesky where CG needs hundreds of
     /// iterations (small μ, the tight final steps), and its last exact-Hessian factor then
     /// serves the backward pass.
+    #[default]
     Auto,
 }
 
