@@ -546,3 +546,68 @@ fn data_train_eval_predict_end_to_end() {
     assert!(worst <= 1.1 + 1e-6, "stretch {worst}");
     let _ = std::fs::remove_dir_all(d);
 }
+
+#[test]
+fn reproduce_on_the_test_split_only_leaves_the_other_columns_empty() {
+    // `--splits test`: every table row has test figures and dashes elsewhere, and the saved
+    // evaluations hold only the test split; without it, the same folder is evaluated anew on
+    // every split (the cached rows of the subset are not taken for the whole)
+    let d = tmp("reproduce_splits");
+    let args = |c: &mut Command| {
+        c.args([
+            "reproduce",
+            "--preset",
+            "demo",
+            "--train",
+            "2",
+            "--epochs",
+            "1",
+            "--prior-epochs",
+            "1",
+            "--batch-size",
+            "2",
+            "--out",
+        ])
+        .arg(&d);
+    };
+    let mut c = bin();
+    args(&mut c);
+    run_ok(c.args(["--splits", "test"]));
+    let report = std::fs::read_to_string(d.join("report.md")).unwrap();
+    let row = report
+        .lines()
+        .find(|l| l.starts_with("| network (baseline) |"))
+        .unwrap();
+    println!("{row}");
+    assert!(
+        row.starts_with("| network (baseline) | – | – | – | – | "),
+        "{row}"
+    );
+    assert!(!row.ends_with("| – | – |"), "{row}");
+    let splits_in = |path: &Path| -> Vec<String> {
+        let v: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap();
+        let mut s: Vec<String> = v["rows"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|r| r["split"].as_str().unwrap().to_string())
+            .collect();
+        s.sort();
+        s.dedup();
+        s
+    };
+    let cached = d.join("runs/baseline/eval_report.json");
+    assert_eq!(splits_in(&cached), ["test"]);
+    let mut c = bin();
+    args(&mut c);
+    run_ok(&mut c);
+    assert_eq!(splits_in(&cached), ["test", "train", "val"]);
+    let report = std::fs::read_to_string(d.join("report.md")).unwrap();
+    assert!(!report.contains("| network (baseline) | – |"));
+    let mut c = bin();
+    args(&mut c);
+    let out = c.args(["--splits", "tset"]).output().unwrap();
+    assert!(!out.status.success());
+    assert!(String::from_utf8_lossy(&out.stderr).contains("unknown split \"tset\""));
+}

@@ -8,7 +8,7 @@
 //! (Fig. 7) and the μ_i heat map (Fig. 10). Every stage resumes from what the folder already
 //! holds.
 
-use super::eval::{evaluate_outputs, markdown, Output, Row};
+use super::eval::{evaluate_splits, markdown, Output, Row};
 use super::write_text;
 use coerce_body::{BodyModel, Pose, ProceduralBody};
 use coerce_net::prior::Prior;
@@ -42,6 +42,12 @@ pub struct ReproduceArgs {
     /// trained with `coerce train` can be put in `OUT/runs/baseline` and reused).
     #[arg(long, default_value_t = 16)]
     batch_size: usize,
+    /// Evaluate only these splits (comma-separated: train, val, test; default all). The
+    /// tables show `–` for the others; the energies and figures need `test`. Evaluation is
+    /// one solve per example and postprocess, so `--splits test` cuts it by 7× on the
+    /// `paper` preset.
+    #[arg(long, value_delimiter = ',')]
+    splits: Vec<String>,
 }
 
 /// Runs `coerce reproduce`.
@@ -54,14 +60,19 @@ pub fn reproduce(a: ReproduceArgs) -> anyhow::Result<()> {
     if let Some(n) = a.train {
         spec.train = n;
     }
+    for sp in &a.splits {
+        anyhow::ensure!(
+            data::SPLITS.contains(&sp.as_str()),
+            "unknown split {sp:?} in --splits (train, val, test)"
+        );
+    }
     pipeline(
         &a.out,
         spec,
-        a.epochs,
-        a.prior_epochs,
-        a.batch_size,
+        (a.epochs, a.prior_epochs, a.batch_size),
         0.1,
         true,
+        &a.splits,
     )
 }
 
@@ -157,7 +168,7 @@ struct CachedRows {
     rows: Vec<Row>,
 }
 
-/// `evaluate_outputs`, reusing the rows an earlier call saved in `dir/eval_{tag}.json` when
+/// `evaluate_splits`, reusing the rows an earlier call saved in `dir/eval_{tag}.json` when
 /// they belong to the same best checkpoint, μ and outputs (so a stopped `reproduce` does not
 /// evaluate again what it already has).
 fn evaluate_cached(
@@ -166,14 +177,19 @@ fn evaluate_cached(
     tag: &str,
     mu: &Mu,
     outputs: &[Output],
+    splits: &[String],
 ) -> anyhow::Result<Vec<Row>> {
-    // f64's Debug form round-trips, so equal strings mean equal μ
-    let key = format!(
+    // f64's Debug form round-trips, so equal strings mean equal μ; all splits keep the key
+    // that earlier versions wrote
+    let mut key = format!(
         "best epoch {} val {:016x} mu {} outputs {outputs:?}",
         t.state.best_epoch,
         t.state.best_val.to_bits(),
         coerce_sim::data::fingerprint(&format!("{mu:?}"))
     );
+    if !splits.is_empty() {
+        let _ = write!(key, " splits {splits:?}");
+    }
     let path = dir.join(format!("eval_{tag}.json"));
     if let Ok(text) = std::fs::read_to_string(&path) {
         if let Ok(c) = serde_json::from_str::<CachedRows>(&text) {
@@ -182,7 +198,7 @@ fn evaluate_cached(
             }
         }
     }
-    let rows = evaluate_outputs(t, mu, outputs)?;
+    let rows = evaluate_splits(t, mu, outputs, splits)?;
     write_text(
         &path,
         &serde_json::to_string_pretty(&CachedRows {
@@ -251,24 +267,23 @@ pub fn run(a: Args) -> anyhow::Result<()> {
     pipeline(
         &a.out,
         DataSpec::demo(),
-        a.epochs,
-        a.prior_epochs,
-        8,
+        (a.epochs, a.prior_epochs, 8),
         a.mu,
         false,
+        &[],
     )
 }
 
-/// The pipeline: data, baseline, priors, evaluation, report; `full` trains every variant of
-/// Tables 1 and 3 and draws Figs. 7 and 10.
+/// The pipeline: data, baseline, priors (`(epochs, prior epochs, batch size)`), evaluation
+/// on `splits` (all when empty), report; `full` trains every variant of Tables 1 and 3 and
+/// draws Figs. 7 and 10.
 fn pipeline(
     out: &Path,
     spec: DataSpec,
-    epochs: usize,
-    prior_epochs: usize,
-    batch_size: usize,
+    (epochs, prior_epochs, batch_size): (usize, usize, usize),
     mu0: f64,
     full: bool,
+    splits: &[String],
 ) -> anyhow::Result<()> {
     let t0 = Instant::now();
     let a = Args {
@@ -395,7 +410,7 @@ fn pipeline(
             ),
             Mode::Quasistatic => (t.mu(), &[Output::Network, Output::Quasistatic][..]),
         };
-        let rows = evaluate_cached(&t, &runs_dir.join(&key), "report", &mu, outputs)?;
+        let rows = evaluate_cached(&t, &runs_dir.join(&key), "report", &mu, outputs, splits)?;
         println!("      {label}: evaluated");
         runs.push(Run {
             key,
@@ -416,6 +431,7 @@ fn pipeline(
                 &format!("quasistatic-mu{m}"),
                 &Mu::Global(m),
                 &[Output::Quasistatic],
+                splits,
             )?
         };
         println!("      baseline + quasistatic postprocess (μ = {m}): evaluated");

@@ -93,13 +93,9 @@ impl Output {
     }
 }
 
-/// Evaluates a trained network on every split for the chosen outputs only (each
-/// postprocess costs one solve per example, so a caller that needs one row saves the rest).
-pub fn evaluate_outputs(t: &Trainer, mu: &Mu, outputs: &[Output]) -> anyhow::Result<Vec<Row>> {
-    evaluate_splits(t, mu, outputs, &[])
-}
-
-/// [`evaluate_outputs`] on the named splits only (all when `splits` is empty).
+/// Evaluates a trained network on the named splits (all when `splits` is empty) for the
+/// chosen outputs only (each postprocess costs one solve per example, so a caller that needs
+/// one row saves the rest).
 pub fn evaluate_splits(
     t: &Trainer,
     mu: &Mu,
