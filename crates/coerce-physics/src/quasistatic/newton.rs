@@ -163,9 +163,8 @@ impl QuasistaticLayer {
         let mut reused: Option<Llt> = None;
         // the relative shift of NewtonMatrix::ShiftedExact, adapted across iterations
         let tau = std::cell::Cell::new(INITIAL_SHIFT);
-        // LinearSolver::Auto: still on PCG, and the step its solve found
+        // LinearSolver::Auto: still on PCG
         let mut auto_pcg = true;
-        let mut auto_step: Option<Vec<f64>> = None;
         for it in 0..p.max_iterations {
             let g = self.gradient(&x, r_hat, mu, ext);
             let res = g.iter().fold(0.0f64, |m, v| m.max(v.abs())) / fscale;
@@ -238,10 +237,11 @@ impl QuasistaticLayer {
             // right-hand side −g, and the inexact-Newton CG tolerance of the iterative solvers
             let rhs: Vec<f64> = g.iter().map(|v| -v).collect();
             let cg_tol = (0.5f64).min(res.sqrt()).max(1e-12);
-            // LinearSolver::Auto: PCG within its budget; Cholesky when that is not enough
-            let mut solver = p.solver;
-            if solver == LinearSolver::Auto {
-                solver = if auto_pcg {
+            // LinearSolver::Auto: PCG within its budget (its step, when it got there), then
+            // Cholesky for good
+            let mut auto_step = None;
+            let solver = match p.solver {
+                LinearSolver::Auto if auto_pcg => {
                     // as LinearSolver::Pcg: on the exact Hessian, CG stopped by negative
                     // curvature still gives a descent direction (truncated Newton)
                     let vals = self.hessian_values(&x, mu, !try_exact, ext);
@@ -255,25 +255,23 @@ impl QuasistaticLayer {
                     stats.cg_iterations += info.iterations;
                     if info.breakdown || info.residual <= cg_tol {
                         auto_step = Some(sol);
-                    }
-                    if auto_step.is_some() {
                         LinearSolver::Pcg
                     } else {
                         auto_pcg = false;
                         stats.switched_to_cholesky = Some(it);
                         LinearSolver::Cholesky
                     }
-                } else {
-                    LinearSolver::Cholesky
-                };
-            }
-            match solver {
-                LinearSolver::Pcg if auto_step.is_some() => {
-                    d = auto_step.take().unwrap_or_default();
+                }
+                LinearSolver::Auto => LinearSolver::Cholesky,
+                s => s,
+            };
+            match (solver, auto_step) {
+                (_, Some(sol)) => {
+                    d = sol;
                     exact_used = try_exact;
                     last_exact = None;
                 }
-                LinearSolver::Cholesky | LinearSolver::Auto => {
+                (LinearSolver::Cholesky | LinearSolver::Auto, None) => {
                     let (f, exact) = factor(&mut stats, &mut exact_after)?;
                     exact_used = exact;
                     d = rhs;
@@ -284,7 +282,7 @@ impl QuasistaticLayer {
                         None
                     };
                 }
-                LinearSolver::CholeskyReuse => {
+                (LinearSolver::CholeskyReuse, None) => {
                     let mut sol = None;
                     if let Some(f) = &reused {
                         let vals = self.hessian_values(&x, mu, !try_exact, ext);
@@ -318,7 +316,7 @@ impl QuasistaticLayer {
                     };
                     last_exact = None;
                 }
-                LinearSolver::Pcg => {
+                (LinearSolver::Pcg, None) => {
                     let vals = self.hessian_values(&x, mu, !try_exact, ext);
                     exact_used = try_exact;
                     let (sol, info) = pcg(&self.model.pattern, &vals, &rhs, cg_tol, 2000);
