@@ -265,13 +265,9 @@ pub fn run(p: Project) -> anyhow::Result<()> {
                 bend: pick(k_bend, d.bend),
                 axial: pick(k_axial, d.axial),
             };
-            let solver = match solver.as_str() {
-                "cholesky" => coerce_physics::quasistatic::LinearSolver::Cholesky,
-                "pcg" => coerce_physics::quasistatic::LinearSolver::Pcg,
-                "reuse" => coerce_physics::quasistatic::LinearSolver::CholeskyReuse,
-                "auto" => coerce_physics::quasistatic::LinearSolver::Auto,
-                s => bail!("unknown --solver `{s}` (cholesky, reuse, pcg, auto)"),
-            };
+            let solver = coerce_net::train::QuasistaticSolver::parse(&solver)
+                .context("--solver")?
+                .into();
             let params = QuasistaticParams {
                 material,
                 solver,

@@ -106,7 +106,8 @@ pub fn train(a: TrainArgs) -> anyhow::Result<()> {
         seed: a.seed,
         max_train: a.max_train,
         warm_start: !a.cold_start,
-        quasistatic_solver: coerce_net::train::QuasistaticSolver::parse(&a.qs_solver)?,
+        quasistatic_solver: coerce_net::train::QuasistaticSolver::parse(&a.qs_solver)
+            .context("--qs-solver")?,
         ..TrainConfig::default()
     };
     cfg.net.resolution = a.resolution;

@@ -40,10 +40,10 @@ pub enum LinearSolver {
     /// a fresh factorization only when CG does not converge within a few iterations.
     CholeskyReuse,
     /// Block-Jacobi PCG while it is cheap, Cholesky from the first Newton step where it is
-    /// not: each PCG solve may take at most [`QuasistaticLayer::auto_cg_budget`] CG
-    /// iterations (an estimate of one factorization's cost in CG iterations); a solve that
-    /// needs more (or meets negative curvature) is redone by Cholesky, and the remaining
-    /// Newton steps use Cholesky too. Deterministic: the switch depends on iteration counts,
+    /// not: each PCG solve (truncated at negative curvature, as with [`LinearSolver::Pcg`])
+    /// may take at most [`QuasistaticLayer::auto_cg_budget`] CG iterations (about two
+    /// factorizations' worth); a solve that needs more is redone by Cholesky, and the
+    /// remaining Newton steps use Cholesky too. Deterministic: the switch depends on iteration counts,
     /// never on timings. PCG wins where the zero-length springs dominate the Newton matrix
     /// (large μ) and in the loose-tolerance early steps; Cholesky where CG needs hundreds of
     /// iterations (small μ, the tight final steps), and its last exact-Hessian factor then

@@ -237,41 +237,34 @@ impl QuasistaticLayer {
             // right-hand side −g, and the inexact-Newton CG tolerance of the iterative solvers
             let rhs: Vec<f64> = g.iter().map(|v| -v).collect();
             let cg_tol = (0.5f64).min(res.sqrt()).max(1e-12);
-            // LinearSolver::Auto: PCG within its budget (its step, when it got there), then
-            // Cholesky for good
-            let mut auto_step = None;
-            let solver = match p.solver {
-                LinearSolver::Auto if auto_pcg => {
-                    // as LinearSolver::Pcg: on the exact Hessian, CG stopped by negative
-                    // curvature still gives a descent direction (truncated Newton)
-                    let vals = self.hessian_values(&x, mu, !try_exact, ext);
-                    let (sol, info) = pcg(
-                        &self.model.pattern,
-                        &vals,
-                        &rhs,
-                        cg_tol,
-                        self.auto_cg_budget,
-                    );
-                    stats.cg_iterations += info.iterations;
-                    if info.breakdown || info.residual <= cg_tol {
-                        auto_step = Some(sol);
-                        LinearSolver::Pcg
-                    } else {
-                        auto_pcg = false;
-                        stats.switched_to_cholesky = Some(it);
-                        LinearSolver::Cholesky
-                    }
-                }
-                LinearSolver::Auto => LinearSolver::Cholesky,
-                s => s,
+            // PCG: Pcg with up to 2000 iterations; Auto within its budget, and when that is not
+            // enough, Cholesky for good. On the exact Hessian, CG stopped by negative
+            // curvature still gives a descent direction (truncated Newton).
+            let pcg_cap = match p.solver {
+                LinearSolver::Pcg => Some(2000),
+                LinearSolver::Auto if auto_pcg => Some(self.auto_cg_budget),
+                _ => None,
             };
-            match (solver, auto_step) {
+            let mut pcg_step = None;
+            if let Some(cap) = pcg_cap {
+                let vals = self.hessian_values(&x, mu, !try_exact, ext);
+                let (sol, info) = pcg(&self.model.pattern, &vals, &rhs, cg_tol, cap);
+                stats.cg_iterations += info.iterations;
+                if p.solver == LinearSolver::Pcg || info.breakdown || info.residual <= cg_tol {
+                    pcg_step = Some(sol);
+                } else {
+                    auto_pcg = false;
+                    stats.switched_to_cholesky = Some(it);
+                }
+            }
+            match (p.solver, pcg_step) {
                 (_, Some(sol)) => {
                     d = sol;
                     exact_used = try_exact;
                     last_exact = None;
                 }
-                (LinearSolver::Cholesky | LinearSolver::Auto, None) => {
+                // Cholesky, or Auto once it has switched (Pcg always has a step)
+                (LinearSolver::Cholesky | LinearSolver::Auto | LinearSolver::Pcg, None) => {
                     let (f, exact) = factor(&mut stats, &mut exact_after)?;
                     exact_used = exact;
                     d = rhs;
@@ -314,14 +307,6 @@ impl QuasistaticLayer {
                             s
                         }
                     };
-                    last_exact = None;
-                }
-                (LinearSolver::Pcg, None) => {
-                    let vals = self.hessian_values(&x, mu, !try_exact, ext);
-                    exact_used = try_exact;
-                    let (sol, info) = pcg(&self.model.pattern, &vals, &rhs, cg_tol, 2000);
-                    stats.cg_iterations += info.iterations;
-                    d = sol;
                     last_exact = None;
                 }
             }
