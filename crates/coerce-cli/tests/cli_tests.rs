@@ -611,3 +611,99 @@ fn reproduce_on_the_test_split_only_leaves_the_other_columns_empty() {
     assert!(!out.status.success());
     assert!(String::from_utf8_lossy(&out.stderr).contains("unknown split \"tset\""));
 }
+
+#[test]
+fn reproduce_report_only_reports_the_runs_trained_elsewhere_and_trains_nothing() {
+    // a reproduction spread over sittings: the data set and some runs made with `coerce data
+    // generate` and `coerce train` in reproduce's layout; --report-only reports on those
+    // (their configuration must match reproduce's) and leaves the rest out
+    let d = tmp("reproduce_report_only");
+    let report_only = || {
+        let mut c = bin();
+        c.args([
+            "reproduce",
+            "--preset",
+            "demo",
+            "--train",
+            "2",
+            "--epochs",
+            "1",
+            "--prior-epochs",
+            "1",
+            "--batch-size",
+            "2",
+            "--splits",
+            "test",
+            "--report-only",
+            "--out",
+        ])
+        .arg(&d);
+        c
+    };
+    // nothing there: a clear error, and nothing simulated
+    let out = report_only().output().unwrap();
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("--report-only needs the data set"), "{err}");
+    assert!(!d.join("data/meta.json").exists());
+    let data = d.join("data");
+    run_ok(
+        bin()
+            .args([
+                "data", "generate", "--preset", "demo", "--train", "2", "--out",
+            ])
+            .arg(&data),
+    );
+    let out = report_only().output().unwrap();
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("needs a finished baseline run"), "{err}");
+    let runs = d.join("runs");
+    let train = |args: &[&str], out: &str| {
+        run_ok(
+            bin()
+                .args(["train", "--epochs", "1", "--batch", "2", "--data"])
+                .arg(&data)
+                .args(args)
+                .arg("--out")
+                .arg(runs.join(out)),
+        );
+    };
+    train(&["--mode", "baseline"], "baseline");
+    let base = runs.join("baseline");
+    let base = base.to_str().unwrap();
+    train(
+        &[
+            "--mode",
+            "quasistatic",
+            "--mu",
+            "0.1",
+            "--lr",
+            "3e-4",
+            "--init-from",
+            base,
+        ],
+        "quasistatic-mu0.1",
+    );
+    let out = run_ok(&mut report_only());
+    println!("{out}");
+    assert!(out.contains("inextensible: no run in"), "{out}");
+    let report = std::fs::read_to_string(d.join("report.md")).unwrap();
+    let has_row = |start: &str| report.lines().any(|l| l.starts_with(start));
+    assert!(has_row("| network (baseline) | – | – | – | – | "));
+    assert!(has_row("| postprocess only |"));
+    assert!(has_row(
+        "| trained with the prior + postprocess (μ = 0.1) |"
+    ));
+    assert!(!has_row("| trained with the prior |"), "{report}");
+    assert!(!has_row("| trained with the prior + postprocess (μ = 1) |"));
+    assert!(!report.contains("learned μ"), "{report}");
+    assert!(d.join("test0_stretch.png").exists() && d.join("mu_sweep.png").exists());
+    // nothing was trained: only the two runs are there
+    let mut kept: Vec<String> = std::fs::read_dir(&runs)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().to_string())
+        .collect();
+    kept.sort();
+    assert_eq!(kept, ["baseline", "quasistatic-mu0.1"]);
+}

@@ -10,6 +10,7 @@
 
 use super::eval::{evaluate_splits, markdown, Output, Row};
 use super::write_text;
+use anyhow::Context as _;
 use coerce_body::{BodyModel, Pose, ProceduralBody};
 use coerce_net::prior::Prior;
 use coerce_net::train::{Mode, MuLearning, TrainConfig, Trainer};
@@ -48,6 +49,13 @@ pub struct ReproduceArgs {
     /// `paper` preset.
     #[arg(long, value_delimiter = ',')]
     splits: Vec<String>,
+    /// Simulate and train nothing: report on the data set and the runs already in OUT (the
+    /// baseline must be there, trained to the end). Runs that are missing or unfinished are
+    /// left out of the tables and figures; evaluations are still done (and saved) as needed.
+    /// For a reproduction spread over several sittings, or runs trained elsewhere with `coerce
+    /// train` into `OUT/runs/KEY`.
+    #[arg(long)]
+    report_only: bool,
 }
 
 /// Runs `coerce reproduce`.
@@ -73,6 +81,7 @@ pub fn reproduce(a: ReproduceArgs) -> anyhow::Result<()> {
         0.1,
         true,
         &a.splits,
+        a.report_only,
     )
 }
 
@@ -106,8 +115,32 @@ fn train_run(
     (ds, data_dir): (&DataSet, &Path),
     dir: &Path,
     init: Option<&Trainer>,
-) -> anyhow::Result<Trainer> {
+    train: bool,
+) -> anyhow::Result<Option<Trainer>> {
     let mut t = Trainer::new(cfg, ds.clone())?;
+    if !train {
+        // --report-only: a finished run or nothing
+        if !Trainer::has_checkpoint(dir) {
+            println!("      {name}: no run in {}, left out", dir.display());
+            return Ok(None);
+        }
+        t.resume(dir, false)?;
+        if t.state.epoch < t.cfg.epochs {
+            println!(
+                "      {name}: trained {} of {} epochs in {}, left out",
+                t.state.epoch,
+                t.cfg.epochs,
+                dir.display()
+            );
+            return Ok(None);
+        }
+        t.resume(dir, true)?;
+        println!(
+            "      {name}: best validation SqrtMSE {:.2} mm at epoch {} (reused)",
+            t.state.best_val, t.state.best_epoch
+        );
+        return Ok(Some(t));
+    }
     // like `coerce train`: the run folder names its data, so `coerce eval --run` works on it
     std::fs::create_dir_all(dir)?;
     write_text(
@@ -158,7 +191,7 @@ fn train_run(
         t.state.best_epoch,
         start.elapsed().as_secs_f64()
     );
-    Ok(t)
+    Ok(Some(t))
 }
 
 /// Rows saved by `evaluate_cached`, with what they were computed from.
@@ -271,12 +304,14 @@ pub fn run(a: Args) -> anyhow::Result<()> {
         a.mu,
         false,
         &[],
+        false,
     )
 }
 
 /// The pipeline: data, baseline, priors (`(epochs, prior epochs, batch size)`), evaluation
 /// on `splits` (all when empty), report; `full` trains every variant of Tables 1 and 3 and
-/// draws Figs. 7 and 10.
+/// draws Figs. 7 and 10; `report_only` simulates and trains nothing and leaves out the runs
+/// that are not there.
 fn pipeline(
     out: &Path,
     spec: DataSpec,
@@ -284,6 +319,7 @@ fn pipeline(
     mu0: f64,
     full: bool,
     splits: &[String],
+    report_only: bool,
 ) -> anyhow::Result<()> {
     let t0 = Instant::now();
     let a = Args {
@@ -294,27 +330,45 @@ fn pipeline(
     };
     std::fs::create_dir_all(&a.out)?;
     let dd = a.out.join("data");
-    println!(
-        "[1/5] simulating the data set ({} / {} / {} samples of the {} shirt) into {}",
-        spec.train,
-        spec.val,
-        spec.test,
-        spec.garment,
-        dd.display()
-    );
-    let rep = data::generate(&dd, &spec, 0, 1, &|d, n| {
-        if d % 10 == 0 || d == n {
-            println!("      {d}/{n} samples");
-        }
-    })?;
-    data::merge(&dd)?;
-    println!(
-        "      {} simulated, {} reused, {} rejected and redone ({:.0} s)",
-        rep.simulated, rep.skipped, rep.rejected, rep.seconds
-    );
-    let ds = DataSet::load(&dd)?;
+    let ds = if report_only {
+        println!(
+            "[1/5] loading the data set {} (--report-only)",
+            dd.display()
+        );
+        let ds = DataSet::load(&dd)
+            .with_context(|| format!("--report-only needs the data set in {}", dd.display()))?;
+        anyhow::ensure!(
+            ds.meta.spec == spec,
+            "{} holds another data set than the preset's ({:?} against {:?})",
+            dd.display(),
+            ds.meta.spec,
+            spec
+        );
+        ds
+    } else {
+        println!(
+            "[1/5] simulating the data set ({} / {} / {} samples of the {} shirt) into {}",
+            spec.train,
+            spec.val,
+            spec.test,
+            spec.garment,
+            dd.display()
+        );
+        let rep = data::generate(&dd, &spec, 0, 1, &|d, n| {
+            if d % 10 == 0 || d == n {
+                println!("      {d}/{n} samples");
+            }
+        })?;
+        data::merge(&dd)?;
+        println!(
+            "      {} simulated, {} reused, {} rejected and redone ({:.0} s)",
+            rep.simulated, rep.skipped, rep.rejected, rep.seconds
+        );
+        DataSet::load(&dd)?
+    };
     let runs_dir = a.out.join("runs");
-    println!("[2/5] training the baseline network ({} epochs)", a.epochs);
+    let verb = if report_only { "loading" } else { "training" };
+    println!("[2/5] {verb} the baseline network ({} epochs)", a.epochs);
     let base_cfg = TrainConfig {
         epochs: a.epochs,
         batch_size,
@@ -326,9 +380,16 @@ fn pipeline(
         (&ds, &dd),
         &runs_dir.join("baseline"),
         None,
-    )?;
+        !report_only,
+    )?
+    .with_context(|| {
+        format!(
+            "--report-only needs a finished baseline run in {}",
+            runs_dir.join("baseline").display()
+        )
+    })?;
     println!(
-        "[3/5] training with the physics priors ({} epochs each, from the baseline)",
+        "[3/5] {verb} the physics-prior runs ({} epochs each, from the baseline)",
         a.prior_epochs
     );
     let prior_cfg = |mode, mu, learn| TrainConfig {
@@ -386,14 +447,16 @@ fn pipeline(
     }
     let mut trained = vec![("baseline".to_string(), "baseline".to_string(), base)];
     for (key, label, mode, mu, learn) in &plan {
-        let t = train_run(
+        if let Some(t) = train_run(
             label,
             prior_cfg(*mode, *mu, *learn),
             (&ds, &dd),
             &runs_dir.join(key),
             Some(&trained[0].2),
-        )?;
-        trained.push((key.clone(), label.clone(), t));
+            !report_only,
+        )? {
+            trained.push((key.clone(), label.clone(), t));
+        }
     }
     println!("[4/5] evaluating");
     let mut runs = Vec::new();
@@ -473,25 +536,25 @@ fn pipeline(
         md.push('\n');
     };
     let base_rows = &runs[0].rows[..];
-    let inext_rows = &find("inextensible").unwrap().rows[..];
-    table(
-        &mut md,
-        "Inextensibility (the analogue of Table 1)",
-        &[
-            ("network (baseline)".into(), base_rows, "network"),
-            (
-                "postprocess only".into(),
-                base_rows,
-                "network + inextensible",
-            ),
-            ("trained with the prior".into(), inext_rows, "network"),
-            (
-                "trained with the prior + postprocess".into(),
-                inext_rows,
-                "network + inextensible",
-            ),
-        ],
-    );
+    // absent only with --report-only
+    let inext_rows = find("inextensible").map(|r| &r.rows[..]);
+    let mut lines: Vec<(String, &[Row], &str)> = vec![
+        ("network (baseline)".into(), base_rows, "network"),
+        (
+            "postprocess only".into(),
+            base_rows,
+            "network + inextensible",
+        ),
+    ];
+    if let Some(rows) = inext_rows {
+        lines.push(("trained with the prior".into(), rows, "network"));
+        lines.push((
+            "trained with the prior + postprocess".into(),
+            rows,
+            "network + inextensible",
+        ));
+    }
+    table(&mut md, "Inextensibility (the analogue of Table 1)", &lines);
     let mut lines: Vec<(String, &[Row], &str)> =
         vec![("network (baseline)".into(), base_rows, "network")];
     for (m, rows) in &post_only {
@@ -568,7 +631,7 @@ fn pipeline(
         push(
             &mut bars,
             "inextensibility prior + postprocess".into(),
-            Some(inext_rows),
+            inext_rows,
             "network + inextensible",
         );
         let n5 = bars.len();
@@ -629,37 +692,36 @@ fn pipeline(
         let inext_l = Prior::inextensible(&topo, &rest, &ds.masses, 0.1)?;
         let qs_l = Prior::quasistatic(&topo, &rest, &ds.masses)?;
         let base_pred = runs[0].trainer.predict(test, &[0])?.remove(0);
-        let inext_pred = find("inextensible")
-            .unwrap()
-            .trainer
-            .predict(test, &[0])?
-            .remove(0);
-        let qs_pred = find(&format!("quasistatic-mu{}", a.mu))
-            .or_else(|| runs.iter().find(|r| r.key.starts_with("quasistatic-mu")))
-            .unwrap()
-            .trainer
-            .predict(test, &[0])?
-            .remove(0);
-        let shots: Vec<(&str, Vec<f64>)> = vec![
-            ("ground truth", test.r_t[..3 * n].to_vec()),
-            ("network", base_pred.clone()),
+        // the fixed-μ quasistatic run of the report's μ, else another fixed-μ one (with
+        // --report-only, either may be absent, and so may the inextensibility run)
+        let qs_run = find(&format!("quasistatic-mu{}", a.mu))
+            .or_else(|| runs.iter().find(|r| r.key.starts_with("quasistatic-mu")));
+        let mut shots: Vec<(String, Vec<f64>)> = vec![
+            ("ground truth".into(), test.r_t[..3 * n].to_vec()),
+            ("network".into(), base_pred.clone()),
             (
-                "inextensible postprocess",
+                "inextensible postprocess".into(),
                 inext_l.apply(&base_pred, &Mu::Global(1.0))?,
             ),
-            (
-                "inextensible prior + postprocess",
-                inext_l.apply(&inext_pred, &Mu::Global(1.0))?,
-            ),
-            (
-                "quasistatic postprocess",
-                qs_l.apply(&base_pred, &Mu::Global(a.mu))?,
-            ),
-            (
-                "quasistatic prior + postprocess",
-                qs_l.apply(&qs_pred, &Mu::Global(a.mu))?,
-            ),
         ];
+        if let Some(r) = find("inextensible") {
+            let p = r.trainer.predict(test, &[0])?.remove(0);
+            shots.push((
+                "inextensible prior + postprocess".into(),
+                inext_l.apply(&p, &Mu::Global(1.0))?,
+            ));
+        }
+        shots.push((
+            "quasistatic postprocess".into(),
+            qs_l.apply(&base_pred, &Mu::Global(a.mu))?,
+        ));
+        if let Some(r) = qs_run {
+            let p = r.trainer.predict(test, &[0])?.remove(0);
+            shots.push((
+                "quasistatic prior + postprocess".into(),
+                qs_l.apply(&p, &Mu::Global(r.trainer.cfg.mu))?,
+            ));
+        }
         let stretch = |x: &[f64]| vertex_stretch_colors(x, &topo.edges, &rest.edge_lengths);
         let items: Vec<(&[f64], Vec<[f32; 3]>)> =
             shots.iter().map(|(_, x)| (&x[..], stretch(x))).collect();
@@ -733,7 +795,7 @@ fn pipeline(
         let _ = writeln!(
             md,
             "## Stretch colour maps (Figs. 4 and 8)\n\nFirst test sample, left to right: {}. White = rest length, red = 1.25× stretched, blue = 0.75× compressed.\n\n![test sample 0](test0_stretch.png)\n\nClose-ups of the chest in the same order, with a pattern-space checkerboard (3 cm squares): distorted squares are in-plane stretch or shear.\n\n![test sample 0, close-ups](test0_closeup.png)\n",
-            shots.iter().map(|s| s.0).collect::<Vec<_>>().join(", ")
+            shots.iter().map(|s| s.0.as_str()).collect::<Vec<_>>().join(", ")
         );
     }
     let _ = writeln!(
