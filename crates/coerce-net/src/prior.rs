@@ -52,17 +52,19 @@ pub fn normal_loss(faces: &[[usize; 3]], r: &[f64], t: &[f64], w: f64, g: &mut [
     loss
 }
 
-/// The quasistatic solve from `init` when given, else (or when that fails) from r̂; whether
-/// the start was used.
+/// The quasistatic solve from `init` when given, else (or when that fails) from r̂, with the
+/// linear-solver hint `cholesky_below` of [`QuasistaticLayer::forward_hinted`]; whether the
+/// start was used.
 fn solve_quasistatic<'a>(
     l: &'a QuasistaticLayer,
     r_hat: &[f64],
     mu: &Mu,
     init: Option<&[f64]>,
+    cholesky_below: Option<f64>,
 ) -> Result<(coerce_physics::quasistatic::QuasistaticSolution<'a>, bool)> {
-    match init.map(|x| l.forward_from(r_hat, mu, x)) {
+    match init.map(|x| l.forward_hinted(r_hat, mu, x, cholesky_below)) {
         Some(Ok(s)) => Ok((s, true)),
-        _ => Ok((l.forward(r_hat, mu)?, false)),
+        _ => Ok((l.forward_hinted(r_hat, mu, r_hat, cholesky_below)?, false)),
     }
 }
 
@@ -93,27 +95,40 @@ pub struct ExampleGrad {
     pub iterations: usize,
     /// Whether the solve started from a kept solution (and converged from it).
     pub warm: bool,
+    /// The quasistatic solve's `switched_at_residual`
+    /// ([`coerce_physics::quasistatic::QuasistaticStats`]), the hint for its next solve.
+    pub switched_at_residual: Option<f64>,
 }
 
 /// One kept solution per example (f32, empty = none), for warm-starting the quasistatic solve
-/// of the same example in the next epoch. Stored in single precision: a start only, the solve
-/// converges from it to its tolerance; the same values are written to and read from
+/// of the same example in the next epoch, with the residual at which that solve gave up PCG
+/// for Cholesky (the hint of [`QuasistaticLayer::forward_hinted`]: the next solve of the
+/// example does not try PCG again below it). Stored in single precision: a start only, the
+/// solve converges from it to its tolerance; the same values are written to and read from
 /// checkpoints, so a resumed run starts exactly where the uninterrupted one would.
 pub struct WarmStarts {
-    slots: Mutex<Vec<Vec<f32>>>,
+    slots: Mutex<Vec<Slot>>,
 }
 
-const WARM_MAGIC: &[u8; 8] = b"COEWARM1";
+#[derive(Clone, Default)]
+struct Slot {
+    x: Vec<f32>,
+    cholesky_below: Option<f64>,
+}
+
+/// Files without the hints (read as none).
+const WARM_MAGIC_V1: &[u8; 8] = b"COEWARM1";
+const WARM_MAGIC: &[u8; 8] = b"COEWARM2";
 
 impl WarmStarts {
     /// `count` empty slots.
     pub fn new(count: usize) -> WarmStarts {
         WarmStarts {
-            slots: Mutex::new(vec![Vec::new(); count]),
+            slots: Mutex::new(vec![Slot::default(); count]),
         }
     }
 
-    fn lock(&self) -> std::sync::MutexGuard<'_, Vec<Vec<f32>>> {
+    fn lock(&self) -> std::sync::MutexGuard<'_, Vec<Slot>> {
         self.slots.lock().unwrap_or_else(|e| e.into_inner())
     }
 
@@ -129,35 +144,47 @@ impl WarmStarts {
 
     /// How many slots hold a solution.
     pub fn filled(&self) -> usize {
-        self.lock().iter().filter(|v| !v.is_empty()).count()
+        self.lock().iter().filter(|v| !v.x.is_empty()).count()
     }
 
     /// The kept solution of example `k`, if any.
     pub fn get(&self, k: usize) -> Option<Vec<f64>> {
         let s = self.lock();
         s.get(k)
-            .filter(|v| !v.is_empty())
-            .map(|v| v.iter().map(|&x| x as f64).collect())
+            .filter(|v| !v.x.is_empty())
+            .map(|v| v.x.iter().map(|&x| x as f64).collect())
     }
 
-    /// Keeps `r` for example `k` (an empty `r` clears the slot).
-    pub fn set(&self, k: usize, r: &[f64]) {
+    /// The linear-solver hint kept for example `k`, if any.
+    pub fn hint(&self, k: usize) -> Option<f64> {
+        self.lock().get(k).and_then(|v| v.cholesky_below)
+    }
+
+    /// Keeps `r` and the hint for example `k` (an empty `r` clears the slot).
+    pub fn set(&self, k: usize, r: &[f64], cholesky_below: Option<f64>) {
         if let Some(slot) = self.lock().get_mut(k) {
-            *slot = r.iter().map(|&x| x as f32).collect();
+            *slot = Slot {
+                x: r.iter().map(|&x| x as f32).collect(),
+                cholesky_below: cholesky_below.filter(|_| !r.is_empty()),
+            };
         }
     }
 
-    /// Writes the slots to `path` atomically: magic, slot count (u64), then per slot its length
-    /// (u64) and values (f32), little-endian.
+    /// Writes the slots to `path` atomically: magic `COEWARM2`, slot count (u64), then per
+    /// slot its length (u64), whether it has a hint (u8), the hint (f64) and the values
+    /// (f32), little-endian. ([`WarmStarts::read`] also reads `COEWARM1` files, which have
+    /// no hint fields.)
     pub fn write(&self, path: &Path) -> Result<()> {
         let s = self.lock();
-        let total: usize = s.iter().map(|v| 8 + 4 * v.len()).sum();
+        let total: usize = s.iter().map(|v| 17 + 4 * v.x.len()).sum();
         let mut out = Vec::with_capacity(16 + total);
         out.extend_from_slice(WARM_MAGIC);
         out.extend_from_slice(&(s.len() as u64).to_le_bytes());
         for v in s.iter() {
-            out.extend_from_slice(&(v.len() as u64).to_le_bytes());
-            for x in v {
+            out.extend_from_slice(&(v.x.len() as u64).to_le_bytes());
+            out.push(v.cholesky_below.is_some() as u8);
+            out.extend_from_slice(&v.cholesky_below.unwrap_or(0.0).to_le_bytes());
+            for x in &v.x {
                 out.extend_from_slice(&x.to_le_bytes());
             }
         }
@@ -183,9 +210,11 @@ impl WarmStarts {
             at += n;
             Ok(r)
         };
-        if take(8)? != WARM_MAGIC {
-            return Err(bad("not a warm-start file".into()));
-        }
+        let hints = match take(8)? {
+            m if m == WARM_MAGIC => true,
+            m if m == WARM_MAGIC_V1 => false,
+            _ => return Err(bad("not a warm-start file".into())),
+        };
         let u64_at = |s: &[u8]| u64::from_le_bytes(s.try_into().unwrap_or([0; 8])) as usize;
         let c = u64_at(take(8)?);
         if c != count {
@@ -197,6 +226,17 @@ impl WarmStarts {
             if l != 0 && l != len {
                 return Err(bad(format!("slot {k} holds {l} values, expected {len}")));
             }
+            let cholesky_below = if hints {
+                let has = take(1)?[0];
+                let h = f64::from_le_bytes(take(8)?.try_into().unwrap_or([0; 8]));
+                match has {
+                    0 => None,
+                    1 if h.is_finite() && h >= 0.0 => Some(h),
+                    _ => return Err(bad(format!("slot {k} holds a bad solver hint"))),
+                }
+            } else {
+                None
+            };
             let v: Vec<f32> = take(4 * l)?
                 .chunks_exact(4)
                 .map(|c| f32::from_le_bytes([c[0], c[1], c[2], c[3]]))
@@ -204,7 +244,10 @@ impl WarmStarts {
             if v.iter().any(|x| !x.is_finite()) {
                 return Err(bad(format!("slot {k} holds a non-finite value")));
             }
-            slots.push(v);
+            slots.push(Slot {
+                x: v,
+                cholesky_below,
+            });
         }
         if at != b.len() {
             return Err(bad(format!("{} bytes after the last slot", b.len() - at)));
@@ -279,6 +322,21 @@ impl Prior {
         normals: Option<(&[[usize; 3]], f64)>,
         init: Option<&[f64]>,
     ) -> Result<ExampleGrad> {
+        self.example_hinted(r_hat, r_t, mu, normals, init, None)
+    }
+
+    /// [`Prior::example_with`] with the linear-solver hint of
+    /// [`QuasistaticLayer::forward_hinted`] for the quasistatic solve (the
+    /// `switched_at_residual` of the example's previous [`ExampleGrad`]).
+    pub fn example_hinted(
+        &self,
+        r_hat: &[f64],
+        r_t: &[f64],
+        mu: &Mu,
+        normals: Option<(&[[usize; 3]], f64)>,
+        init: Option<&[f64]>,
+        cholesky_below: Option<f64>,
+    ) -> Result<ExampleGrad> {
         if r_hat.len() != r_t.len() {
             return Err(NetError::Input(format!(
                 "prediction has {} values, target {}",
@@ -305,6 +363,7 @@ impl Prior {
             (loss, g)
         };
         let mut warm = false;
+        let mut switched_at_residual = None;
         let (r, loss, g_r_hat, g_mu_i, iterations) = match self {
             Prior::None => {
                 let (loss, g) = loss_grad(r_hat);
@@ -319,7 +378,8 @@ impl Prior {
             }
             Prior::Quasistatic(l) => {
                 let sol;
-                (sol, warm) = solve_quasistatic(l, r_hat, mu, init)?;
+                (sol, warm) = solve_quasistatic(l, r_hat, mu, init, cholesky_below)?;
+                switched_at_residual = sol.stats.switched_at_residual;
                 let (loss, g) = loss_grad(&sol.r_star);
                 let gr = sol.vjp(&g)?;
                 let it = sol.stats.newton_iterations;
@@ -334,16 +394,32 @@ impl Prior {
             seconds: t.elapsed().as_secs_f64(),
             iterations,
             warm,
+            switched_at_residual,
         })
     }
 
     /// [`Prior::apply`] starting the quasistatic solve from `init` when given (falling back to
     /// r̂ when that fails).
     pub fn apply_from(&self, r_hat: &[f64], mu: &Mu, init: Option<&[f64]>) -> Result<Vec<f64>> {
+        Ok(self.apply_hinted(r_hat, mu, init, None)?.0)
+    }
+
+    /// [`Prior::apply_from`] with the linear-solver hint of
+    /// [`QuasistaticLayer::forward_hinted`]; also returns the solve's `switched_at_residual`.
+    pub fn apply_hinted(
+        &self,
+        r_hat: &[f64],
+        mu: &Mu,
+        init: Option<&[f64]>,
+        cholesky_below: Option<f64>,
+    ) -> Result<(Vec<f64>, Option<f64>)> {
         Ok(match self {
-            Prior::None => r_hat.to_vec(),
-            Prior::Inextensible(l) => l.forward(r_hat)?.r_star,
-            Prior::Quasistatic(l) => solve_quasistatic(l, r_hat, mu, init)?.0.r_star,
+            Prior::None => (r_hat.to_vec(), None),
+            Prior::Inextensible(l) => (l.forward(r_hat)?.r_star, None),
+            Prior::Quasistatic(l) => {
+                let s = solve_quasistatic(l, r_hat, mu, init, cholesky_below)?.0;
+                (s.r_star, s.stats.switched_at_residual)
+            }
         })
     }
 
@@ -366,20 +442,20 @@ impl Prior {
         warm: Option<(&WarmStarts, &[usize])>,
     ) -> Vec<Result<ExampleGrad>> {
         let warm = warm.filter(|_| self.takes_warm_starts());
-        let inits: Vec<Option<Vec<f64>>> = (0..r_hats.len())
-            .map(|j| warm.and_then(|(w, ids)| w.get(ids[j])))
+        let inits: Vec<(Option<Vec<f64>>, Option<f64>)> = (0..r_hats.len())
+            .map(|j| warm.map_or((None, None), |(w, ids)| (w.get(ids[j]), w.hint(ids[j]))))
             .collect();
         let out: Vec<Result<ExampleGrad>> = r_hats
             .par_iter()
             .zip(r_ts.par_iter())
             .zip(inits.par_iter())
-            .map(|((a, b), i)| self.example_with(a, b, mu, normals, i.as_deref()))
+            .map(|((a, b), (i, h))| self.example_hinted(a, b, mu, normals, i.as_deref(), *h))
             .collect();
         if let Some((w, ids)) = warm {
             for (j, r) in out.iter().enumerate() {
                 match r {
-                    Ok(g) => w.set(ids[j], &g.r),
-                    Err(_) => w.set(ids[j], &[]),
+                    Ok(g) => w.set(ids[j], &g.r, g.switched_at_residual),
+                    Err(_) => w.set(ids[j], &[], None),
                 }
             }
         }

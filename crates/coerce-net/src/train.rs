@@ -609,6 +609,7 @@ impl Trainer {
             seconds: 0.0,
             iterations: 0,
             warm: false,
+            switched_at_residual: None,
         };
         let grads: Vec<crate::prior::ExampleGrad> = results
             .into_iter()
@@ -686,11 +687,15 @@ impl Trainer {
                             return Ok(r.clone());
                         }
                         let init = warm.and_then(|w| w.get(k));
-                        let out = self.prior.apply_from(r, &mu, init.as_deref());
+                        let hint = warm.and_then(|w| w.hint(k));
+                        let out = self.prior.apply_hinted(r, &mu, init.as_deref(), hint);
                         if let Some(w) = warm {
-                            w.set(k, out.as_deref().unwrap_or(&[]));
+                            match &out {
+                                Ok((x, h)) => w.set(k, x, *h),
+                                Err(_) => w.set(k, &[], None),
+                            }
                         }
-                        out
+                        out.map(|o| o.0)
                     })
                     .collect()
             };

@@ -87,6 +87,8 @@ fn resuming_from_a_checkpoint_gives_the_same_weights_as_an_uninterrupted_run() {
     let _ = std::fs::remove_dir_all(&base);
     let mut cfg = tiny(Mode::Quasistatic);
     cfg.learn_mu = MuLearning::Global;
+    // small enough that the default solver gives up PCG: the kept solver hints matter too
+    cfg.mu = 1e-3;
     cfg.epochs = 2;
     let data = synthetic(4, 7);
     let mut a = Trainer::new(cfg.clone(), data.clone()).unwrap();
@@ -104,6 +106,10 @@ fn resuming_from_a_checkpoint_gives_the_same_weights_as_an_uninterrupted_run() {
     let mut b2 = Trainer::new(cfg.clone(), data.clone()).unwrap();
     b2.resume(&base.join("b"), false).unwrap();
     assert_eq!(b2.state.epoch, 1);
+    let hints = |t: &Trainer| (0..4).map(|k| t.warm_train.hint(k)).collect::<Vec<_>>();
+    println!("solver hints after epoch 1: {:?}", hints(&b));
+    assert!(hints(&b).iter().any(|h| h.is_some()));
+    assert_eq!(hints(&b2), hints(&b));
     b2.fit(&base.join("b"), &mut |_| {}, &mut |_, _| {})
         .unwrap();
     let (wa, wb) = (weights(&a.model), weights(&b2.model));
@@ -246,12 +252,28 @@ fn a_truncated_warm_start_file_is_an_error_naming_it() {
     std::fs::create_dir_all(&dir).unwrap();
     let p = dir.join("warm.bin");
     let w = WarmStarts::new(3);
-    w.set(1, &[1.0, 2.0, 3.0]);
+    w.set(1, &[1.0, 2.0, 3.0], Some(2.5e-3));
+    w.set(2, &[4.0, 5.0, 6.0], None);
     w.write(&p).unwrap();
     let back = WarmStarts::read(&p, 3, 3).unwrap();
     assert_eq!(back.get(1), Some(vec![1.0, 2.0, 3.0]));
+    assert_eq!(back.hint(1), Some(2.5e-3));
+    assert_eq!(back.hint(2), None);
     assert_eq!(back.get(0), None);
-    assert_eq!(back.filled(), 1);
+    assert_eq!(back.filled(), 2);
+    // files written before the solver hints (COEWARM1: no hint fields) still read
+    let mut v1 = b"COEWARM1".to_vec();
+    v1.extend_from_slice(&2u64.to_le_bytes());
+    v1.extend_from_slice(&0u64.to_le_bytes());
+    v1.extend_from_slice(&3u64.to_le_bytes());
+    for x in [7.0f32, 8.0, 9.0] {
+        v1.extend_from_slice(&x.to_le_bytes());
+    }
+    let p1 = dir.join("warm_v1.bin");
+    std::fs::write(&p1, &v1).unwrap();
+    let old = WarmStarts::read(&p1, 2, 3).unwrap();
+    assert_eq!(old.get(1), Some(vec![7.0, 8.0, 9.0]));
+    assert_eq!(old.hint(1), None);
     // wrong expectations and a cut file are errors that name the file
     for (count, len) in [(4, 3), (3, 6)] {
         let e = WarmStarts::read(&p, count, len).err().unwrap().to_string();

@@ -115,8 +115,15 @@ fn warm(rest: &TriMesh, pred: &TriMesh, mu: Mu, density: f64) {
     let l = &layers[0];
     let r0 = pred.positions.clone();
     let s0 = l.forward(&r0, &mu).unwrap();
+    // the hint a training epoch keeps for the next: where the default solver's cold solve
+    // gave up PCG
+    let hint = layers[2]
+        .forward(&r0, &mu)
+        .unwrap()
+        .stats
+        .switched_at_residual;
     println!(
-        "cold solve of r̂: {} Newton iterations",
+        "cold solve of r̂: {} Newton iterations; Auto gave up PCG at residual {hint:?}",
         s0.stats.newton_iterations
     );
     for amp in [0.0005, 0.002, 0.01, 0.05] {
@@ -141,14 +148,19 @@ fn warm(rest: &TriMesh, pred: &TriMesh, mu: Mu, density: f64) {
             diff * 1e3
         );
         // the warm solve and its backward pass, as a training step does them, per solver
-        for (solver, layer) in solvers.iter().zip(&layers) {
+        let runs = solvers
+            .iter()
+            .zip(&layers)
+            .map(|(s, l)| (format!("{s:?}"), l, None))
+            .chain([("Auto, hinted".to_string(), &layers[2], hint)]);
+        for (solver, layer, h) in runs {
             let t = Instant::now();
-            let w = layer.forward_from(&r1, &mu, &s0.r_star).unwrap();
+            let w = layer.forward_hinted(&r1, &mu, &s0.r_star, h).unwrap();
             let fwd = t.elapsed().as_secs_f64();
             let t = Instant::now();
             w.vjp(&r1).unwrap();
             println!(
-                "    {solver:?}: warm {} Newton iterations, {} factorizations, {} CG iterations: forward {:.1} ms, backward {:.1} ms",
+                "    {solver}: warm {} Newton iterations, {} factorizations, {} CG iterations: forward {:.1} ms, backward {:.1} ms",
                 w.stats.newton_iterations,
                 w.stats.factorizations,
                 w.stats.cg_iterations,

@@ -174,6 +174,59 @@ fn auto_solver_keeps_pcg_while_it_is_cheap_and_hands_over_to_cholesky() {
 }
 
 #[test]
+fn auto_solver_hint_skips_the_pcg_attempt_that_ran_out_of_budget_before() {
+    // a warm start at small μ begins at a residual where PCG already failed once: with the
+    // first solve's `switched_at_residual` as the hint, the warm solve goes straight to
+    // Cholesky (no CG spent) and ends at the same equilibrium
+    let (layer, x) = shirt_layer(QuasistaticParams::default());
+    let rh = prediction(&x, 3);
+    let mu = Mu::Global(1e-3);
+    let cold = layer.forward(&rh, &mu).unwrap();
+    let h = cold
+        .stats
+        .switched_at_residual
+        .expect("the cold solve switches");
+    println!("cold: {:?}", cold.stats);
+    // the next "epoch": the prediction moved a little, the solve starts at the last r*
+    let rh2: Vec<f64> = rh
+        .iter()
+        .enumerate()
+        .map(|(k, v)| v + 2e-5 * ((k as f64) * 0.618).sin())
+        .collect();
+    let plain = layer.forward_from(&rh2, &mu, &cold.r_star).unwrap();
+    let hinted = layer
+        .forward_hinted(&rh2, &mu, &cold.r_star, Some(h))
+        .unwrap();
+    println!("warm: {:?}\nwarm, hinted: {:?}", plain.stats, hinted.stats);
+    assert_eq!(plain.stats.switched_to_cholesky, Some(0));
+    assert!(plain.stats.cg_iterations >= layer.auto_cg_budget());
+    assert_eq!(hinted.stats.switched_to_cholesky, Some(0));
+    assert_eq!(hinted.stats.cg_iterations, 0);
+    assert_eq!(hinted.stats.switched_at_residual, Some(h));
+    let d = plain
+        .r_star
+        .iter()
+        .zip(&hinted.r_star)
+        .fold(0.0f64, |m, (p, q)| m.max((p - q).abs()));
+    println!("max |Δr*| {d:.2e} m");
+    assert!(d < 1e-9, "{d}");
+    // a hint below the start's residual leaves PCG its chance
+    let late = layer
+        .forward_hinted(&rh2, &mu, &cold.r_star, Some(0.0))
+        .unwrap();
+    assert_eq!(late.stats.cg_iterations, plain.stats.cg_iterations);
+    // other solvers ignore it
+    let (chol, _) = shirt_layer(QuasistaticParams {
+        solver: LinearSolver::Cholesky,
+        ..Default::default()
+    });
+    let c = chol
+        .forward_hinted(&rh2, &mu, &cold.r_star, Some(h))
+        .unwrap();
+    assert_eq!(c.stats.switched_to_cholesky, None);
+}
+
+#[test]
 fn regression_adjoint_solved_with_the_last_newton_iterates_hessian() {
     // The adjoint reused the factorization of the last Newton iterate, a matrix close to but
     // not equal to H(r*): gradients were off by up to 3e-5 relative (a CLI finite-difference

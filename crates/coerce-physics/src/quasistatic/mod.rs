@@ -148,6 +148,11 @@ pub struct QuasistaticStats {
     /// With [`LinearSolver::Auto`]: the Newton iteration at which PCG was given up for
     /// Cholesky (`None`: PCG throughout, or another solver).
     pub switched_to_cholesky: Option<usize>,
+    /// With [`LinearSolver::Auto`]: the relative force residual at which PCG was given up
+    /// (where a solve within the budget failed, or the `cholesky_below` hint of
+    /// [`QuasistaticLayer::forward_hinted`] that made it skip PCG). A later solve of a nearby
+    /// problem can pass it as that hint.
+    pub switched_at_residual: Option<f64>,
     /// Final relative force residual `‖∇E‖∞ / F`.
     pub residual: f64,
     /// Whether the tolerance was reached (false only with `inexact_ok`).
@@ -389,11 +394,29 @@ impl QuasistaticLayer {
         mu: &Mu,
         init: &[f64],
     ) -> Result<QuasistaticSolution<'_>> {
+        self.forward_hinted(r_hat, mu, init, None)
+    }
+
+    /// [`QuasistaticLayer::forward_from`] with a hint for [`LinearSolver::Auto`]: from the
+    /// first Newton iteration whose relative force residual is at most `cholesky_below`, PCG
+    /// is not tried and Cholesky serves the remaining steps. Pass the
+    /// [`QuasistaticStats::switched_at_residual`] of an earlier solve of a nearby problem
+    /// (the same example in the previous epoch): below the residual where PCG ran out of its
+    /// budget there, it would again need tighter tolerances on about the same matrix, and
+    /// the attempt only wastes the budget. The result is the same up to the solver
+    /// tolerance; other solvers ignore the hint.
+    pub fn forward_hinted(
+        &self,
+        r_hat: &[f64],
+        mu: &Mu,
+        init: &[f64],
+        cholesky_below: Option<f64>,
+    ) -> Result<QuasistaticSolution<'_>> {
         let n3 = 3 * self.model.n;
         check_input("r_hat", r_hat, n3)?;
         check_input("init", init, n3)?;
         let mu = self.mu_per_vertex(mu)?;
-        let out = self.newton(r_hat, &mu, init, None)?;
+        let out = self.newton(r_hat, &mu, init, None, cholesky_below)?;
         Ok(QuasistaticSolution {
             layer: self,
             r_star: out.x,
@@ -421,7 +444,7 @@ impl QuasistaticLayer {
         check_input("r_hat", r_hat, n3)?;
         check_input("init", init, n3)?;
         let mu = self.mu_per_vertex(mu)?;
-        let out = self.newton(r_hat, &mu, init, Some(ext))?;
+        let out = self.newton(r_hat, &mu, init, Some(ext), None)?;
         Ok((out.x, out.stats))
     }
 

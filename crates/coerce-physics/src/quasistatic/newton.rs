@@ -148,6 +148,7 @@ impl QuasistaticLayer {
         mu: &[f64],
         init: &[f64],
         ext: Ext,
+        cholesky_below: Option<f64>,
     ) -> Result<NewtonOutcome> {
         let t0 = Instant::now();
         let p = &self.params;
@@ -193,6 +194,14 @@ impl QuasistaticLayer {
                 });
             }
             let try_exact = it >= exact_after && res < 1e-3;
+            if let Some(h) = cholesky_below {
+                if p.solver == LinearSolver::Auto && auto_pcg && res <= h {
+                    // where PCG ran out of its budget on a nearby problem: skip the attempt
+                    auto_pcg = false;
+                    stats.switched_to_cholesky = Some(it);
+                    stats.switched_at_residual = Some(h);
+                }
+            }
             // Newton direction d = −H⁻¹ g
             let mut d: Vec<f64>;
             let mut exact_used = false;
@@ -255,6 +264,7 @@ impl QuasistaticLayer {
                 } else {
                     auto_pcg = false;
                     stats.switched_to_cholesky = Some(it);
+                    stats.switched_at_residual = Some(res);
                 }
             }
             match (p.solver, pcg_step) {
