@@ -547,32 +547,34 @@ fn data_train_eval_predict_end_to_end() {
     let _ = std::fs::remove_dir_all(d);
 }
 
+/// `coerce reproduce` on the demo preset cut to 2 training samples, 1 epoch per run, into `out`.
+fn reproduce_tiny(out: &Path) -> Command {
+    let mut c = bin();
+    c.args([
+        "reproduce",
+        "--preset",
+        "demo",
+        "--train",
+        "2",
+        "--epochs",
+        "1",
+        "--prior-epochs",
+        "1",
+        "--batch-size",
+        "2",
+        "--out",
+    ])
+    .arg(out);
+    c
+}
+
 #[test]
 fn reproduce_on_the_test_split_only_leaves_the_other_columns_empty() {
     // `--splits test`: every table row has test figures and dashes elsewhere, and the saved
     // evaluations hold only the test split; without it, the same folder is evaluated anew on
     // every split (the cached rows of the subset are not taken for the whole)
     let d = tmp("reproduce_splits");
-    let args = |c: &mut Command| {
-        c.args([
-            "reproduce",
-            "--preset",
-            "demo",
-            "--train",
-            "2",
-            "--epochs",
-            "1",
-            "--prior-epochs",
-            "1",
-            "--batch-size",
-            "2",
-            "--out",
-        ])
-        .arg(&d);
-    };
-    let mut c = bin();
-    args(&mut c);
-    run_ok(c.args(["--splits", "test"]));
+    run_ok(reproduce_tiny(&d).args(["--splits", "test"]));
     let report = std::fs::read_to_string(d.join("report.md")).unwrap();
     let row = report
         .lines()
@@ -599,15 +601,14 @@ fn reproduce_on_the_test_split_only_leaves_the_other_columns_empty() {
     };
     let cached = d.join("runs/baseline/eval_report.json");
     assert_eq!(splits_in(&cached), ["test"]);
-    let mut c = bin();
-    args(&mut c);
-    run_ok(&mut c);
+    run_ok(&mut reproduce_tiny(&d));
     assert_eq!(splits_in(&cached), ["test", "train", "val"]);
     let report = std::fs::read_to_string(d.join("report.md")).unwrap();
     assert!(!report.contains("| network (baseline) | – |"));
-    let mut c = bin();
-    args(&mut c);
-    let out = c.args(["--splits", "tset"]).output().unwrap();
+    let out = reproduce_tiny(&d)
+        .args(["--splits", "tset"])
+        .output()
+        .unwrap();
     assert!(!out.status.success());
     assert!(String::from_utf8_lossy(&out.stderr).contains("unknown split \"tset\""));
 }
@@ -619,25 +620,8 @@ fn reproduce_report_only_reports_the_runs_trained_elsewhere_and_trains_nothing()
     // (their configuration must match reproduce's) and leaves the rest out
     let d = tmp("reproduce_report_only");
     let report_only = || {
-        let mut c = bin();
-        c.args([
-            "reproduce",
-            "--preset",
-            "demo",
-            "--train",
-            "2",
-            "--epochs",
-            "1",
-            "--prior-epochs",
-            "1",
-            "--batch-size",
-            "2",
-            "--splits",
-            "test",
-            "--report-only",
-            "--out",
-        ])
-        .arg(&d);
+        let mut c = reproduce_tiny(&d);
+        c.args(["--splits", "test", "--report-only"]);
         c
     };
     // nothing there: a clear error, and nothing simulated
