@@ -6,6 +6,19 @@ use coerce_physics::bench::{grid_sheet, smooth_displacement};
 use coerce_physics::{InextensibilityLayer, InextensibleParams};
 use std::time::Instant;
 
+/// Default parameters, or the IPM tolerances from `COERCE_IPM_TOL` (both at once).
+fn params() -> InextensibleParams {
+    let mut p = InextensibleParams::default();
+    if let Some(t) = std::env::var("COERCE_IPM_TOL")
+        .ok()
+        .and_then(|s| s.parse().ok())
+    {
+        p.tolerance = t;
+        p.gap_tolerance = t;
+    }
+    p
+}
+
 fn main() {
     let reps: usize = std::env::args()
         .nth(1)
@@ -17,8 +30,7 @@ fn main() {
     let topo = Topology::new(x.len() / 3, &f).unwrap();
     let rest = RestState::from_positions(&topo, &f, &x).unwrap();
     let masses = rest.masses(&topo, &f, 0.15);
-    let layer =
-        InextensibilityLayer::new(&topo, &rest, &masses, InextensibleParams::default()).unwrap();
+    let layer = InextensibilityLayer::new(&topo, &rest, &masses, params()).unwrap();
     let rh = smooth_displacement(&x, 0.55, 0.3, 7);
     let g = coerce_physics::bench::random_vec(rh.len(), 3);
     for _ in 0..reps {
@@ -28,8 +40,10 @@ fn main() {
         let t = Instant::now();
         sol.vjp(&g).unwrap();
         println!(
-            "forward {fw:.1} ms, {} iterations; backward {:.1} ms",
+            "forward {fw:.1} ms, {} iterations, {} factorizations, {} solves; backward {:.1} ms",
             sol.stats.iterations,
+            sol.stats.factorizations,
+            sol.stats.solves,
             t.elapsed().as_secs_f64() * 1e3
         );
     }

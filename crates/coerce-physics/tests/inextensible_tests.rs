@@ -70,6 +70,35 @@ fn solution_satisfies_kkt_conditions() {
     assert!(r < 1e-9);
 }
 
+/// Until 2026-12-17 every polish round ran its eight Newton steps although the gradient of the
+/// augmented Lagrangian had stopped falling after two or three (it sits at a round-off floor
+/// of about ρ·1e-15), and every late interior-point direction was refined twice although the
+/// first solve was already at the mat-vec's round-off floor. Both cost a solve each: 60
+/// solves for 12 factorizations on the bench grid, against 33 now, for the same solution.
+#[test]
+fn regression_polish_and_refinement_spent_solves_that_changed_nothing() {
+    let (layer, rh) = shirt_case(3);
+    let st = layer.forward(&rh).unwrap().stats;
+    println!(
+        "{} iterations, {} polish rounds, {} factorizations, {} solves",
+        st.iterations, st.polish_iterations, st.factorizations, st.solves
+    );
+    assert!(st.polished);
+    // one factorization and two direction solves per interior-point iteration, at least one
+    // factorization in the polish
+    assert!(st.factorizations > st.iterations, "{st:?}");
+    assert!(
+        st.solves >= 2 * st.iterations + st.polish_iterations,
+        "{st:?}"
+    );
+    let extra = st.solves - 2 * st.iterations;
+    assert!(
+        extra <= 4 * st.polish_iterations + 4,
+        "{extra} solves beyond the directions' for {} polish rounds",
+        st.polish_iterations
+    );
+}
+
 #[test]
 fn our_solver_agrees_with_clarabel_in_both_conic_forms() {
     for (name, (layer, rh)) in [

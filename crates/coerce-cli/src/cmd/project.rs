@@ -200,6 +200,8 @@ pub fn run(p: Project) -> anyhow::Result<()> {
                 "solver": "coerce-ipm",
                 "iterations": st.iterations,
                 "polish_iterations": st.polish_iterations,
+                "factorizations": st.factorizations,
+                "solves": st.solves,
                 "polished": st.polished,
                 "forward_seconds": st.forward_seconds,
                 "backward_seconds": bwd,

@@ -36,6 +36,15 @@ pub(crate) struct IpmState {
     pub gap: f64,
 }
 
+/// Linear-algebra work of one forward solve, for [`super::InextensibleStats`].
+#[derive(Clone, Copy, Debug, Default)]
+pub(crate) struct Work {
+    /// Numeric sparse Cholesky factorizations.
+    pub factorizations: usize,
+    /// Triangular solve pairs with a factorization.
+    pub solves: usize,
+}
+
 struct Residuals {
     rx: Vec<f64>,
     rz: Vec<V4>,
@@ -104,27 +113,44 @@ impl InextensibilityLayer {
         Ok((vals, llt))
     }
 
-    /// Solves `M y = rhs` in place, with two steps of iterative refinement when `refine`
-    /// (late iterations, where `M` is ill-conditioned).
+    /// Solves `M y = rhs` in place. When `refine` (late iterations, where `M` is
+    /// ill-conditioned) the residual is checked and, if it is above `1e-10 ‖rhs‖∞`, up to two
+    /// steps of iterative refinement are taken, stopping when a step no longer reduces the
+    /// residual tenfold.
+    ///
+    /// On the instances of `coerce bench inextensible` the first solve already reaches a
+    /// relative residual of about 1e-12, at the round-off floor of the mat-vec, so refinement
+    /// steps are rarely taken; they were taken unconditionally until 2026-12-17 and did not
+    /// lower the residual there.
     pub(crate) fn refined_solve(
         &self,
         vals: &[f64],
         llt: &crate::linalg::Llt,
         rhs: &mut [f64],
         refine: bool,
+        work: &mut Work,
     ) {
-        let b = rhs.to_vec();
+        let b = if refine { rhs.to_vec() } else { Vec::new() };
         self.symbolic.solve_in_place(llt, rhs);
+        work.solves += 1;
         if !refine {
             return;
         }
+        let bn = b.iter().fold(0.0f64, |m, v| m.max(v.abs()));
         let mut r = vec![0.0; b.len()];
+        let mut prev = f64::INFINITY;
         for _ in 0..2 {
             self.pattern.mul(vals, rhs, &mut r);
             for (ri, bi) in r.iter_mut().zip(&b) {
                 *ri = bi - *ri;
             }
+            let rn = r.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+            if !(rn > 1e-10 * bn) || rn > 0.1 * prev {
+                break;
+            }
+            prev = rn;
             self.symbolic.solve_in_place(llt, &mut r);
+            work.solves += 1;
             for (x, d) in rhs.iter_mut().zip(&r) {
                 *x += d;
             }
@@ -140,6 +166,7 @@ impl InextensibilityLayer {
         lambda: &[V4],
         ds: &[V4],
         res: &Residuals,
+        work: &mut Work,
     ) -> (Vec<f64>, Vec<V4>, Vec<V4>) {
         let m = self.edges.len();
         // t_e = r_z + W (λ \ d_s);  u_e = W⁻² t_e
@@ -164,7 +191,7 @@ impl InextensibilityLayer {
                 dx[3 * j + a] -= u[e][1 + a];
             }
         }
-        self.refined_solve(vals, llt, &mut dx, res.mu < 1e-6);
+        self.refined_solve(vals, llt, &mut dx, res.mu < 1e-6, work);
         let mut dz = Vec::with_capacity(m);
         let mut dsv = Vec::with_capacity(m);
         for (e, &[i, j]) in self.edges.iter().enumerate() {
@@ -203,6 +230,7 @@ impl InextensibilityLayer {
         tol: f64,
         gap_tol: f64,
         start: Option<IpmState>,
+        work: &mut Work,
     ) -> Result<IpmState> {
         let m = self.edges.len();
         let p = &self.params;
@@ -280,12 +308,14 @@ impl InextensibilityLayer {
                 Ok(v) => v,
                 Err(e) => return fallback(best, e),
             };
+            work.factorizations += 1;
             // predictor (affine scaling)
             let ds_aff: Vec<V4> = lambda
                 .iter()
                 .map(|l| cone::circ(l, l).map(|v| -v))
                 .collect();
-            let (_, dsa, dza) = self.newton_direction((&vals, &llt), &nt, &lambda, &ds_aff, &res);
+            let (_, dsa, dza) =
+                self.newton_direction((&vals, &llt), &nt, &lambda, &ds_aff, &res, work);
             let mut alpha_a: f64 = 1.0;
             for e in 0..m {
                 alpha_a = cone::max_step(&s[e], &dsa[e], alpha_a);
@@ -313,13 +343,17 @@ impl InextensibilityLayer {
                     ]
                 })
                 .collect();
-            let (dx, dsv, dz) = self.newton_direction((&vals, &llt), &nt, &lambda, &ds_c, &res);
+            let (dx, dsv, dz) =
+                self.newton_direction((&vals, &llt), &nt, &lambda, &ds_c, &res, work);
             let mut alpha: f64 = 1.0 / 0.99;
             for e in 0..m {
                 alpha = cone::max_step(&s[e], &dsv[e], alpha);
                 alpha = cone::max_step(&z[e], &dz[e], alpha);
             }
             alpha = (0.99 * alpha).min(1.0);
+            if std::env::var_os("COERCE_IPM_TRACE").is_some() {
+                eprintln!("   alpha_aff {alpha_a:.3} sigma {sigma:.2e} alpha {alpha:.3}");
+            }
             if !(alpha > 1e-12) {
                 return fallback(
                     best,

@@ -78,6 +78,11 @@ pub struct InextensibilityLayer {
 pub struct InextensibleStats {
     /// Interior-point iterations.
     pub iterations: usize,
+    /// Numeric sparse Cholesky factorizations of the forward solve (interior point and
+    /// polish); the backward pass adds one.
+    pub factorizations: usize,
+    /// Triangular solve pairs of the forward solve.
+    pub solves: usize,
     /// Final primal residual (scaled, relative to the mean edge bound).
     pub primal_residual: f64,
     /// Final dual residual (relative).
@@ -290,7 +295,8 @@ impl InextensibilityLayer {
         // cannot certify the KKT conditions, resume the interior point 100× tighter and retry.
         let (mut tol, mut gap_tol) = (self.params.tolerance, self.params.gap_tolerance);
         let t_ipm = Instant::now();
-        let mut st = self.ipm(&xh, tol, gap_tol, None)?;
+        let mut work = ipm::Work::default();
+        let mut st = self.ipm(&xh, tol, gap_tol, None, &mut work)?;
         let trace = std::env::var_os("COERCE_IPM_TRACE").is_some();
         if trace {
             eprintln!("ipm {:.1} ms", t_ipm.elapsed().as_secs_f64() * 1e3);
@@ -302,7 +308,7 @@ impl InextensibilityLayer {
                 .map(|e| (e, st.z[e][0]))
                 .collect();
             let t_pol = Instant::now();
-            let polished = self.polish_checked(&xh, &st.x, active);
+            let polished = self.polish_checked(&xh, &st.x, active, &mut work);
             if trace {
                 eprintln!("polish {:.1} ms", t_pol.elapsed().as_secs_f64() * 1e3);
             }
@@ -329,9 +335,11 @@ impl InextensibilityLayer {
             }
             tol *= 1e-2;
             gap_tol *= 1e-2;
-            st = self.ipm(&xh, tol, gap_tol, Some(st))?;
+            st = self.ipm(&xh, tol, gap_tol, Some(st), &mut work)?;
         };
         stats.iterations = st.iterations;
+        stats.factorizations = work.factorizations;
+        stats.solves = work.solves;
         stats.primal_residual = st.primal_residual;
         stats.dual_residual = st.dual_residual;
         stats.gap = st.gap;
@@ -357,9 +365,10 @@ impl InextensibilityLayer {
         xh: &[f64],
         x0: &[f64],
         mut active: Vec<(usize, f64)>,
+        work: &mut ipm::Work,
     ) -> Option<polish::Polished> {
         for _ in 0..4 {
-            let p = self.polish(xh, x0, active.clone()).ok()?;
+            let p = self.polish(xh, x0, active.clone(), work).ok()?;
             let lam_min = p.active.iter().map(|a| a.1).fold(f64::INFINITY, f64::min);
             let in_set: std::collections::HashSet<usize> = p.active.iter().map(|a| a.0).collect();
             let violated: Vec<usize> = (0..self.edges.len())

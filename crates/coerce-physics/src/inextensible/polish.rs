@@ -20,6 +20,7 @@
 //! active constraints are degenerate (Fig. 11, `C` rank deficient), `ν` is not unique but `y`
 //! is, and the iteration still converges to it.
 
+use super::ipm::Work;
 use super::InextensibilityLayer;
 use crate::linalg::{Llt, Mat3};
 use crate::Result;
@@ -134,23 +135,31 @@ impl InextensibilityLayer {
         xh: &[f64],
         x0: &[f64],
         mut active: Vec<(usize, f64)>,
+        work: &mut Work,
     ) -> Result<Polished> {
         let mut x = x0.to_vec();
         let mut llt = self.factor_active(&x, &active, RHO)?;
+        work.factorizations += 1;
         let mut fresh = true;
         let mut iterations = 0;
         let mut best = (f64::INFINITY, f64::INFINITY);
         let trace = std::env::var_os("COERCE_IPM_TRACE").is_some();
         for outer in 0..30 {
             iterations = outer + 1;
+            let mut prev_gmax = f64::INFINITY;
             for _ in 0..8 {
                 let (g, _, pmax) = self.al_gradient(xh, &x, &active, RHO);
                 let gmax = g.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-                if gmax <= 1e-14 * (1.0 + pmax) {
+                // Converged, or at the round-off floor of Φ's gradient (about ρ · 1e-15 in
+                // scaled units), where further Newton steps change nothing: before
+                // 2026-12-17 each round spent its remaining steps there.
+                if gmax <= 1e-14 * (1.0 + pmax) || gmax > 0.5 * prev_gmax {
                     break;
                 }
+                prev_gmax = gmax;
                 let mut d = g;
                 self.symbolic.solve_in_place(&llt, &mut d);
+                work.solves += 1;
                 let phi0 = self.al_value(xh, &x, &active, RHO);
                 let mut alpha = 1.0;
                 let mut accepted = false;
@@ -170,6 +179,7 @@ impl InextensibilityLayer {
                         break; // no descent even with a fresh Hessian: at the floor
                     }
                     llt = self.factor_active(&x, &active, RHO)?;
+                    work.factorizations += 1;
                     fresh = true;
                 } else {
                     fresh = false;

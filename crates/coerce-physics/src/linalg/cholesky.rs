@@ -8,13 +8,14 @@
 
 use super::BlockPattern;
 use crate::{PhysicsError, Result};
+use faer::dyn_stack::StackReq;
 use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::linalg::cholesky::llt::factor::LltRegularization;
 use faer::sparse::linalg::cholesky::{
     factorize_symbolic_cholesky, CholeskySymbolicParams, LltRef, SymbolicCholesky,
     SymmetricOrdering,
 };
-use faer::sparse::{SparseColMatRef, SymbolicSparseColMatRef};
+use faer::sparse::{SparseColMatRef, SymbolicSparseColMat, SymbolicSparseColMatRef};
 use faer::{Conj, MatMut, Par, Side};
 
 /// The symbolic Cholesky analysis of a [`BlockPattern`]; immutable and shareable across
@@ -22,9 +23,12 @@ use faer::{Conj, MatMut, Par, Side};
 #[derive(Debug)]
 pub struct SymbolicLlt {
     symbolic: SymbolicCholesky<usize>,
-    /// The lower triangle of `P A Pᵀ` (P the fill-reducing ordering), rows sorted per column.
-    col_ptr: Vec<usize>,
-    row_idx: Vec<usize>,
+    /// The lower triangle of `P A Pᵀ` (P the fill-reducing ordering), rows sorted per column;
+    /// checked once here rather than on every factorization.
+    lower: SymbolicSparseColMat<usize>,
+    /// Scratch sizes of one numeric factorization and of one single-column solve.
+    factor_req: StackReq,
+    solve_req: StackReq,
     /// `gather[k]`: the index, in the pattern's own value order, of permuted value `k`.
     gather: Vec<usize>,
     /// `fwd[k]`: the original unknown at permuted position `k`.
@@ -32,9 +36,57 @@ pub struct SymbolicLlt {
 }
 
 /// A numeric factorization produced by [`SymbolicLlt::factor`].
+///
+/// When dropped, its storage goes to a small per-thread pool that the next factorization on
+/// that thread takes from, so that a loop of factorizations (interior-point or Newton
+/// iterations) does not allocate and zero megabytes each time.
 #[derive(Clone, Debug)]
 pub struct Llt {
     l_values: Vec<f64>,
+}
+
+/// Buffers kept per thread for [`Llt`] storage.
+const POOL_SIZE: usize = 2;
+
+thread_local! {
+    static POOL: std::cell::RefCell<Vec<Vec<f64>>> = const { std::cell::RefCell::new(Vec::new()) };
+}
+
+impl Drop for Llt {
+    fn drop(&mut self) {
+        let v = std::mem::take(&mut self.l_values);
+        if v.capacity() == 0 {
+            return;
+        }
+        // `try_with`: a thread being torn down has no pool left
+        let _ = POOL.try_with(|p| {
+            let mut p = p.borrow_mut();
+            if p.len() < POOL_SIZE {
+                p.push(v);
+            }
+        });
+    }
+}
+
+/// A buffer of exactly `len` values (contents unspecified), from the pool when one there is
+/// large enough.
+fn pooled_buffer(len: usize) -> Vec<f64> {
+    let mut v = POOL
+        .try_with(|p| {
+            let mut p = p.borrow_mut();
+            p.iter()
+                .position(|b| b.capacity() >= len)
+                .map(|k| p.swap_remove(k))
+        })
+        .ok()
+        .flatten()
+        .unwrap_or_default();
+    if v.len() >= len {
+        v.truncate(len);
+    } else {
+        v.resize(len, 0.0);
+    }
+    v
 }
 
 /// AMD ordering of the vertex graph of `p`, expanded to its `3n` unknowns.
@@ -132,10 +184,15 @@ impl SymbolicLlt {
             CholeskySymbolicParams::default(),
         )
         .map_err(|e| PhysicsError::Factorization(format!("symbolic analysis: {e:?}")))?;
+        let lower = SymbolicSparseColMat::new_checked(n, n, col_ptr, None, row_idx);
+        let factor_req =
+            symbolic.factorize_numeric_llt_scratch::<f64>(Par::Seq, Default::default());
+        let solve_req = symbolic.solve_in_place_scratch::<f64>(1, Par::Seq);
         Ok(SymbolicLlt {
             symbolic,
-            col_ptr,
-            row_idx,
+            lower,
+            factor_req,
+            solve_req,
             gather,
             fwd,
         })
@@ -178,7 +235,17 @@ impl SymbolicLlt {
     /// Factors the matrix with lower-triangle `values` (in the pattern's order). Fails when the
     /// matrix is not numerically positive definite.
     pub fn factor(&self, values: &[f64]) -> Result<Llt> {
-        let n = self.symbolic.nrows();
+        let mut llt = Llt {
+            l_values: pooled_buffer(self.symbolic.len_val()),
+        };
+        self.refactor(values, &mut llt)?;
+        Ok(llt)
+    }
+
+    /// [`SymbolicLlt::factor`] into an existing factorization of this pattern, reusing its
+    /// storage (the factor of an earlier matrix is overwritten; on an error its contents are
+    /// unspecified, but it stays usable for another `refactor`).
+    pub fn refactor(&self, values: &[f64], llt: &mut Llt) -> Result<()> {
         if values.len() != self.gather.len() {
             return Err(PhysicsError::Factorization(format!(
                 "{} values for a pattern of {}",
@@ -187,18 +254,16 @@ impl SymbolicLlt {
             )));
         }
         let permuted: Vec<f64> = self.gather.iter().map(|&k| values[k]).collect();
-        let a = SparseColMatRef::new(
-            SymbolicSparseColMatRef::new_checked(n, n, &self.col_ptr, None, &self.row_idx),
-            &permuted[..],
-        );
-        let mut l_values = vec![0.0; self.symbolic.len_val()];
-        let req = self
-            .symbolic
-            .factorize_numeric_llt_scratch::<f64>(Par::Seq, Default::default());
-        let mut buf = MemBuffer::new(req);
+        let a = SparseColMatRef::new(self.lower.as_ref(), &permuted[..]);
+        // faer zeroes the values itself: only the length matters here
+        let len = self.symbolic.len_val();
+        if llt.l_values.len() != len {
+            llt.l_values.resize(len, 0.0);
+        }
+        let mut buf = MemBuffer::new(self.factor_req);
         self.symbolic
             .factorize_numeric_llt(
-                &mut l_values,
+                &mut llt.l_values,
                 a,
                 Side::Lower,
                 LltRegularization::default(),
@@ -207,14 +272,13 @@ impl SymbolicLlt {
                 Default::default(),
             )
             .map_err(|e| PhysicsError::Factorization(format!("{e:?}")))?;
-        Ok(Llt { l_values })
+        Ok(())
     }
 
     /// Solves `A x = rhs` in place with a factorization of this pattern.
     pub fn solve_in_place(&self, llt: &Llt, rhs: &mut [f64]) {
         let n = self.symbolic.nrows();
-        let req = self.symbolic.solve_in_place_scratch::<f64>(1, Par::Seq);
-        let mut buf = MemBuffer::new(req);
+        let mut buf = MemBuffer::new(self.solve_req);
         let l = LltRef::new(&self.symbolic, &llt.l_values);
         let mut y: Vec<f64> = self.fwd.iter().map(|&k| rhs[k]).collect();
         let m = MatMut::from_column_major_slice_mut(&mut y, n, 1);
@@ -277,5 +341,34 @@ mod tests {
         assert!(res < 1e-12, "{res}");
         // a wrong number of values is an error, not a panic
         assert!(s.factor(&v[1..]).is_err());
+
+        // Storage reuse: a factorization made into the pooled buffer of a dropped one, and a
+        // `refactor` over an existing factor of another matrix, both solve their own matrix
+        // (faer must not read what the buffer held before).
+        let residual = |vals: &[f64], llt: &Llt| {
+            let mut xs = b.clone();
+            s.solve_in_place(llt, &mut xs);
+            let mut ax = vec![0.0; n3];
+            p.mul(vals, &xs, &mut ax);
+            ax.iter()
+                .zip(&b)
+                .fold(0.0f64, |m, (a, c)| m.max((a - c).abs()))
+        };
+        let mut v2 = v.clone();
+        for i in 0..topo.n_vertices {
+            p.add_diag_scalar(&mut v2, i, 7.0);
+        }
+        drop(llt);
+        let llt2 = s.factor(&v2).unwrap(); // from the pool: it held the factor of v
+        let r2 = residual(&v2, &llt2);
+        let mut llt3 = llt2.clone();
+        s.refactor(&v, &mut llt3).unwrap();
+        let r3 = residual(&v, &llt3);
+        println!("pooled ‖Ax − b‖∞ = {r2:.2e}, refactored {r3:.2e}");
+        assert!(r2 < 1e-12 && r3 < 1e-12, "{r2} {r3}");
+        assert!(
+            residual(&v2, &llt3) > 1e-6,
+            "llt3 must now factor v, not v2"
+        );
     }
 }
