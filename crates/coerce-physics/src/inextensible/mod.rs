@@ -129,6 +129,7 @@ enum Derivative {
     Active {
         x: Vec<f64>,
         active: Vec<(usize, f64)>,
+        pattern: polish::ActivePattern,
     },
     /// Interior-point solution only: the reduced Newton matrix at the final iterate, and the
     /// duals `z_e₀` (scaled multipliers).
@@ -321,6 +322,7 @@ impl InextensibilityLayer {
                     Derivative::Active {
                         x: p.x,
                         active: p.active,
+                        pattern: p.pattern,
                     },
                 );
             }
@@ -418,7 +420,9 @@ impl InextensibleSolution<'_> {
         let l = self.layer;
         let f = self.factor.get_or_init(|| match &self.deriv {
             Derivative::Identity => unreachable!("identity needs no factorization"),
-            Derivative::Active { x, active } => l.factor_active(x, active, polish::RHO_TANGENT),
+            Derivative::Active { x, active, pattern } => {
+                l.factor_active(x, active, polish::RHO_TANGENT, pattern)
+            }
             Derivative::Interior(nt, _) => l.factor_reduced(nt),
         });
         f.as_ref()
@@ -431,7 +435,9 @@ impl InextensibleSolution<'_> {
         let l = self.layer;
         match &self.deriv {
             Derivative::Identity => unreachable!(),
-            Derivative::Active { x, active } => Ok(l.tangent_solve(x, active, self.factor()?, v)),
+            Derivative::Active { x, active, pattern } => {
+                Ok(l.tangent_solve(x, active, pattern, self.factor()?, v))
+            }
             Derivative::Interior(..) => {
                 let mut y = v.to_vec();
                 l.symbolic.solve_in_place(self.factor()?, &mut y);

@@ -9,9 +9,12 @@
 //! ```
 //!
 //! by an augmented Lagrangian (`λ_e ← λ_e + ρ c_e`) whose inner Newton matrix
-//! `H_ρ = P + Σ_A (λ_e + ρ c_e) ∇²c_e + ρ ∇c_e ∇c_eᵀ` has the mesh's 3×3 block pattern, so the
-//! same symbolic factorization serves. The result is checked against the KKT conditions of the
-//! full problem (Eq. 2): every inactive edge feasible, every multiplier non-negative.
+//! `H_ρ = P + Σ_A (λ_e + ρ c_e) ∇²c_e + ρ ∇c_e ∇c_eᵀ` couples only the vertices of active edges.
+//! It is factored on the 3×3 block pattern of the active edges alone ([`ActivePattern`], one
+//! symbolic analysis per polish), which fills far less than the mesh's: on the `paper` shirt
+//! with 1047 of 8791 edges active, L has 28 k nonzeros instead of 914 k and a factorization
+//! takes 0.5 ms instead of 13. The result is checked against the KKT conditions of the full
+//! problem (Eq. 2): every inactive edge feasible, every multiplier non-negative.
 //!
 //! At the polished point the derivative of Eq. 1 is the derivative of the equality-constrained
 //! problem: `dx = Z (Zᵀ H Z)⁻¹ Zᵀ P dr̂` with `H = P + Σ_A λ_e ∇²c_e` and `Z` a basis of the null
@@ -22,8 +25,15 @@
 
 use super::ipm::Work;
 use super::InextensibilityLayer;
-use crate::linalg::{Llt, Mat3};
+use crate::linalg::{BlockPattern, Llt, Mat3, SymbolicLlt};
 use crate::Result;
+
+/// The sparsity of `P + Σ_A (…)`: the diagonal blocks and the blocks of the active edges, in
+/// the order of the active list it was built from, with its symbolic factorization.
+pub(crate) struct ActivePattern {
+    pattern: BlockPattern,
+    pub symbolic: SymbolicLlt,
+}
 
 /// Penalty of the augmented Lagrangian, in scaled units (k̄ = 1, mean edge bound = 1).
 pub(crate) const RHO: f64 = 1e4;
@@ -35,11 +45,12 @@ pub(crate) const RHO: f64 = 1e4;
 pub(crate) const RHO_TANGENT: f64 = 1e7;
 
 /// The polished solution.
-#[derive(Clone, Debug)]
 pub(crate) struct Polished {
     pub x: Vec<f64>,
     /// Active edges and their multipliers λ_e ≥ 0.
     pub active: Vec<(usize, f64)>,
+    /// Their pattern, for the backward pass.
+    pub pattern: ActivePattern,
     pub iterations: usize,
     /// max |c_e| over active edges (scaled).
     pub constraint_residual: f64,
@@ -59,18 +70,28 @@ impl InextensibilityLayer {
         (d.map(|v| v / l), l)
     }
 
-    /// Factors `P + Σ_A (w_e ∇²c_e + ρ ∇c_e∇c_eᵀ)` at `x`, with `w_e = max(λ_e + ρ c_e, 0)`.
+    /// The pattern of the active edges `active` (in that order).
+    pub(crate) fn active_pattern(&self, active: &[(usize, f64)]) -> Result<ActivePattern> {
+        let pairs: Vec<[usize; 2]> = active.iter().map(|&(e, _)| self.edges[e]).collect();
+        let pattern = BlockPattern::new(self.n, &pairs);
+        let symbolic = SymbolicLlt::new(&pattern)?;
+        Ok(ActivePattern { pattern, symbolic })
+    }
+
+    /// Factors `P + Σ_A (w_e ∇²c_e + ρ ∇c_e∇c_eᵀ)` at `x`, with `w_e = max(λ_e + ρ c_e, 0)`,
+    /// on the pattern `ap` of `active`.
     pub(crate) fn factor_active(
         &self,
         x: &[f64],
         active: &[(usize, f64)],
         rho: f64,
+        ap: &ActivePattern,
     ) -> Result<Llt> {
-        let mut vals = vec![0.0; self.pattern.nnz()];
+        let mut vals = vec![0.0; ap.pattern.nnz()];
         for i in 0..self.n {
-            self.pattern.add_diag_scalar(&mut vals, i, self.k[i]);
+            ap.pattern.add_diag_scalar(&mut vals, i, self.k[i]);
         }
-        for &(e, lam) in active {
+        for (p, &(e, lam)) in active.iter().enumerate() {
             let (nv, l) = self.edge_dir(x, e);
             let c = l - self.lmax[e];
             let w = (lam + rho * c).max(0.0) / l;
@@ -81,9 +102,9 @@ impl InextensibilityLayer {
                     b[a][bb] = w * (id - nv[a] * nv[bb]) + rho * nv[a] * nv[bb];
                 }
             }
-            self.pattern.add_edge_block(&mut vals, e, &b);
+            ap.pattern.add_edge_block(&mut vals, p, &b);
         }
-        self.symbolic.factor(&vals)
+        ap.symbolic.factor(&vals)
     }
 
     /// Gradient of the augmented Lagrangian, and the constraint values.
@@ -138,7 +159,8 @@ impl InextensibilityLayer {
         work: &mut Work,
     ) -> Result<Polished> {
         let mut x = x0.to_vec();
-        let mut llt = self.factor_active(&x, &active, RHO)?;
+        let ap = self.active_pattern(&active)?;
+        let mut llt = self.factor_active(&x, &active, RHO, &ap)?;
         work.factorizations += 1;
         let mut fresh = true;
         let mut iterations = 0;
@@ -158,7 +180,7 @@ impl InextensibilityLayer {
                 }
                 prev_gmax = gmax;
                 let mut d = g;
-                self.symbolic.solve_in_place(&llt, &mut d);
+                ap.symbolic.solve_in_place(&llt, &mut d);
                 work.solves += 1;
                 let phi0 = self.al_value(xh, &x, &active, RHO);
                 let mut alpha = 1.0;
@@ -178,7 +200,7 @@ impl InextensibilityLayer {
                     if !accepted && fresh {
                         break; // no descent even with a fresh Hessian: at the floor
                     }
-                    llt = self.factor_active(&x, &active, RHO)?;
+                    llt = self.factor_active(&x, &active, RHO, &ap)?;
                     work.factorizations += 1;
                     fresh = true;
                 } else {
@@ -210,6 +232,7 @@ impl InextensibilityLayer {
         Ok(Polished {
             x,
             active,
+            pattern: ap,
             iterations,
             constraint_residual: best.0,
             stationarity: best.1,
@@ -217,12 +240,13 @@ impl InextensibilityLayer {
     }
 
     /// `y = Z (Zᵀ H Z)⁻¹ Zᵀ g` at a polished point, by augmented-Lagrangian iterations with
-    /// the factorization `llt` of `H + ρ CᵀC` (from [`InextensibilityLayer::factor_active`] at
-    /// the polished point, where `c_e = 0`).
+    /// the factorization `llt` of `H + ρ CᵀC` on the pattern `ap` (from
+    /// [`InextensibilityLayer::factor_active`] at the polished point, where `c_e = 0`).
     pub(crate) fn tangent_solve(
         &self,
         x: &[f64],
         active: &[(usize, f64)],
+        ap: &ActivePattern,
         llt: &Llt,
         g: &[f64],
     ) -> Vec<f64> {
@@ -239,7 +263,7 @@ impl InextensibilityLayer {
                     rhs[3 * j + a] += nu[k] * dirs[k].0[a];
                 }
             }
-            self.symbolic.solve_in_place(llt, &mut rhs);
+            ap.symbolic.solve_in_place(llt, &mut rhs);
             y = rhs;
             let mut cmax: f64 = 0.0;
             for (k, &(e, _)) in active.iter().enumerate() {
