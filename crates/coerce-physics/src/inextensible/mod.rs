@@ -129,7 +129,7 @@ enum Derivative {
     Active {
         x: Vec<f64>,
         active: Vec<(usize, f64)>,
-        pattern: polish::ActivePattern,
+        pattern: Box<polish::ActivePattern>,
     },
     /// Interior-point solution only: the reduced Newton matrix at the final iterate, and the
     /// duals `z_e₀` (scaled multipliers).
@@ -322,7 +322,7 @@ impl InextensibilityLayer {
                     Derivative::Active {
                         x: p.x,
                         active: p.active,
-                        pattern: p.pattern,
+                        pattern: Box::new(p.pattern),
                     },
                 );
             }
