@@ -80,21 +80,27 @@ fn regression_polish_and_refinement_spent_solves_that_changed_nothing() {
     let (layer, rh) = shirt_case(3);
     let st = layer.forward(&rh).unwrap().stats;
     println!(
-        "{} iterations, {} polish rounds, {} factorizations, {} solves",
-        st.iterations, st.polish_iterations, st.factorizations, st.solves
+        "{} iterations: {} factorizations, {} solves; {} polish rounds: {} factorizations, {} solves",
+        st.iterations,
+        st.factorizations,
+        st.solves,
+        st.polish_iterations,
+        st.polish_factorizations,
+        st.polish_solves
     );
     assert!(st.polished);
-    // one factorization and two direction solves per interior-point iteration, at least one
-    // factorization in the polish
-    assert!(st.factorizations > st.iterations, "{st:?}");
+    // one factorization and two direction solves per interior-point iteration, at most two
+    // refinement solves per direction
+    assert_eq!(st.factorizations, st.iterations, "{st:?}");
+    assert!(st.solves >= 2 * st.iterations, "{st:?}");
+    assert!(st.solves <= 2 * st.iterations + 4, "{st:?}");
+    // a factorization per polish, at least a solve per round, at most four
+    assert!(st.polish_factorizations >= 1, "{st:?}");
+    assert!(st.polish_solves >= st.polish_iterations, "{st:?}");
     assert!(
-        st.solves >= 2 * st.iterations + st.polish_iterations,
-        "{st:?}"
-    );
-    let extra = st.solves - 2 * st.iterations;
-    assert!(
-        extra <= 4 * st.polish_iterations + 4,
-        "{extra} solves beyond the directions' for {} polish rounds",
+        st.polish_solves <= 4 * st.polish_iterations,
+        "{} solves for {} polish rounds",
+        st.polish_solves,
         st.polish_iterations
     );
 }

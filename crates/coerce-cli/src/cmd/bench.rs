@@ -120,7 +120,7 @@ pub fn run(b: Bench) -> anyhow::Result<()> {
             json: out,
         } => {
             let mut rows = Vec::new();
-            println!("| instance | vertices | edges | edges > 1+ε (max stretch) | ours: iterations | ours: factorizations + solves | ours: forward ms | ours: backward ms | Clarabel: iterations | Clarabel: ms | speed-up |");
+            println!("| instance | vertices | edges | edges > 1+ε (max stretch) | ours: iterations | ours: factorizations + solves (polish) | ours: forward ms | ours: backward ms | Clarabel: iterations | Clarabel: ms | speed-up |");
             println!("|---|---|---|---|---|---|---|---|---|---|---|");
             for inst in instances(small)? {
                 let layer = InextensibilityLayer::new(
@@ -134,7 +134,7 @@ pub fn run(b: Bench) -> anyhow::Result<()> {
                 let over = st.iter().filter(|&&s| s > 1.1).count();
                 let maxs = st.iter().cloned().fold(0.0, f64::max);
                 let g: Vec<f64> = coerce_physics::bench::random_vec(rh.len(), 3);
-                let (mut f, mut bw, mut its, mut work) = (vec![], vec![], 0, (0, 0));
+                let (mut f, mut bw, mut its, mut work) = (vec![], vec![], 0, [0; 4]);
                 for _ in 0..repeat {
                     let t = Instant::now();
                     let sol = layer.forward(&rh)?;
@@ -143,22 +143,30 @@ pub fn run(b: Bench) -> anyhow::Result<()> {
                     sol.vjp(&g)?;
                     bw.push(t.elapsed().as_secs_f64());
                     its = sol.stats.iterations;
-                    work = (sol.stats.factorizations, sol.stats.solves);
+                    let s = &sol.stats;
+                    work = [
+                        s.factorizations,
+                        s.solves,
+                        s.polish_factorizations,
+                        s.polish_solves,
+                    ];
                 }
                 let t = Instant::now();
                 let c = layer.solve_clarabel(&rh, ConicForm::Quadratic)?;
                 let ct = t.elapsed().as_secs_f64();
                 let (fm, bm) = (median(f), median(bw));
                 println!(
-                    "| {} | {} | {} | {} ({:.2}) | {} | {} + {} | {:.1} | {:.1} | {} | {:.0} | {:.1}× |",
+                    "| {} | {} | {} | {} ({:.2}) | {} | {} + {} ({} + {}) | {:.1} | {:.1} | {} | {:.0} | {:.1}× |",
                     inst.name,
                     inst.topo.n_vertices,
                     inst.topo.edges.len(),
                     over,
                     maxs,
                     its,
-                    work.0,
-                    work.1,
+                    work[0],
+                    work[1],
+                    work[2],
+                    work[3],
                     fm * 1e3,
                     bm * 1e3,
                     c.iterations,
@@ -167,7 +175,8 @@ pub fn run(b: Bench) -> anyhow::Result<()> {
                 );
                 rows.push(json!({"instance": inst.name, "vertices": inst.topo.n_vertices, "edges": inst.topo.edges.len(),
                     "stretched_edges": over, "max_stretch": maxs, "iterations": its,
-                    "factorizations": work.0, "solves": work.1, "forward_seconds": fm,
+                    "factorizations": work[0], "solves": work[1],
+                    "polish_factorizations": work[2], "polish_solves": work[3], "forward_seconds": fm,
                     "backward_seconds": bm, "clarabel_iterations": c.iterations, "clarabel_seconds": ct}));
             }
             if rows.len() >= 3 {

@@ -202,6 +202,8 @@ pub fn run(p: Project) -> anyhow::Result<()> {
                 "polish_iterations": st.polish_iterations,
                 "factorizations": st.factorizations,
                 "solves": st.solves,
+                "polish_factorizations": st.polish_factorizations,
+                "polish_solves": st.polish_solves,
                 "polished": st.polished,
                 "forward_seconds": st.forward_seconds,
                 "backward_seconds": bwd,

@@ -39,10 +39,16 @@ pub(crate) struct IpmState {
 /// Linear-algebra work of one forward solve, for [`super::InextensibleStats`].
 #[derive(Clone, Copy, Debug, Default)]
 pub(crate) struct Work {
-    /// Numeric sparse Cholesky factorizations.
+    /// Numeric sparse Cholesky factorizations of the mesh's pattern (interior point).
     pub factorizations: usize,
-    /// Triangular solve pairs with a factorization.
+    /// Triangular solve pairs with those.
     pub solves: usize,
+    /// Factorizations of the active edges' pattern (polish), far cheaper.
+    pub polish_factorizations: usize,
+    /// Solves with those.
+    pub polish_solves: usize,
+    /// Augmented-Lagrangian rounds over all polish attempts.
+    pub polish_rounds: usize,
 }
 
 struct Residuals {

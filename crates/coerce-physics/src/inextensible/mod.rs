@@ -35,7 +35,12 @@ pub struct InextensibleParams {
     /// Allowed stretch ε: edges may reach `(1 + ε)` times their rest length.
     pub eps: f64,
     /// Primal residual tolerance of the interior-point phase (scaled units; the dual residual
-    /// is allowed 10×). The active-set polish then takes the solution to machine precision.
+    /// is allowed 1000×). The active-set polish then takes the solution to machine precision;
+    /// where it cannot certify the KKT conditions, the interior point resumes 100× tighter
+    /// (down to 1e-10). Default 1e-8. At 1e-6 the bench instances and a `paper`-shirt network
+    /// prediction need two or three fewer interior-point iterations, but the active set is
+    /// identified less reliably: on the coarse test shirt four polish attempts failed before
+    /// the interior point had to resume, and on the prediction three were needed (2026-12-17).
     pub tolerance: f64,
     /// Tolerance on the mean complementarity `sᵀz / m` of the interior-point phase.
     pub gap_tolerance: f64,
@@ -78,11 +83,16 @@ pub struct InextensibilityLayer {
 pub struct InextensibleStats {
     /// Interior-point iterations.
     pub iterations: usize,
-    /// Numeric sparse Cholesky factorizations of the forward solve (interior point and
-    /// polish); the backward pass adds one.
+    /// Numeric sparse Cholesky factorizations of the reduced matrix `M` over all mesh edges
+    /// (one per interior-point iteration): the forward pass's main cost.
     pub factorizations: usize,
-    /// Triangular solve pairs of the forward solve.
+    /// Triangular solve pairs with those (two per iteration, more where refined).
     pub solves: usize,
+    /// Factorizations in the polish, on the pattern of the active edges only (on the `paper`
+    /// shirt about 25× cheaper than one of `M`); the backward pass adds one more.
+    pub polish_factorizations: usize,
+    /// Solves with those.
+    pub polish_solves: usize,
     /// Final primal residual (scaled, relative to the mean edge bound).
     pub primal_residual: f64,
     /// Final dual residual (relative).
@@ -92,7 +102,8 @@ pub struct InextensibleStats {
     /// True when the active-set polish converged and passed the KKT check (the usual case);
     /// false when the interior-point solution is returned as it is.
     pub polished: bool,
-    /// Augmented-Lagrangian rounds of the polish.
+    /// Augmented-Lagrangian rounds of the polish, over all its attempts (an attempt whose
+    /// result fails the KKT check is followed by one on an adjusted active set).
     pub polish_iterations: usize,
     /// Largest KKT residual after the polish: constraint violation on the active set and
     /// relative stationarity, scaled units.
@@ -315,7 +326,7 @@ impl InextensibilityLayer {
             }
             if let Some(p) = polished {
                 stats.polished = true;
-                stats.polish_iterations = p.iterations;
+                stats.polish_iterations = work.polish_rounds;
                 stats.kkt_residual = p.constraint_residual.max(p.stationarity);
                 break (
                     p.x.clone(),
@@ -342,6 +353,8 @@ impl InextensibilityLayer {
         stats.iterations = st.iterations;
         stats.factorizations = work.factorizations;
         stats.solves = work.solves;
+        stats.polish_factorizations = work.polish_factorizations;
+        stats.polish_solves = work.polish_solves;
         stats.primal_residual = st.primal_residual;
         stats.dual_residual = st.dual_residual;
         stats.gap = st.gap;
@@ -369,8 +382,10 @@ impl InextensibilityLayer {
         mut active: Vec<(usize, f64)>,
         work: &mut ipm::Work,
     ) -> Option<polish::Polished> {
+        // each adjustment restarts from the previous polish, which is nearer than x0
+        let mut start = x0.to_vec();
         for _ in 0..4 {
-            let p = self.polish(xh, x0, active.clone(), work).ok()?;
+            let p = self.polish(xh, &start, active.clone(), work).ok()?;
             let lam_min = p.active.iter().map(|a| a.1).fold(f64::INFINITY, f64::min);
             let in_set: std::collections::HashSet<usize> = p.active.iter().map(|a| a.0).collect();
             let violated: Vec<usize> = (0..self.edges.len())
@@ -398,6 +413,7 @@ impl InextensibilityLayer {
             }
             active = p.active.iter().copied().filter(|a| a.1 >= 0.0).collect();
             active.extend(violated.into_iter().map(|e| (e, 0.0)));
+            start = p.x;
         }
         None
     }

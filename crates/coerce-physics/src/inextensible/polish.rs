@@ -51,7 +51,6 @@ pub(crate) struct Polished {
     pub active: Vec<(usize, f64)>,
     /// Their pattern, for the backward pass.
     pub pattern: ActivePattern,
-    pub iterations: usize,
     /// max |c_e| over active edges (scaled).
     pub constraint_residual: f64,
     /// ‖P (x − x̂) + Σ λ_e ∇c_e‖∞ / (1 + ‖P(x − x̂)‖∞).
@@ -161,7 +160,7 @@ impl InextensibilityLayer {
         let mut x = x0.to_vec();
         let ap = self.active_pattern(&active)?;
         let mut llt = self.factor_active(&x, &active, RHO, &ap)?;
-        work.factorizations += 1;
+        work.polish_factorizations += 1;
         let mut fresh = true;
         let mut iterations = 0;
         let mut best = (f64::INFINITY, f64::INFINITY);
@@ -169,19 +168,37 @@ impl InextensibilityLayer {
         for outer in 0..30 {
             iterations = outer + 1;
             let mut prev_gmax = f64::INFINITY;
+            let mut stepped_fresh = false;
             for _ in 0..8 {
                 let (g, _, pmax) = self.al_gradient(xh, &x, &active, RHO);
                 let gmax = g.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-                // Converged, or at the round-off floor of Φ's gradient (about ρ · 1e-15 in
-                // scaled units), where further Newton steps change nothing: before
-                // 2026-12-17 each round spent its remaining steps there.
-                if gmax <= 1e-14 * (1.0 + pmax) || gmax > 0.5 * prev_gmax {
+                if trace {
+                    eprintln!("  inner: gmax {gmax:.2e} fresh {fresh}");
+                }
+                if gmax <= 1e-14 * (1.0 + pmax) {
                     break;
                 }
+                if gmax > 0.1 * prev_gmax {
+                    // No tenfold progress. Near the round-off floor of Φ's gradient (about
+                    // ρ · 1e-14 in scaled units), or after a step with a factorization made at
+                    // its own starting point, more steps change nothing (before 2026-12-17
+                    // each round spent its remaining steps there). Otherwise the
+                    // factorization is stale: on the active pattern a new one costs a few
+                    // solves, and Newton's quadratic convergence returns.
+                    if (stepped_fresh && gmax > 0.5 * prev_gmax) || gmax <= 1e-9 * (1.0 + pmax) {
+                        break;
+                    }
+                    if !fresh {
+                        llt = self.factor_active(&x, &active, RHO, &ap)?;
+                        work.polish_factorizations += 1;
+                        fresh = true;
+                    }
+                }
                 prev_gmax = gmax;
+                stepped_fresh = fresh;
                 let mut d = g;
                 ap.symbolic.solve_in_place(&llt, &mut d);
-                work.solves += 1;
+                work.polish_solves += 1;
                 let phi0 = self.al_value(xh, &x, &active, RHO);
                 let mut alpha = 1.0;
                 let mut accepted = false;
@@ -201,7 +218,7 @@ impl InextensibilityLayer {
                         break; // no descent even with a fresh Hessian: at the floor
                     }
                     llt = self.factor_active(&x, &active, RHO, &ap)?;
-                    work.factorizations += 1;
+                    work.polish_factorizations += 1;
                     fresh = true;
                 } else {
                     fresh = false;
@@ -229,11 +246,11 @@ impl InextensibilityLayer {
                 break;
             }
         }
+        work.polish_rounds += iterations;
         Ok(Polished {
             x,
             active,
             pattern: ap,
-            iterations,
             constraint_residual: best.0,
             stationarity: best.1,
         })
