@@ -9,7 +9,8 @@ use coerce_physics::bench::{grid_sheet, smooth_displacement, stretch_ratios};
 use coerce_physics::inextensible::reference::ConicForm;
 use coerce_physics::quasistatic::LinearSolver;
 use coerce_physics::{
-    InextensibilityLayer, InextensibleParams, Mu, QuasistaticLayer, QuasistaticParams,
+    InextensibilityLayer, InextensibleParams, InextensibleStats, Mu, QuasistaticLayer,
+    QuasistaticParams,
 };
 use serde_json::json;
 use std::path::PathBuf;
@@ -134,7 +135,8 @@ pub fn run(b: Bench) -> anyhow::Result<()> {
                 let over = st.iter().filter(|&&s| s > 1.1).count();
                 let maxs = st.iter().cloned().fold(0.0, f64::max);
                 let g: Vec<f64> = coerce_physics::bench::random_vec(rh.len(), 3);
-                let (mut f, mut bw, mut its, mut work) = (vec![], vec![], 0, [0; 4]);
+                let (mut f, mut bw) = (vec![], vec![]);
+                let mut stats = InextensibleStats::default();
                 for _ in 0..repeat {
                     let t = Instant::now();
                     let sol = layer.forward(&rh)?;
@@ -142,14 +144,7 @@ pub fn run(b: Bench) -> anyhow::Result<()> {
                     let t = Instant::now();
                     sol.vjp(&g)?;
                     bw.push(t.elapsed().as_secs_f64());
-                    its = sol.stats.iterations;
-                    let s = &sol.stats;
-                    work = [
-                        s.factorizations,
-                        s.solves,
-                        s.polish_factorizations,
-                        s.polish_solves,
-                    ];
+                    stats = sol.stats;
                 }
                 let t = Instant::now();
                 let c = layer.solve_clarabel(&rh, ConicForm::Quadratic)?;
@@ -162,11 +157,11 @@ pub fn run(b: Bench) -> anyhow::Result<()> {
                     inst.topo.edges.len(),
                     over,
                     maxs,
-                    its,
-                    work[0],
-                    work[1],
-                    work[2],
-                    work[3],
+                    stats.iterations,
+                    stats.factorizations,
+                    stats.solves,
+                    stats.polish_factorizations,
+                    stats.polish_solves,
                     fm * 1e3,
                     bm * 1e3,
                     c.iterations,
@@ -174,9 +169,9 @@ pub fn run(b: Bench) -> anyhow::Result<()> {
                     ct / fm
                 );
                 rows.push(json!({"instance": inst.name, "vertices": inst.topo.n_vertices, "edges": inst.topo.edges.len(),
-                    "stretched_edges": over, "max_stretch": maxs, "iterations": its,
-                    "factorizations": work[0], "solves": work[1],
-                    "polish_factorizations": work[2], "polish_solves": work[3], "forward_seconds": fm,
+                    "stretched_edges": over, "max_stretch": maxs, "iterations": stats.iterations,
+                    "factorizations": stats.factorizations, "solves": stats.solves,
+                    "polish_factorizations": stats.polish_factorizations, "polish_solves": stats.polish_solves, "forward_seconds": fm,
                     "backward_seconds": bm, "clarabel_iterations": c.iterations, "clarabel_seconds": ct}));
             }
             if rows.len() >= 3 {

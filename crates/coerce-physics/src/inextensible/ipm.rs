@@ -258,6 +258,7 @@ impl InextensibilityLayer {
                 (xh.to_vec(), s, z, 0)
             }
         };
+        let trace = std::env::var_os("COERCE_IPM_TRACE").is_some();
         let mut last = (f64::NAN, f64::NAN, f64::NAN);
         // The iterate with the smallest merit max(pres, dres, μ): on a breakdown it is good
         // enough for the polish if that merit is small.
@@ -297,7 +298,7 @@ impl InextensibilityLayer {
                     gap: res.mu,
                 });
             }
-            if std::env::var_os("COERCE_IPM_TRACE").is_some() {
+            if trace {
                 let minm = s
                     .iter()
                     .chain(&z)
@@ -357,7 +358,7 @@ impl InextensibilityLayer {
                 alpha = cone::max_step(&z[e], &dz[e], alpha);
             }
             alpha = (0.99 * alpha).min(1.0);
-            if std::env::var_os("COERCE_IPM_TRACE").is_some() {
+            if trace {
                 eprintln!("   alpha_aff {alpha_a:.3} sigma {sigma:.2e} alpha {alpha:.3}");
             }
             if !(alpha > 1e-12) {

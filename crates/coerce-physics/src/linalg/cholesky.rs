@@ -68,25 +68,18 @@ impl Drop for Llt {
     }
 }
 
-/// A buffer of exactly `len` values (contents unspecified), from the pool when one there is
-/// large enough.
+/// A buffer with room for `len` values (length and contents unspecified), from the pool when
+/// one there is large enough, else empty.
 fn pooled_buffer(len: usize) -> Vec<f64> {
-    let mut v = POOL
-        .try_with(|p| {
-            let mut p = p.borrow_mut();
-            p.iter()
-                .position(|b| b.capacity() >= len)
-                .map(|k| p.swap_remove(k))
-        })
-        .ok()
-        .flatten()
-        .unwrap_or_default();
-    if v.len() >= len {
-        v.truncate(len);
-    } else {
-        v.resize(len, 0.0);
-    }
-    v
+    POOL.try_with(|p| {
+        let mut p = p.borrow_mut();
+        p.iter()
+            .position(|b| b.capacity() >= len)
+            .map(|k| p.swap_remove(k))
+    })
+    .ok()
+    .flatten()
+    .unwrap_or_default()
 }
 
 /// AMD ordering of the vertex graph of `p`, expanded to its `3n` unknowns.
@@ -255,11 +248,9 @@ impl SymbolicLlt {
         }
         let permuted: Vec<f64> = self.gather.iter().map(|&k| values[k]).collect();
         let a = SparseColMatRef::new(self.lower.as_ref(), &permuted[..]);
-        // faer zeroes the values itself: only the length matters here
-        let len = self.symbolic.len_val();
-        if llt.l_values.len() != len {
-            llt.l_values.resize(len, 0.0);
-        }
+        // faer zeroes the values itself: only the length matters here (a pooled buffer
+        // already as long is only truncated, not filled)
+        llt.l_values.resize(self.symbolic.len_val(), 0.0);
         let mut buf = MemBuffer::new(self.factor_req);
         self.symbolic
             .factorize_numeric_llt(
