@@ -203,7 +203,8 @@ struct CachedRows {
 
 /// `evaluate_splits`, reusing the rows an earlier call saved in `dir/eval_{tag}.json` when
 /// they belong to the same best checkpoint, μ and outputs (so a stopped `reproduce` does not
-/// evaluate again what it already has).
+/// evaluate again what it already has). The cache is per split: a call that asks for more
+/// splits than the file holds evaluates only the missing ones and adds them to the file.
 fn evaluate_cached(
     t: &Trainer,
     dir: &Path,
@@ -212,34 +213,75 @@ fn evaluate_cached(
     outputs: &[Output],
     splits: &[String],
 ) -> anyhow::Result<Vec<Row>> {
-    // f64's Debug form round-trips, so equal strings mean equal μ; all splits keep the key
-    // that earlier versions wrote
-    let mut key = format!(
+    let all: Vec<String> = coerce_sim::data::SPLITS
+        .iter()
+        .map(|s| s.to_string())
+        .collect();
+    let wanted: Vec<String> = if splits.is_empty() {
+        all.clone()
+    } else {
+        all.iter().filter(|s| splits.contains(s)).cloned().collect()
+    };
+    // f64's Debug form round-trips, so equal strings mean equal μ
+    let base = format!(
         "best epoch {} val {:016x} mu {} outputs {outputs:?}",
         t.state.best_epoch,
         t.state.best_val.to_bits(),
         coerce_sim::data::fingerprint(&format!("{mu:?}"))
     );
-    if !splits.is_empty() {
-        let _ = write!(key, " splits {splits:?}");
-    }
     let path = dir.join(format!("eval_{tag}.json"));
-    if let Ok(text) = std::fs::read_to_string(&path) {
-        if let Ok(c) = serde_json::from_str::<CachedRows>(&text) {
-            if c.key == key {
-                return Ok(c.rows);
-            }
+    let (mut have, mut rows) = (Vec::<String>::new(), Vec::<Row>::new());
+    if let Some(c) = std::fs::read_to_string(&path)
+        .ok()
+        .and_then(|text| serde_json::from_str::<CachedRows>(&text).ok())
+    {
+        if let Some(held) = cached_splits(&c.key, &base) {
+            have = held;
+            rows = c.rows;
         }
     }
-    let rows = evaluate_splits(t, mu, outputs, splits)?;
-    write_text(
-        &path,
-        &serde_json::to_string_pretty(&CachedRows {
-            key,
-            rows: rows.clone(),
-        })?,
-    )?;
+    let missing: Vec<String> = wanted
+        .iter()
+        .filter(|s| !have.contains(s))
+        .cloned()
+        .collect();
+    if !missing.is_empty() {
+        rows.extend(evaluate_splits(t, mu, outputs, &missing)?);
+        have.extend(missing);
+        let order = |name: &str| all.iter().position(|s| s == name).unwrap_or(usize::MAX);
+        have.sort_by_key(|s| order(s));
+        rows.sort_by_key(|r| order(&r.split)); // stable: outputs keep their order
+        let mut key = base;
+        // the key of all splits is the one earlier versions wrote for them
+        if have != all {
+            let _ = write!(key, " splits {have:?}");
+        }
+        write_text(
+            &path,
+            &serde_json::to_string_pretty(&CachedRows {
+                key,
+                rows: rows.clone(),
+            })?,
+        )?;
+    }
+    rows.retain(|r| wanted.contains(&r.split));
     Ok(rows)
+}
+
+/// The splits a cache file with `key` holds, when it was computed for `base` (checkpoint, μ,
+/// outputs): all of them for `base` itself, the listed ones for `base splits [..]`.
+fn cached_splits(key: &str, base: &str) -> Option<Vec<String>> {
+    let rest = key.strip_prefix(base)?;
+    if rest.is_empty() {
+        return Some(
+            coerce_sim::data::SPLITS
+                .iter()
+                .map(|s| s.to_string())
+                .collect(),
+        );
+    }
+    let list = rest.strip_prefix(" splits ")?;
+    serde_json::from_str::<Vec<String>>(list).ok()
 }
 
 /// Front views of the shirt at `items` (positions, per-vertex colours) on the posed body,
@@ -810,4 +852,31 @@ fn pipeline(
         a.out.join("report.md").display()
     );
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::cached_splits;
+
+    /// `reproduce --splits val,test` followed by an all-splits `reproduce` used to evaluate
+    /// val and test again, because the cache key named the split list as a whole.
+    #[test]
+    fn regression_eval_cache_of_some_splits_was_not_reused_for_all_splits() {
+        let base = "best epoch 2 val 4019948a7056baf0 mu 06cdc921a6cb3cb9 outputs [Network]";
+        let some = format!("{base} splits [\"val\", \"test\"]");
+        assert_eq!(
+            cached_splits(&some, base),
+            Some(vec!["val".to_string(), "test".to_string()])
+        );
+        assert_eq!(
+            cached_splits(base, base).map(|s| s.len()),
+            Some(coerce_sim::data::SPLITS.len())
+        );
+        // another checkpoint, μ or output list holds nothing
+        let other = "best epoch 3 val 4019948a7056baf0 mu 06cdc921a6cb3cb9 outputs [Network]";
+        assert_eq!(cached_splits(other, base), None);
+        let longer = format!("{base}, Quasistatic]");
+        assert_eq!(cached_splits(&longer, base), None);
+        assert_eq!(cached_splits(&format!("{base} splits [val"), base), None);
+    }
 }
