@@ -54,6 +54,13 @@ pub enum Bench {
         /// (QuasistaticParams::lump_bending, the simulator's setting).
         #[arg(long)]
         lump_bending: bool,
+        /// Only these linear solvers (repeatable: cholesky, reuse, pcg, auto; default all), e.g.
+        /// to profile one of them.
+        #[arg(long)]
+        solver: Vec<String>,
+        /// Only these μ (repeatable; default 1, 0.1 and 0.01).
+        #[arg(long)]
+        mu: Vec<f64>,
     },
 }
 
@@ -194,7 +201,31 @@ pub fn run(b: Bench) -> anyhow::Result<()> {
             no_extrapolate,
             shifted,
             lump_bending,
+            solver: solver_names,
+            mu: mus,
         } => {
+            let solvers: Vec<LinearSolver> = if solver_names.is_empty() {
+                vec![
+                    LinearSolver::Cholesky,
+                    LinearSolver::CholeskyReuse,
+                    LinearSolver::Pcg,
+                    LinearSolver::Auto,
+                ]
+            } else {
+                solver_names
+                    .iter()
+                    .map(|n| coerce_net::train::QuasistaticSolver::parse(n).map(LinearSolver::from))
+                    .collect::<Result<_, _>>()
+                    .map_err(|e| anyhow::anyhow!("--solver: {e}"))?
+            };
+            let mus = if mus.is_empty() {
+                vec![1.0, 0.1, 0.01]
+            } else {
+                mus
+            };
+            for &mu in &mus {
+                anyhow::ensure!(mu.is_finite() && mu > 0.0, "--mu {mu}: must be positive");
+            }
             let mut inst = instances(true)?.remove(0);
             let rh = match &input {
                 Some(path) => {
@@ -217,12 +248,7 @@ pub fn run(b: Bench) -> anyhow::Result<()> {
             let mut rows = Vec::new();
             println!("| solver | μ | Newton its | factorizations | forward ms | backward ms | one factorization ms | forward / factorization | backward / factorization |");
             println!("|---|---|---|---|---|---|---|---|---|");
-            for solver in [
-                LinearSolver::Cholesky,
-                LinearSolver::CholeskyReuse,
-                LinearSolver::Pcg,
-                LinearSolver::Auto,
-            ] {
+            for solver in solvers {
                 let layer = QuasistaticLayer::new(
                     &inst.topo,
                     &inst.rest,
@@ -239,7 +265,7 @@ pub fn run(b: Bench) -> anyhow::Result<()> {
                         ..Default::default()
                     },
                 )?;
-                for mu in [1.0, 0.1, 0.01] {
+                for &mu in &mus {
                     let (mut f, mut bw, mut fac) = (vec![], vec![], vec![]);
                     let mut last = None;
                     for _ in 0..repeat {

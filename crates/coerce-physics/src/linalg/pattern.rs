@@ -144,15 +144,56 @@ impl BlockPattern {
     }
 
     /// `y = A x` for the symmetric matrix with the given lower-triangle values.
+    ///
+    /// Works block by block: the three columns of vertex `i` share their rows, so each stored
+    /// 3×3 block `B` (rows of `j > i`, columns of `i`) is read once and applied both ways,
+    /// `y_j += B x_i` and `y_i += Bᵀ x_j`. (The scalar loop over entries that this replaced,
+    /// kept in the tests as a reference, took about 2.5× as long: it was a fifth of the
+    /// quasistatic benchmark's profile.)
     pub fn mul(&self, values: &[f64], x: &[f64], y: &mut [f64]) {
-        y.iter_mut().for_each(|v| *v = 0.0);
-        for c in 0..3 * self.n {
-            for k in self.col_ptr[c]..self.col_ptr[c + 1] {
-                let r = self.row_idx[k];
-                y[r] += values[k] * x[c];
-                if r != c {
-                    y[c] += values[k] * x[r];
+        let n = self.n;
+        assert!(
+            values.len() == self.nnz() && x.len() == 3 * n && y.len() == 3 * n,
+            "BlockPattern::mul: sizes"
+        );
+        y.fill(0.0);
+        for i in 0..n {
+            let [c0, c1, c2] = [0, 1, 2].map(|a| self.col_ptr[3 * i + a]);
+            let xi = [x[3 * i], x[3 * i + 1], x[3 * i + 2]];
+            // the diagonal block's lower triangle: column a holds rows a..3
+            let (d00, d10, d20) = (values[c0], values[c0 + 1], values[c0 + 2]);
+            let (d11, d21, d22) = (values[c1], values[c1 + 1], values[c2]);
+            let mut yi = [
+                d00 * xi[0] + d10 * xi[1] + d20 * xi[2],
+                d10 * xi[0] + d11 * xi[1] + d21 * xi[2],
+                d20 * xi[0] + d21 * xi[1] + d22 * xi[2],
+            ];
+            // neighbour block k of column a starts at col_ptr[3i + a] + (3 − a) + 3k
+            let rows = &self.row_idx[c0 + 3..c1];
+            let (v0, v1, v2) = (
+                &values[c0 + 3..c1],
+                &values[c1 + 2..c2],
+                &values[c2 + 1..self.col_ptr[3 * i + 3]],
+            );
+            for k in 0..rows.len() / 3 {
+                let j = rows[3 * k] / 3;
+                // B[b][a] = entry (3j + b, 3i + a)
+                let (b0, b1, b2) = (
+                    &v0[3 * k..3 * k + 3],
+                    &v1[3 * k..3 * k + 3],
+                    &v2[3 * k..3 * k + 3],
+                );
+                let yj = &mut y[3 * j..3 * j + 3];
+                let xj = &x[3 * j..3 * j + 3];
+                for b in 0..3 {
+                    yj[b] += b0[b] * xi[0] + b1[b] * xi[1] + b2[b] * xi[2];
                 }
+                yi[0] += b0[0] * xj[0] + b0[1] * xj[1] + b0[2] * xj[2];
+                yi[1] += b1[0] * xj[0] + b1[1] * xj[1] + b1[2] * xj[2];
+                yi[2] += b2[0] * xj[0] + b2[1] * xj[1] + b2[2] * xj[2];
+            }
+            for a in 0..3 {
+                y[3 * i + a] += yi[a];
             }
         }
     }
@@ -254,6 +295,59 @@ impl LumpedPattern {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The scalar product `y = A x` over the stored entries (what `mul` did before it worked
+    /// by blocks).
+    fn mul_by_entries(p: &BlockPattern, values: &[f64], x: &[f64]) -> Vec<f64> {
+        let mut y = vec![0.0; x.len()];
+        for c in 0..x.len() {
+            for k in p.col_ptr[c]..p.col_ptr[c + 1] {
+                let r = p.row_idx[k];
+                y[r] += values[k] * x[c];
+                if r != c {
+                    y[c] += values[k] * x[r];
+                }
+            }
+        }
+        y
+    }
+
+    #[test]
+    fn block_product_matches_the_product_over_entries() {
+        // 7 vertices, pairs in both orientations, a duplicate, a self pair, vertex 6 isolated
+        let pairs = [
+            [0, 1],
+            [2, 1],
+            [1, 3],
+            [4, 0],
+            [3, 4],
+            [2, 5],
+            [1, 2],
+            [5, 5],
+            [0, 5],
+        ];
+        let p = BlockPattern::new(7, &pairs);
+        let mut seed = 0.61f64;
+        let mut rnd = || {
+            seed = (seed * 991.0 + 0.217).fract();
+            2.0 * seed - 1.0
+        };
+        let vals: Vec<f64> = (0..p.nnz()).map(|_| rnd()).collect();
+        for _ in 0..5 {
+            let x: Vec<f64> = (0..21).map(|_| rnd()).collect();
+            let mut y = vec![f64::NAN; 21];
+            p.mul(&vals, &x, &mut y);
+            let r = mul_by_entries(&p, &vals, &x);
+            for k in 0..21 {
+                assert!(
+                    (y[k] - r[k]).abs() <= 1e-14 * (1.0 + r[k].abs()),
+                    "{k}: {} vs {}",
+                    y[k],
+                    r[k]
+                );
+            }
+        }
+    }
 
     #[test]
     fn lumping_majorizes_any_symmetric_matrix() {
