@@ -105,6 +105,53 @@ fn regression_polish_and_refinement_spent_solves_that_changed_nothing() {
     );
 }
 
+/// A mesh stretched by 30 %, where most edges end active (1624 of 2206 on the coarse shirt),
+/// made the polish's multipliers converge at a rate of about 0.7 per round (nearly dependent
+/// active constraints, Fig. 11 at scale). No polish converged within its 30 rounds, and the
+/// solution came back unpolished from the interior-point method tightened to 1e-10 (22
+/// factorizations of the mesh pattern). The penalty is now raised while the multipliers
+/// converge slowly, and lowered again for the last rounds: 4 polishes (3 active-set
+/// adjustments) of 8–9 rounds each.
+#[test]
+fn regression_polish_crept_on_a_mesh_stretched_so_far_that_most_edges_are_active() {
+    let g = tshirt(TShirtPreset::Coarse).unwrap();
+    let topo = g.topology().unwrap();
+    let rest = g.rest_state(&topo).unwrap();
+    let m = rest.masses(&topo, &g.faces, 1.0);
+    let layer = InextensibilityLayer::new(&topo, &rest, &m, InextensibleParams::default()).unwrap();
+    let mut rh = g.pillow_positions(0.1);
+    for v in rh.chunks_exact_mut(3) {
+        v[0] *= 1.15;
+        v[1] *= 1.1;
+    }
+    let sol = layer.forward(&rh).unwrap();
+    let st = &sol.stats;
+    println!(
+        "input stretch {:.3}, {} of {} edges active; {} polish rounds, {} factorizations, {} solves",
+        st.input_max_violation,
+        st.active_constraints,
+        topo.edges.len(),
+        st.polish_iterations,
+        st.polish_factorizations,
+        st.polish_solves
+    );
+    assert!(st.input_max_violation > 0.25);
+    assert!(2 * st.active_constraints > topo.edges.len());
+    assert!(st.polished);
+    assert!(st.max_violation <= 1e-9, "violation {}", st.max_violation);
+    let r = kkt_residual(&layer, &rh, &sol.r_star, &sol.multipliers());
+    println!("relative stationarity residual {r:.3e}");
+    assert!(r < 1e-9);
+    assert!(st.polish_iterations <= 40, "{st:?}");
+    let c = layer.solve_clarabel(&rh, ConicForm::Quadratic).unwrap();
+    let d = (st.objective - c.objective).abs() / st.objective;
+    println!(
+        "objective {:.10e}, Clarabel {:.10e}: {d:.2e}",
+        st.objective, c.objective
+    );
+    assert!(d < 1e-7, "{d:.2e}");
+}
+
 #[test]
 fn our_solver_agrees_with_clarabel_in_both_conic_forms() {
     for (name, (layer, rh)) in [

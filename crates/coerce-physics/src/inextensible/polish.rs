@@ -35,8 +35,12 @@ pub(crate) struct ActivePattern {
     pub symbolic: SymbolicLlt,
 }
 
-/// Penalty of the augmented Lagrangian, in scaled units (k̄ = 1, mean edge bound = 1).
+/// Penalty of the augmented Lagrangian, in scaled units (k̄ = 1, mean edge bound = 1), at the
+/// start of a polish.
 pub(crate) const RHO: f64 = 1e4;
+
+/// The largest penalty a polish raises `ρ` to when its multipliers converge slowly.
+pub(crate) const RHO_MAX: f64 = 1e7;
 
 /// Penalty of the backward pass's augmented-Lagrangian iteration. Unlike the polish, the
 /// linear system has no round-off floor in its constraint values, so a large penalty makes the
@@ -73,7 +77,10 @@ impl InextensibilityLayer {
     pub(crate) fn active_pattern(&self, active: &[(usize, f64)]) -> Result<ActivePattern> {
         let pairs: Vec<[usize; 2]> = active.iter().map(|&(e, _)| self.edges[e]).collect();
         let pattern = BlockPattern::new(self.n, &pairs);
-        let symbolic = SymbolicLlt::new(&pattern)?;
+        // supernodal from 10 flops per nonzero of L on: large active sets (most edges of a
+        // strongly stretched mesh) factor 1.6× faster than with faer's default, small ones
+        // (the benchmarks' 12–19 %) stay simplicial, where that is faster
+        let symbolic = SymbolicLlt::with_supernodal_threshold(&pattern, 0.25)?;
         Ok(ActivePattern { pattern, symbolic })
     }
 
@@ -150,6 +157,13 @@ impl InextensibilityLayer {
     /// Each round minimizes `Φ` for the current multipliers by Newton steps with a backtracking
     /// line search (the factorization is kept while full steps succeed and renewed when one
     /// does not), then updates `λ_e ← λ_e + ρ c_e`.
+    ///
+    /// The multipliers converge linearly, at a rate of about `1 / (1 + ρ σ)` with `σ` the
+    /// smallest eigenvalue of `C H⁻¹ Cᵀ` on the constraints' range. Where the active edges are
+    /// nearly dependent (strongly stretched regions in which almost every edge is active,
+    /// Fig. 11 at scale), `σ` is tiny and `ρ = 1e4` gains less than a factor of two per round;
+    /// so `ρ` is raised tenfold, up to [`RHO_MAX`], after every round that did not shrink
+    /// `max |c_e|` tenfold.
     pub(crate) fn polish(
         &self,
         xh: &[f64],
@@ -159,7 +173,10 @@ impl InextensibilityLayer {
     ) -> Result<Polished> {
         let mut x = x0.to_vec();
         let ap = self.active_pattern(&active)?;
-        let mut llt = self.factor_active(&x, &active, RHO, &ap)?;
+        let mut rho = RHO;
+        let mut prev_cres = f64::INFINITY;
+        let mut finishing = false;
+        let mut llt = self.factor_active(&x, &active, rho, &ap)?;
         work.polish_factorizations += 1;
         let mut fresh = true;
         let mut iterations = 0;
@@ -170,7 +187,7 @@ impl InextensibilityLayer {
             let mut prev_gmax = f64::INFINITY;
             let mut stepped_fresh = false;
             for _ in 0..8 {
-                let (g, _, pmax) = self.al_gradient(xh, &x, &active, RHO);
+                let (g, _, pmax) = self.al_gradient(xh, &x, &active, rho);
                 let gmax = g.iter().fold(0.0f64, |m, v| m.max(v.abs()));
                 if trace {
                     eprintln!("  inner: gmax {gmax:.2e} fresh {fresh}");
@@ -189,7 +206,7 @@ impl InextensibilityLayer {
                         break;
                     }
                     if !fresh {
-                        llt = self.factor_active(&x, &active, RHO, &ap)?;
+                        llt = self.factor_active(&x, &active, rho, &ap)?;
                         work.polish_factorizations += 1;
                         fresh = true;
                     }
@@ -199,12 +216,12 @@ impl InextensibilityLayer {
                 let mut d = g;
                 ap.symbolic.solve_in_place(&llt, &mut d);
                 work.polish_solves += 1;
-                let phi0 = self.al_value(xh, &x, &active, RHO);
+                let phi0 = self.al_value(xh, &x, &active, rho);
                 let mut alpha = 1.0;
                 let mut accepted = false;
                 for _ in 0..30 {
                     let trial: Vec<f64> = x.iter().zip(&d).map(|(a, b)| a - alpha * b).collect();
-                    if self.al_value(xh, &trial, &active, RHO)
+                    if self.al_value(xh, &trial, &active, rho)
                         <= phi0 + 1e-14 * phi0.abs().max(1e-300)
                     {
                         x = trial;
@@ -217,16 +234,16 @@ impl InextensibilityLayer {
                     if !accepted && fresh {
                         break; // no descent even with a fresh Hessian: at the floor
                     }
-                    llt = self.factor_active(&x, &active, RHO, &ap)?;
+                    llt = self.factor_active(&x, &active, rho, &ap)?;
                     work.polish_factorizations += 1;
                     fresh = true;
                 } else {
                     fresh = false;
                 }
             }
-            let (_, cs, _) = self.al_gradient(xh, &x, &active, RHO);
+            let (_, cs, _) = self.al_gradient(xh, &x, &active, rho);
             for ((_, lam), c) in active.iter_mut().zip(&cs) {
-                *lam += RHO * c;
+                *lam += rho * c;
             }
             let cres = cs.iter().fold(0.0f64, |m, v| m.max(v.abs()));
             // stationarity of the plain Lagrangian with the updated multipliers
@@ -245,6 +262,29 @@ impl InextensibilityLayer {
             if cres <= 1e-13 && stat <= 1e-10 {
                 break;
             }
+            // the finish at the base penalty only has to meet `polish_checked`'s test
+            if finishing && cres <= 1e-12 && stat <= 1e-10 {
+                break;
+            }
+            // a large ρ leaves round-off of about ρ·1e-16 in the multipliers, which the
+            // stationarity test sees: once the constraints hold, finish at the base penalty
+            let new_rho = if finishing {
+                rho
+            } else if cres <= 1e-13 && rho > RHO {
+                finishing = true;
+                RHO
+            } else if cres > 0.1 * prev_cres && rho < RHO_MAX {
+                (10.0 * rho).min(RHO_MAX)
+            } else {
+                rho
+            };
+            if new_rho != rho {
+                rho = new_rho;
+                llt = self.factor_active(&x, &active, rho, &ap)?;
+                work.polish_factorizations += 1;
+                fresh = true;
+            }
+            prev_cres = cres;
         }
         work.polish_rounds += iterations;
         Ok(Polished {

@@ -15,6 +15,7 @@ use faer::sparse::linalg::cholesky::{
     factorize_symbolic_cholesky, CholeskySymbolicParams, LltRef, SymbolicCholesky,
     SymmetricOrdering,
 };
+use faer::sparse::linalg::SupernodalThreshold;
 use faer::sparse::{SparseColMatRef, SymbolicSparseColMat, SymbolicSparseColMatRef};
 use faer::{Conj, MatMut, Par, Side};
 
@@ -134,6 +135,18 @@ impl SymbolicLlt {
     /// vertex graph, expanded to the 3×3 blocks (each vertex's three unknowns stay together,
     /// which suits supernodes).
     pub fn new(p: &BlockPattern) -> Result<Self> {
+        Self::with_supernodal_threshold(p, 1.0)
+    }
+
+    /// [`SymbolicLlt::new`] with faer's choice between a simplicial and a supernodal
+    /// factorization scaled by `threshold`: supernodal when the factorization's flops per
+    /// nonzero of L exceed `40 · threshold` (1 is faer's default, 0 always supernodal).
+    ///
+    /// For matrices of 3×3 blocks faer's default keeps the simplicial kernel longer than it
+    /// pays: on the pattern of 1612 active edges of the coarse shirt (73 k nonzeros in L) the
+    /// supernodal factorization made an inextensibility polish 1.6× faster.
+    pub fn with_supernodal_threshold(p: &BlockPattern, threshold: f64) -> Result<Self> {
+        let supernodal_threshold = threshold;
         let n = 3 * p.n_vertices();
         let (fwd, inv) = block_amd(p)?;
         // the lower triangle of P A Pᵀ: entry (r, c), r ≥ c, of A lands at
@@ -174,7 +187,10 @@ impl SymbolicLlt {
             sym,
             Side::Lower,
             SymmetricOrdering::Identity,
-            CholeskySymbolicParams::default(),
+            CholeskySymbolicParams {
+                supernodal_flop_ratio_threshold: SupernodalThreshold(supernodal_threshold),
+                ..Default::default()
+            },
         )
         .map_err(|e| PhysicsError::Factorization(format!("symbolic analysis: {e:?}")))?;
         let lower = SymbolicSparseColMat::new_checked(n, n, col_ptr, None, row_idx);
