@@ -132,6 +132,16 @@ impl BlockPattern {
         }
     }
 
+    /// Adds `c·I` to the off-diagonal block of pair `p` (and implicitly its transpose): what
+    /// [`BlockPattern::add_pair`] does with `c·I`, without adding the six zeros.
+    #[inline]
+    pub fn add_pair_scalar(&self, values: &mut [f64], p: usize, c: f64) {
+        let base = self.pair[p];
+        for a in 0..3 {
+            values[base[a] + a] += c;
+        }
+    }
+
     /// Adds the four blocks of a spring-like term between `i` and `j` (pair `p`):
     /// `+k` on both diagonals and `−k` off the diagonal.
     #[inline]
@@ -310,6 +320,21 @@ mod tests {
             }
         }
         y
+    }
+
+    /// The simulator's data sets stay bit-identical only if this holds exactly.
+    #[test]
+    fn scalar_pair_adds_exactly_what_the_scalar_block_adds() {
+        let pairs = [[0, 1], [2, 1], [1, 3]];
+        let p = BlockPattern::new(4, &pairs);
+        let start: Vec<f64> = (0..p.nnz()).map(|k| (k as f64 * 0.37).sin()).collect();
+        for (q, c) in [(0, 0.3), (1, -1.7e-3), (2, 1e5)] {
+            let (mut a, mut b) = (start.clone(), start.clone());
+            p.add_pair(&mut a, q, &[[c, 0.0, 0.0], [0.0, c, 0.0], [0.0, 0.0, c]]);
+            p.add_pair_scalar(&mut b, q, c);
+            assert!(a.iter().zip(&b).all(|(x, y)| x.to_bits() == y.to_bits()));
+            assert_ne!(a, start);
+        }
     }
 
     #[test]

@@ -1,7 +1,7 @@
 //! The full spring model of a mesh and its assembled energy, gradient and Hessian.
 
 use super::{AxialSpring, LengthSpring};
-use crate::linalg::{BlockPattern, Mat3};
+use crate::linalg::BlockPattern;
 use crate::{PhysicsError, Result};
 use coerce_mesh::{RestState, Topology};
 use std::collections::HashMap;
@@ -232,10 +232,9 @@ impl SpringModel {
                 p.add_diag_scalar(values, s.v[q], s.k * s.w[q] * s.w[q]);
             }
             for (t, &(q, r)) in QPAIRS.iter().enumerate() {
-                let c = s.k * s.w[q] * s.w[r];
-                let m: Mat3 = [[c, 0.0, 0.0], [0.0, c, 0.0], [0.0, 0.0, c]];
-                // the pair is stored as (min, max); the scalar block is symmetric either way
-                p.add_pair(values, pairs[t], &m);
+                // c·I: symmetric, so the pair's (min, max) storage does not matter; adding only
+                // its diagonal gives the same values as adding the whole block (x + 0 = x)
+                p.add_pair_scalar(values, pairs[t], s.k * s.w[q] * s.w[r]);
             }
         }
     }
