@@ -69,6 +69,9 @@ pub struct Row {
     pub gt_compression: f64,
     /// Examples whose postprocess failed (left out of the means).
     pub solver_failures: usize,
+    /// Which ones (indices in the split), with the solver's error.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub failed_examples: Vec<(usize, String)>,
 }
 
 /// The outputs `evaluate_outputs` can measure.
@@ -182,17 +185,25 @@ pub fn evaluate_splits(
                 })
                 .collect();
             let mut sum = [0.0; 8];
-            let mut failures = 0;
-            for o in outs {
+            let mut failed = Vec::new();
+            for (k, o) in outs.into_iter().enumerate() {
                 match o {
                     Ok(o) => {
                         for j in 0..8 {
                             sum[j] += o[j];
                         }
                     }
-                    Err(_) => failures += 1,
+                    Err(e) => {
+                        bar.suspend(|| {
+                            eprintln!(
+                                "      {name} example {k}: {label}: {e:#} (left out of the means)"
+                            )
+                        });
+                        failed.push((k, format!("{e:#}")));
+                    }
                 }
             }
+            let failures = failed.len();
             if failures == split.len {
                 anyhow::bail!("{name}: {label}: the solver failed on every example");
             }
@@ -209,6 +220,7 @@ pub fn evaluate_splits(
                 gt_stretching: sum[6] / c,
                 gt_compression: sum[7] / c,
                 solver_failures: failures,
+                failed_examples: failed,
             });
         }
     }
