@@ -439,11 +439,23 @@ impl Trainer {
     }
 
     /// The network's predictions r̂ for samples `idx` of `split`.
+    ///
+    /// Runs without autodiff (`Module::valid`, the inputs on the inner device): a forward pass
+    /// on the autodiff device that is never followed by `backward` kept its graph's saved
+    /// activations, about 1 MB per predicted example, so evaluating all nine `paper` runs on
+    /// the training set peaked at 17.5 GB.
     pub fn predict(&self, split: &Split, idx: &[usize]) -> Result<Vec<Vec<f64>>> {
         let n = self.n();
+        let taps = MapTensors {
+            index: self.taps.index.clone().without_autodiff(),
+            weight: self.taps.weight.clone().without_autodiff(),
+            n: self.taps.n,
+            taps: self.taps.taps,
+        };
         let (d, _) = self
             .model
-            .forward(self.theta_tensor(split, idx), &self.taps);
+            .valid()
+            .forward(self.theta_tensor(split, idx).without_autodiff(), &taps);
         let dn: Vec<f64> = d
             .into_data()
             .convert::<f64>()
