@@ -140,4 +140,14 @@ impl MapTensors {
             taps: map.taps,
         }
     }
+
+    /// The same taps on the device without autodiff (for inference with `Module::valid`).
+    pub fn without_autodiff(&self) -> Self {
+        MapTensors {
+            index: self.index.clone().without_autodiff(),
+            weight: self.weight.clone().without_autodiff(),
+            n: self.n,
+            taps: self.taps,
+        }
+    }
 }

@@ -446,16 +446,10 @@ impl Trainer {
     /// the training set peaked at 17.5 GB.
     pub fn predict(&self, split: &Split, idx: &[usize]) -> Result<Vec<Vec<f64>>> {
         let n = self.n();
-        let taps = MapTensors {
-            index: self.taps.index.clone().without_autodiff(),
-            weight: self.taps.weight.clone().without_autodiff(),
-            n: self.taps.n,
-            taps: self.taps.taps,
-        };
-        let (d, _) = self
-            .model
-            .valid()
-            .forward(self.theta_tensor(split, idx).without_autodiff(), &taps);
+        let (d, _) = self.model.valid().forward(
+            self.theta_tensor(split, idx).without_autodiff(),
+            &self.taps.without_autodiff(),
+        );
         let dn: Vec<f64> = d
             .into_data()
             .convert::<f64>()

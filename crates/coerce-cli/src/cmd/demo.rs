@@ -213,10 +213,7 @@ fn evaluate_cached(
     outputs: &[Output],
     splits: &[String],
 ) -> anyhow::Result<Vec<Row>> {
-    let all: Vec<String> = coerce_sim::data::SPLITS
-        .iter()
-        .map(|s| s.to_string())
-        .collect();
+    let all = all_splits();
     let wanted: Vec<String> = if splits.is_empty() {
         all.clone()
     } else {
@@ -268,17 +265,20 @@ fn evaluate_cached(
     Ok(rows)
 }
 
+/// train, val, test, in that order.
+fn all_splits() -> Vec<String> {
+    coerce_sim::data::SPLITS
+        .iter()
+        .map(|s| s.to_string())
+        .collect()
+}
+
 /// The splits a cache file with `key` holds, when it was computed for `base` (checkpoint, μ,
 /// outputs): all of them for `base` itself, the listed ones for `base splits [..]`.
 fn cached_splits(key: &str, base: &str) -> Option<Vec<String>> {
     let rest = key.strip_prefix(base)?;
     if rest.is_empty() {
-        return Some(
-            coerce_sim::data::SPLITS
-                .iter()
-                .map(|s| s.to_string())
-                .collect(),
-        );
+        return Some(all_splits());
     }
     let list = rest.strip_prefix(" splits ")?;
     serde_json::from_str::<Vec<String>>(list).ok()

@@ -146,7 +146,6 @@ impl SymbolicLlt {
     /// pays: on the pattern of 1612 active edges of the coarse shirt (73 k nonzeros in L) the
     /// supernodal factorization made an inextensibility polish 1.6× faster.
     pub fn with_supernodal_threshold(p: &BlockPattern, threshold: f64) -> Result<Self> {
-        let supernodal_threshold = threshold;
         let n = 3 * p.n_vertices();
         let (fwd, inv) = block_amd(p)?;
         // the lower triangle of P A Pᵀ: entry (r, c), r ≥ c, of A lands at
@@ -188,7 +187,7 @@ impl SymbolicLlt {
             Side::Lower,
             SymmetricOrdering::Identity,
             CholeskySymbolicParams {
-                supernodal_flop_ratio_threshold: SupernodalThreshold(supernodal_threshold),
+                supernodal_flop_ratio_threshold: SupernodalThreshold(threshold),
                 ..Default::default()
             },
         )
