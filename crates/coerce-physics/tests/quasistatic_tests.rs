@@ -294,12 +294,22 @@ fn adjoint_gradients_match_central_finite_differences() {
     let g: Vec<f64> = sol.r_star.iter().zip(&target).map(|(a, b)| a - b).collect();
     let grad = sol.vjp(&g).unwrap();
     assert!(grad.exact_hessian);
-    let solve = |r: &[f64], mu: &[f64]| {
-        layer
-            .forward(r, &Mu::PerVertex(mu.to_vec()))
-            .unwrap()
-            .r_star
+    // The finite differences are taken of solves converged far below the default tolerance.
+    // A solve stopped at a residual just under 1e-10 leaves r* off by about that residual times
+    // the Hessian's condition number, and of two neighbouring solves one may land at 1e-10 and
+    // the other at 1e-16 (quadratic convergence overshoots by chance): their difference over
+    // 2h then reads relative errors of 3e-4 that are the forward solves' noise, not the
+    // adjoint's error. The adjoint itself is the default layer's.
+    let (fd_layer, _) = shirt_layer(QuasistaticParams {
+        tolerance: 1e-13,
+        ..Default::default()
+    });
+    let forward_fd = |r: &[f64], mu: &Mu| {
+        let s = fd_layer.forward(r, mu).unwrap();
+        assert!(s.stats.residual <= 1e-13, "{:.1e}", s.stats.residual);
+        s.r_star
     };
+    let solve = |r: &[f64], mu: &[f64]| forward_fd(r, &Mu::PerVertex(mu.to_vec()));
     let mut worst: f64 = 0.0;
     // r̂ directions
     for s in 0..3 {
@@ -337,8 +347,8 @@ fn adjoint_gradients_match_central_finite_differences() {
         let gg: Vec<f64> = s.r_star.iter().zip(&target).map(|(a, b)| a - b).collect();
         let an = s.vjp(&gg).unwrap().mu;
         let h = 1e-6 * mu;
-        let lp = loss(&layer.forward(&rh, &Mu::Global(mu + h)).unwrap().r_star);
-        let lm = loss(&layer.forward(&rh, &Mu::Global(mu - h)).unwrap().r_star);
+        let lp = loss(&forward_fd(&rh, &Mu::Global(mu + h)));
+        let lm = loss(&forward_fd(&rh, &Mu::Global(mu - h)));
         let fd = (lp - lm) / (2.0 * h);
         let rel = (fd - an).abs() / an.abs();
         println!("dE/dμ at μ = {mu}: fd {fd:.10e} adjoint {an:.10e} rel {rel:.2e}");
@@ -529,10 +539,14 @@ fn regression_compressed_prediction_crept_one_short_newton_step_at_a_time() {
     // Hessian overestimates the curvature there, so plain Newton steps were too short and the
     // solve crept: 158 iterations on a `paper` prediction at μ = 1, and past the 200-iteration
     // limit on the first case below. Extending accepted full steps must converge, in fewer
-    // iterations, to an equilibrium.
-    let solve = |extrapolate: bool, shrink: f64, seed: u64, noise: f64| {
+    // iterations, to an equilibrium. The comparison is of Newton steps with the
+    // definiteness-fixed Hessian, so it is made with Cholesky steps: PCG steps on the exact
+    // Hessian, truncated at negative curvature, are another method (with the default solver
+    // plain Newton took 47 iterations on the first case, and the extrapolated one 65).
+    let solve_with = |solver, extrapolate: bool, shrink: f64, seed: u64, noise: f64| {
         let (layer, x) = shirt_layer(QuasistaticParams {
             extrapolate,
+            solver,
             ..Default::default()
         });
         let rh = compressed_prediction(&x, shrink, seed, noise);
@@ -540,6 +554,12 @@ fn regression_compressed_prediction_crept_one_short_newton_step_at_a_time() {
             .forward(&rh, &Mu::Global(1.0))
             .map(|s| (s.r_star.clone(), s.stats.clone()))
     };
+    let solve = |extrapolate: bool, shrink: f64, seed: u64, noise: f64| {
+        solve_with(LinearSolver::Cholesky, extrapolate, shrink, seed, noise)
+    };
+    // with the default solver it converges too
+    let (_, auto) = solve_with(LinearSolver::Auto, true, 0.8, 3, 0.0).unwrap();
+    assert!(auto.converged && auto.residual <= 1e-10);
     // 20 % compression: plain Newton does not converge in 200 iterations
     let plain = solve(false, 0.8, 3, 0.0);
     let (_, ext) = solve(true, 0.8, 3, 0.0).expect("extrapolated Newton converges");

@@ -53,10 +53,17 @@ pub enum Project {
         k_axial: Option<f64>,
         /// Linear solver of the Newton iterations: cholesky, reuse (the factor kept as the
         /// preconditioner of CG across iterations), pcg (block-Jacobi) or auto (pcg while a
-        /// solve costs less than about two factorizations, then cholesky; the default, chosen
+        /// solve costs less than about 1.3 factorizations, then cholesky; the default, chosen
         /// by measurement: docs/BENCHMARKS.md).
         #[arg(long, default_value = "auto")]
         solver: String,
+        /// Convergence: largest residual force ≤ TOL × the force scale (largest per-vertex
+        /// stiffness × mean rest edge length). Tighter than the library's default (1e-10,
+        /// for training): a solve that stops just under 1e-10 can leave r* off by that
+        /// residual times the Hessian's condition number, which finite differences of the
+        /// result (h = 1e-6 m) see at 2e-5 relative; one Newton step more reaches 1e-12.
+        #[arg(long, default_value_t = 1e-12)]
+        tolerance: f64,
         /// Start Newton from this mesh (same faces) instead of from the input: e.g. the
         /// previous frame's result when postprocessing an animation, or a previous solve of a
         /// nearby prediction. The equilibrium is a local minimum: another start may reach
@@ -239,6 +246,7 @@ pub fn run(p: Project) -> anyhow::Result<()> {
             k_bend,
             k_axial,
             solver,
+            tolerance,
             init,
         } => {
             let l = load(&io)?;
@@ -272,9 +280,13 @@ pub fn run(p: Project) -> anyhow::Result<()> {
             let solver = coerce_net::train::QuasistaticSolver::parse(&solver)
                 .context("--solver")?
                 .into();
+            if !(tolerance > 0.0 && tolerance < 1.0) {
+                bail!("--tolerance must be in (0, 1), got {tolerance}");
+            }
             let params = QuasistaticParams {
                 material,
                 solver,
+                tolerance,
                 ..Default::default()
             };
             let layer = QuasistaticLayer::new(&l.topo, &l.rest_state, &l.masses, params)?;

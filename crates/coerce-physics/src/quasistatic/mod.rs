@@ -41,8 +41,8 @@ pub enum LinearSolver {
     CholeskyReuse,
     /// Block-Jacobi PCG while it is cheap, Cholesky from the first Newton step where it is
     /// not: each PCG solve (truncated at negative curvature, as with [`LinearSolver::Pcg`])
-    /// may take at most [`QuasistaticLayer::auto_cg_budget`] CG iterations (about two
-    /// factorizations' worth); a solve that needs more is redone by Cholesky, and the
+    /// may take at most [`QuasistaticLayer::auto_cg_budget`] CG iterations (about 1.3
+    /// factorizations' worth on the `paper` shirt); a solve that needs more is redone by Cholesky, and the
     /// remaining Newton steps use Cholesky too. Deterministic: the switch depends on iteration counts,
     /// never on timings. PCG wins where the zero-length springs dominate the Newton matrix
     /// (large μ) and in the loose-tolerance early steps; Cholesky where CG needs hundreds of
@@ -58,7 +58,11 @@ pub struct QuasistaticParams {
     /// Spring stiffnesses.
     pub material: Material,
     /// Convergence: `‖∇E‖∞ ≤ tolerance · F`, with `F` the force scale (largest per-vertex
-    /// stiffness × mean rest edge length).
+    /// stiffness × mean rest edge length). r* is then accurate to about `tolerance` times the
+    /// Hessian's condition number (relative): enough for training, but finite differences of
+    /// r* at h = 1e-6 m see it (relative errors up to 3e-4 on the coarse shirt at μ ≈ 0.1);
+    /// such checks, and one-off results, should ask for 1e-12 or below (`coerce project
+    /// quasistatic` does).
     pub tolerance: f64,
     /// Newton iteration limit.
     pub max_iterations: usize,
@@ -218,11 +222,12 @@ pub struct QuasistaticGrad {
 }
 
 /// Scale κ of [`auto_cg_budget`]. Chosen by measurement (docs/BENCHMARKS.md, "Which linear
-/// solver"): on the `paper` shirt it gives a budget of 128 CG iterations per solve, about two
-/// factorizations' worth (one factorization costs about 70 CG iterations there); of the
-/// sweep κ = 0.03, 0.05, 0.08, 0.12 (budgets 48–191) on a network output and on the
-/// synthetic input, 0.08 was fastest overall.
-const AUTO_FLOP_RATIO: f64 = 0.08;
+/// solver"): on the `paper` shirt it gives a budget of 191 CG iterations per solve, about 1.3
+/// factorizations' worth since the block-wise sparse product (one factorization costs about
+/// 150 CG iterations there). With the scalar product 0.08 (128) was fastest of the sweep
+/// 0.03–0.12; with the block-wise one, 0.12 makes a network output at μ = 0.1 1.9× faster
+/// (it then stays on PCG) for 4 % more at μ = 0.01, and the same at μ = 1.
+const AUTO_FLOP_RATIO: f64 = 0.12;
 
 /// The CG budget of one [`LinearSolver::Auto`] solve: `κ · flops(L) / nnz(A)`, with
 /// `flops(L) = Σ_j c_j²` ([`SymbolicLlt::factor_flops`]), `nnz(A)` the scalar nonzeros of
