@@ -29,6 +29,7 @@ use rand::seq::SliceRandom;
 use rand::SeedableRng;
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
 
 /// Which loss the network trains with.
 #[derive(Clone, Copy, Debug, Serialize, Deserialize, PartialEq, Eq)]
@@ -245,8 +246,8 @@ pub struct Trainer {
     /// The network.
     pub model: ClothNet,
     optim: ModuleOptimizer,
-    /// The data set.
-    pub data: DataSet,
+    /// The data set, shared: the runs of one `coerce reproduce` hold one copy between them.
+    pub data: Arc<DataSet>,
     /// Pattern maps.
     pub map: PatternMap,
     taps: MapTensors,
@@ -274,8 +275,11 @@ fn io(path: &Path, e: impl std::fmt::Display) -> NetError {
 }
 
 impl Trainer {
-    /// Sets up a run on a data set (network freshly initialized from the seed).
-    pub fn new(mut cfg: TrainConfig, data: DataSet) -> Result<Trainer> {
+    /// Sets up a run on a data set (network freshly initialized from the seed). The data set
+    /// may be given by value or shared (`Arc<DataSet>`): trainers of one data set need not
+    /// copy it (on the `paper` set each copy is about 0.5 GB).
+    pub fn new(mut cfg: TrainConfig, data: impl Into<Arc<DataSet>>) -> Result<Trainer> {
+        let data: Arc<DataSet> = data.into();
         cfg.net.dofs = data.meta.dof_names.len();
         cfg.net.panels = data.face_panel.iter().copied().max().map_or(1, |p| p + 1);
         let r = cfg.net.resolution;

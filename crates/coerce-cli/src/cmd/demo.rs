@@ -19,6 +19,7 @@ use coerce_render::{vertex_stretch_colors, Camera, Image, Layer, Paint, View};
 use coerce_sim::data::{self, DataSet, DataSpec};
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
 use std::time::Instant;
 
 /// Arguments of `coerce reproduce`.
@@ -112,7 +113,7 @@ struct Run {
 fn train_run(
     name: &str,
     cfg: TrainConfig,
-    (ds, data_dir): (&DataSet, &Path),
+    (ds, data_dir): (&Arc<DataSet>, &Path),
     dir: &Path,
     init: Option<&Trainer>,
     train: bool,
@@ -386,7 +387,7 @@ fn pipeline(
             ds.meta.spec,
             spec
         );
-        ds
+        Arc::new(ds)
     } else {
         println!(
             "[1/5] simulating the data set ({} / {} / {} samples of the {} shirt) into {}",
@@ -406,7 +407,7 @@ fn pipeline(
             "      {} simulated, {} reused, {} rejected and redone ({:.0} s)",
             rep.simulated, rep.skipped, rep.rejected, rep.seconds
         );
-        DataSet::load(&dd)?
+        Arc::new(DataSet::load(&dd)?)
     };
     let runs_dir = a.out.join("runs");
     let verb = if report_only { "loading" } else { "training" };
