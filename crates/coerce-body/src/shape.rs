@@ -34,6 +34,27 @@ pub enum Primitive {
 }
 
 impl Primitive {
+    /// Whether the distance-like value at `p` (joint frame) is certainly at least `t`, from a
+    /// bounding sphere, without evaluating it: for a capsule `d ≥ ‖p − m‖ − (½‖b − a‖₁ +
+    /// max(r_a, r_b))` (`m` the axis midpoint; the 1-norm bounds the length), for an ellipsoid
+    /// `d ≥ s_min (‖p − c‖ / r_max − 1)`. A margin of 1e-9 covers the round-off of both sides.
+    #[inline]
+    pub fn at_least(&self, p: DVec3, t: f64) -> bool {
+        let t = t + 1e-9;
+        match *self {
+            Primitive::Capsule { a, b, ra, rb } => {
+                let ab = b - a;
+                let reach = 0.5 * (ab.x.abs() + ab.y.abs() + ab.z.abs()) + ra.max(rb);
+                let need = t + reach;
+                need <= 0.0 || (p - 0.5 * (a + b)).length_squared() >= need * need
+            }
+            Primitive::Ellipsoid { c, r } => {
+                let need = r.max_element() * (t / r.min_element() + 1.0);
+                need <= 0.0 || (p - c).length_squared() >= need * need
+            }
+        }
+    }
+
     /// Distance-like value and gradient at `p` (joint frame).
     pub fn eval(&self, p: DVec3) -> (f64, DVec3) {
         match *self {
@@ -94,6 +115,13 @@ impl Shape {
         let mut acc: Option<(f64, DVec3)> = None;
         for (j, prim) in &self.parts {
             let local = inv[*j].transform_point3(p);
+            // A primitive at least one blend width beyond the union so far leaves it as it is
+            // (smin returns its first argument with weights 1 and 0): skipped, same result.
+            if let Some((d0, _)) = acc {
+                if prim.at_least(local, d0 + self.blend) {
+                    continue;
+                }
+            }
             let (d, gl) = prim.eval(local);
             let g = t[*j].transform_vector3(gl);
             acc = Some(match acc {

@@ -180,3 +180,65 @@ fn initial_placement_does_not_penetrate_the_body() {
     println!("closest vertex {vmin:.4} m, closest edge midpoint {emin:.4} m");
     assert!(vmin >= 0.0099 && emin > 0.0);
 }
+
+/// The smooth union without skipping any primitive (the definition).
+fn sdf_every_primitive(
+    shape: &coerce_body::shape::Shape,
+    t: &[DAffine3],
+    inv: &[DAffine3],
+    p: DVec3,
+) -> (f64, DVec3) {
+    let mut acc: Option<(f64, DVec3)> = None;
+    for (j, prim) in &shape.parts {
+        let (d, gl) = prim.eval(inv[*j].transform_point3(p));
+        let g = t[*j].transform_vector3(gl);
+        acc = Some(match acc {
+            None => (d, g),
+            Some((d0, g0)) => {
+                let (v, wa, wb) = coerce_body::shape::smin(d0, d, shape.blend);
+                (v, wa * g0 + wb * g)
+            }
+        });
+    }
+    acc.unwrap()
+}
+
+#[test]
+fn sdf_that_skips_far_primitives_equals_the_full_smooth_union() {
+    // `Shape::sdf` skips primitives whose bounding sphere lies a blend width beyond the union
+    // so far; the value and gradient must be those of the full union, to the bit (up to the
+    // sign of a zero gradient component).
+    let b = body();
+    let shape = b.shape();
+    let mut skipped_somewhere = 0;
+    for seed in 0..4 {
+        let pose = sample_pose(&b, seed, 0.7).unwrap();
+        let posed = b.posed(&pose).unwrap();
+        let (t, inv) = (posed.transforms(), posed.inverses());
+        for k in 0..3000 {
+            let f = k as f64;
+            let p = DVec3::new(
+                0.9 * (f * 0.37 + seed as f64).sin(),
+                1.2 + 0.7 * (f * 0.53).cos(),
+                0.4 * (f * 0.71).sin(),
+            );
+            let (d, g) = posed.sdf(p);
+            let (dr, gr) = sdf_every_primitive(shape, t, inv, p);
+            assert_eq!(d.to_bits(), dr.to_bits(), "value at {p}: {d} against {dr}");
+            assert!(g == gr, "gradient at {p}: {g} against {gr}");
+            // every bound that is claimed holds
+            for (j, prim) in &shape.parts {
+                let local = inv[*j].transform_point3(p);
+                let dj = prim.eval(local).0;
+                for th in [dj - 0.05, dj - 1e-3, dj + 1e-3, dj + 0.05] {
+                    if prim.at_least(local, th) {
+                        assert!(dj >= th, "bound claimed {th} > {dj}");
+                        skipped_somewhere += 1;
+                    }
+                }
+            }
+        }
+    }
+    println!("{skipped_somewhere} bounds claimed");
+    assert!(skipped_somewhere > 1000);
+}

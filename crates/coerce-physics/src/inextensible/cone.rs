@@ -148,7 +148,20 @@ impl Nt {
 }
 
 /// Largest `α ≥ 0` (capped at `cap`) with `q + α dq` in the cone, for `q` in the interior.
+///
+/// When `q + cap·dq` is inside, so is the whole segment (the cone is convex) and `cap` is the
+/// answer without the quadratic: the interior-point loops pass the running minimum over all
+/// cones as `cap`, so most calls end there.
 pub fn max_step(q: &V4, dq: &V4, cap: f64) -> f64 {
+    let end = [
+        q[0] + cap * dq[0],
+        q[1] + cap * dq[1],
+        q[2] + cap * dq[2],
+        q[3] + cap * dq[3],
+    ];
+    if end[0] > 0.0 && end[0] * end[0] > end[1] * end[1] + end[2] * end[2] + end[3] * end[3] {
+        return cap;
+    }
     // q₀ + α dq₀ ≥ ‖q₁ + α dq₁‖  ⇔  a α² + 2 b α + c ≥ 0 and q₀ + α dq₀ ≥ 0
     let a = jdot(dq);
     let b = q[0] * dq[0] - q[1] * dq[1] - q[2] * dq[2] - q[3] * dq[3];
@@ -176,4 +189,42 @@ pub fn max_step(q: &V4, dq: &V4, cap: f64) -> f64 {
         }
     }
     alpha.max(0.0)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// `max_step` stays in the cone and is maximal below its cap, whether it ends at the cap
+    /// (the convexity shortcut) or at a root of the quadratic.
+    #[test]
+    fn max_step_is_feasible_and_maximal() {
+        let mut seed = 12345u64;
+        let mut rnd = || {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            ((seed >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
+        };
+        let (mut at_cap, mut at_root) = (0, 0);
+        for _ in 0..20000 {
+            let q1 = [rnd(), rnd(), rnd()];
+            let n1 = (q1[0] * q1[0] + q1[1] * q1[1] + q1[2] * q1[2]).sqrt();
+            let q = [n1 + 0.01 + rnd().abs(), q1[0], q1[1], q1[2]];
+            let dq = [rnd(), rnd(), rnd(), rnd()];
+            let cap = [0.3, 1.0, 5.0][(rnd().abs() * 2.99) as usize];
+            let a = max_step(&q, &dq, cap);
+            let at = |t: f64| margin(&[0, 1, 2, 3].map(|k| q[k] + t * dq[k]));
+            assert!(a >= 0.0 && a <= cap);
+            assert!(at(a) >= -1e-12, "outside at {a}: {}", at(a));
+            if a < cap {
+                at_root += 1;
+                assert!(at(a * (1.0 + 1e-6) + 1e-9) < 0.0, "not maximal: {a}");
+            } else {
+                at_cap += 1;
+            }
+        }
+        println!("ended at the cap {at_cap}, at a root {at_root}");
+        assert!(at_cap > 1000 && at_root > 1000);
+    }
 }
