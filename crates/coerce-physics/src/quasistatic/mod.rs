@@ -42,9 +42,9 @@ pub enum LinearSolver {
     /// Block-Jacobi PCG while it is cheap, Cholesky from the first Newton step where it is
     /// not: each PCG solve (truncated at negative curvature, as with [`LinearSolver::Pcg`])
     /// may take at most [`QuasistaticLayer::auto_cg_budget`] CG iterations (about 1.3
-    /// factorizations' worth on the `paper` shirt); a solve that needs more is redone by Cholesky, and the
-    /// remaining Newton steps use Cholesky too. Deterministic: the switch depends on iteration counts,
-    /// never on timings. PCG wins where the zero-length springs dominate the Newton matrix
+    /// factorizations' worth on the `paper` shirt); a solve that needs more is redone by
+    /// Cholesky, and the remaining Newton steps use Cholesky too. Deterministic: the switch
+    /// depends on iteration counts, never on timings. PCG wins where the zero-length springs dominate the Newton matrix
     /// (large μ) and in the loose-tolerance early steps; Cholesky where CG needs hundreds of
     /// iterations (small μ, the tight final steps), and its last exact-Hessian factor then
     /// serves the backward pass.
