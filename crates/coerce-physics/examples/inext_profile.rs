@@ -20,6 +20,9 @@ fn params() -> InextensibleParams {
         p.tolerance = t;
         p.gap_tolerance = t;
     }
+    if std::env::var_os("COERCE_NO_WORKING_SET").is_some() {
+        p.working_set = false;
+    }
     p
 }
 
@@ -45,7 +48,11 @@ fn main() {
         };
         (layer, rh)
     } else {
-        let (nx, ny) = (55, 54);
+        let (nx, ny) = if which == "grid110" {
+            (110, 108)
+        } else {
+            (55, 54)
+        };
         let h = 0.55 / (nx - 1) as f64;
         let (x, f) = grid_sheet(nx, ny, h);
         let topo = Topology::new(x.len() / 3, &f).unwrap();
@@ -59,16 +66,66 @@ fn main() {
         let t = Instant::now();
         let sol = layer.forward(&rh).unwrap();
         let fw = t.elapsed().as_secs_f64() * 1e3;
+        if std::env::var_os("HIST").is_some() {
+            histogram(&layer, &rh, &sol);
+        }
         let t = Instant::now();
         sol.vjp(&g).unwrap();
         println!(
-            "forward {fw:.1} ms, {} iterations, {} + {} factorizations + solves, polish {} + {}; backward {:.1} ms",
+            "forward {fw:.1} ms, {} iterations, {} + {} factorizations + solves, polish {} + {}, working set {} rounds {} edges, objective {:.15e}; backward {:.1} ms",
             sol.stats.iterations,
             sol.stats.factorizations,
             sol.stats.solves,
             sol.stats.polish_factorizations,
             sol.stats.polish_solves,
+            sol.stats.working_set_rounds,
+            sol.stats.working_set_edges,
+            sol.stats.objective,
             t.elapsed().as_secs_f64() * 1e3
+        );
+    }
+}
+
+#[allow(dead_code)]
+pub fn histogram(
+    layer: &InextensibilityLayer,
+    rh: &[f64],
+    sol: &coerce_physics::InextensibleSolution,
+) {
+    let lam = sol.multipliers();
+    let b = layer.edge_bounds();
+    let ratio = |x: &[f64], e: usize| {
+        let [i, j] = layer.edges()[e];
+        (0..3)
+            .map(|a| (x[3 * i + a] - x[3 * j + a]).powi(2))
+            .sum::<f64>()
+            .sqrt()
+            / b[e]
+    };
+    let mut min_active = f64::INFINITY;
+    let cuts = [0.8, 0.85, 0.9, 0.93, 0.95, 0.97, 0.98, 0.99, 1.0];
+    let mut n_above = vec![0usize; cuts.len()];
+    let mut act_above = vec![0usize; cuts.len()];
+    let n_act = lam.iter().filter(|&&l| l > 0.0).count();
+    for e in 0..lam.len() {
+        let r = ratio(rh, e);
+        for (k, c) in cuts.iter().enumerate() {
+            if r > *c {
+                n_above[k] += 1;
+                if lam[e] > 0.0 {
+                    act_above[k] += 1;
+                }
+            }
+        }
+        if lam[e] > 0.0 {
+            min_active = min_active.min(r);
+        }
+    }
+    println!("active {n_act}, min r̂ ratio of an active edge {min_active:.4}");
+    for k in 0..cuts.len() {
+        println!(
+            "  ratio > {}: {} edges, {} active",
+            cuts[k], n_above[k], act_above[k]
         );
     }
 }

@@ -403,3 +403,80 @@ fn bad_input_is_an_error() {
     let s = l.forward(&big).unwrap();
     assert!(s.stats.max_violation <= 1e-9, "{:?}", s.stats);
 }
+
+/// The working-set solve (constraint generation, the default) and the solve on every edge
+/// reach the same optimum and the same derivative; cases with one round, with more rounds
+/// (an omitted edge pulled past its bound), and the fallback to every edge (most edges near
+/// their bound) are all covered.
+#[test]
+fn working_set_solve_equals_the_solve_on_every_edge() {
+    let g = tshirt(TShirtPreset::Coarse).unwrap();
+    let topo = g.topology().unwrap();
+    let rest = g.rest_state(&topo).unwrap();
+    let m = rest.masses(&topo, &g.faces, 0.15);
+    let full = InextensibilityLayer::new(
+        &topo,
+        &rest,
+        &m,
+        InextensibleParams {
+            working_set: false,
+            ..Default::default()
+        },
+    )
+    .unwrap();
+    let ws = InextensibilityLayer::new(&topo, &rest, &m, InextensibleParams::default()).unwrap();
+    let x = g.pressed_flat_positions();
+    let mut rounds_seen = Vec::new();
+    // (amplitude, wavelength, seed) of the smooth displacement: mild to strong stretches
+    let cases: Vec<Vec<f64>> = vec![
+        smooth_displacement(&x, 0.6, 0.25, 3),
+        smooth_displacement(&x, 0.6, 0.25, 11),
+        smooth_displacement(&x, 0.3, 0.6, 5),
+        smooth_displacement(&x, 0.15, 0.25, 8),
+        x.iter().map(|v| 1.3 * v).collect(),
+    ];
+    for (c, rh) in cases.iter().enumerate() {
+        let a = full.forward(rh).unwrap();
+        let b = ws.forward(rh).unwrap();
+        let scale = rh.iter().fold(0.0f64, |s, v| s.max(v.abs()));
+        let dx = a
+            .r_star
+            .iter()
+            .zip(&b.r_star)
+            .fold(0.0f64, |s, (p, q)| s.max((p - q).abs()));
+        let dobj = (a.stats.objective - b.stats.objective).abs() / a.stats.objective;
+        let gr = random_vec(rh.len(), 40 + c as u64);
+        let (ga, gb) = (a.vjp(&gr).unwrap(), b.vjp(&gr).unwrap());
+        let dg = ga
+            .iter()
+            .zip(&gb)
+            .fold(0.0f64, |s, (p, q)| s.max((p - q).abs()))
+            / ga.iter().fold(0.0f64, |s, v| s.max(v.abs()));
+        println!(
+            "case {c}: {} rounds on {} of {} edges ({} / {} active); |Δr*| {:.1e} of {scale:.2}, \
+             objective {dobj:.1e} relative, vjp {dg:.1e} relative; {} against {} factorizations",
+            b.stats.working_set_rounds,
+            b.stats.working_set_edges,
+            full.edges().len(),
+            b.multipliers().iter().filter(|&&l| l > 0.0).count(),
+            a.multipliers().iter().filter(|&&l| l > 0.0).count(),
+            dx,
+            b.stats.factorizations,
+            a.stats.factorizations
+        );
+        assert!(b.stats.polished);
+        assert!(dx <= 1e-9 * scale, "case {c}: r* differs by {dx:e}");
+        assert!(dobj <= 1e-10, "case {c}: objectives differ by {dobj:e}");
+        // the backward pass's augmented-Lagrangian iteration is accurate to about 1e-7
+        assert!(dg <= 1e-6, "case {c}: derivatives differ by {dg:e}");
+        assert!(b.stats.max_violation <= 1e-9, "{:?}", b.stats);
+        rounds_seen.push(b.stats.working_set_rounds);
+    }
+    assert_eq!(full.forward(&cases[0]).unwrap().stats.working_set_rounds, 0);
+    assert!(rounds_seen.contains(&1), "{rounds_seen:?}");
+    assert!(rounds_seen.iter().any(|&r| r >= 2), "{rounds_seen:?}");
+    assert!(
+        rounds_seen.contains(&0),
+        "no fallback case: {rounds_seen:?}"
+    );
+}

@@ -27,6 +27,9 @@ pub enum Bench {
         /// Skip the 4× larger grid.
         #[arg(long)]
         small: bool,
+        /// Our solver on every edge from the start, without the working set.
+        #[arg(long)]
+        no_working_set: bool,
         /// Write the figures as JSON.
         #[arg(long)]
         json: Option<PathBuf>,
@@ -125,17 +128,21 @@ pub fn run(b: Bench) -> anyhow::Result<()> {
         Bench::Inextensible {
             repeat,
             small,
+            no_working_set,
             json: out,
         } => {
             let mut rows = Vec::new();
-            println!("| instance | vertices | edges | edges > 1+ε (max stretch) | ours: iterations | ours: factorizations + solves (polish) | ours: forward ms | ours: backward ms | Clarabel: iterations | Clarabel: ms | speed-up |");
-            println!("|---|---|---|---|---|---|---|---|---|---|---|");
+            println!("| instance | vertices | edges | edges > 1+ε (max stretch) | ours: working set rounds (edges) | ours: iterations | ours: factorizations + solves (polish) | ours: forward ms | ours: backward ms | Clarabel: iterations | Clarabel: ms | speed-up |");
+            println!("|---|---|---|---|---|---|---|---|---|---|---|---|");
             for inst in instances(small)? {
                 let layer = InextensibilityLayer::new(
                     &inst.topo,
                     &inst.rest,
                     &inst.masses,
-                    InextensibleParams::default(),
+                    InextensibleParams {
+                        working_set: !no_working_set,
+                        ..Default::default()
+                    },
                 )?;
                 let rh = smooth_displacement(&inst.x, inst.size, inst.amp, 7);
                 let st = stretch_ratios(&rh, &inst.topo.edges, &inst.rest.edge_lengths);
@@ -158,12 +165,14 @@ pub fn run(b: Bench) -> anyhow::Result<()> {
                 let ct = t.elapsed().as_secs_f64();
                 let (fm, bm) = (median(f), median(bw));
                 println!(
-                    "| {} | {} | {} | {} ({:.2}) | {} | {} + {} ({} + {}) | {:.1} | {:.1} | {} | {:.0} | {:.1}× |",
+                    "| {} | {} | {} | {} ({:.2}) | {} ({}) | {} | {} + {} ({} + {}) | {:.1} | {:.1} | {} | {:.0} | {:.1}× |",
                     inst.name,
                     inst.topo.n_vertices,
                     inst.topo.edges.len(),
                     over,
                     maxs,
+                    stats.working_set_rounds,
+                    stats.working_set_edges,
                     stats.iterations,
                     stats.factorizations,
                     stats.solves,
@@ -177,6 +186,7 @@ pub fn run(b: Bench) -> anyhow::Result<()> {
                 );
                 rows.push(json!({"instance": inst.name, "vertices": inst.topo.n_vertices, "edges": inst.topo.edges.len(),
                     "stretched_edges": over, "max_stretch": maxs, "iterations": stats.iterations,
+                    "working_set_rounds": stats.working_set_rounds, "working_set_edges": stats.working_set_edges,
                     "factorizations": stats.factorizations, "solves": stats.solves,
                     "polish_factorizations": stats.polish_factorizations, "polish_solves": stats.polish_solves, "forward_seconds": fm,
                     "backward_seconds": bm, "clarabel_iterations": c.iterations, "clarabel_seconds": ct}));

@@ -34,6 +34,10 @@ pub enum Project {
         /// Allowed stretch ε.
         #[arg(long, default_value_t = 0.1)]
         eps: f64,
+        /// Solve on every edge from the start instead of on a working set of the edges near
+        /// their bound (same optimum; the working set is usually faster).
+        #[arg(long)]
+        no_working_set: bool,
     },
     /// The quasistatic postprocess (Sec. 5): springs plus zero-length springs μ m_i to the input.
     Quasistatic {
@@ -184,10 +188,15 @@ fn loss_and_grad(r: &[f64], t: &[f64]) -> (f64, Vec<f64>) {
 /// Runs the command.
 pub fn run(p: Project) -> anyhow::Result<()> {
     match p {
-        Project::Inextensible { io, eps } => {
+        Project::Inextensible {
+            io,
+            eps,
+            no_working_set,
+        } => {
             let l = load(&io)?;
             let params = InextensibleParams {
                 eps,
+                working_set: !no_working_set,
                 ..Default::default()
             };
             let layer = InextensibilityLayer::new(&l.topo, &l.rest_state, &l.masses, params)?;
@@ -221,6 +230,8 @@ pub fn run(p: Project) -> anyhow::Result<()> {
                 "primal_residual": st.primal_residual,
                 "dual_residual": st.dual_residual,
                 "kkt_residual": st.kkt_residual,
+                "working_set_rounds": st.working_set_rounds,
+                "working_set_edges": st.working_set_edges,
                 "loss": loss,
                 "eps": eps,
                 "vertices": l.topo.n_vertices,

@@ -17,7 +17,9 @@
 //! ```
 //!
 //! (`G_e x = x_i − x_j`), the matrix `M` of the paper's Appendix A. It has the sparsity of the
-//! mesh edges in 3×3 blocks, so the symbolic Cholesky analysis is done once per mesh.
+//! layer's edges in 3×3 blocks, so the symbolic Cholesky analysis is done once per layer: once
+//! per mesh for the full problem, once per working set (a layer restricted to some edges, see
+//! [`super::InextensibleParams::working_set`]) for the default solve.
 
 use super::cone::{self, Nt, V4};
 use super::InextensibilityLayer;
@@ -49,6 +51,10 @@ pub(crate) struct Work {
     pub polish_solves: usize,
     /// Augmented-Lagrangian rounds over all polish attempts.
     pub polish_rounds: usize,
+    /// Rounds of constraint generation.
+    pub working_set_rounds: usize,
+    /// Edges in the latest working set.
+    pub working_set_edges: usize,
 }
 
 struct Residuals {
