@@ -167,6 +167,10 @@ pub const WORKING_SET_SWEEPS: usize = 100;
 /// when the interior point resumes on a larger working set.
 pub const WARM_SHIFT: f64 = 0.1;
 
+/// Tolerance (primal residual and gap) at which the first round's interior point pauses to
+/// check the omitted edges at its iterate.
+pub const PROBE_TOLERANCE: f64 = 1e-3;
+
 /// A working set larger than this fraction of the edges is not worth it: the problem is solved
 /// on every edge instead.
 pub const WORKING_SET_MAX_FRACTION: f64 = 0.6;
@@ -552,7 +556,8 @@ impl InextensibilityLayer {
             .map(|e| ratio(xh, e) > 1.0 - d1 || ratio(&xg, e) > 1.0 - d2)
             .collect();
         // the previous round's final interior-point state and working set
-        let mut last: Option<(ipm::IpmState, Vec<usize>)> = None;
+        let mut last: Option<(ipm::IpmState, Vec<usize>, f64)> = None;
+        let mut probed = false;
         // interior-point iterations of the earlier rounds
         let mut iterations = 0;
         for _ in 0..WORKING_SET_ROUNDS {
@@ -566,44 +571,38 @@ impl InextensibilityLayer {
             let sub = self.restricted(&ws)?;
             trace_t("working set's pattern and symbolic analysis", t_r);
             // from the second round on, the interior point resumes from the previous round's
-            // iterate, its cones moved off the boundary by WARM_SHIFT; added edges start as
-            // in a cold start
-            let start = last.take().map(|(pst, pws): (ipm::IpmState, Vec<usize>)| {
-                let mut pos = vec![usize::MAX; m];
-                for (k, &e) in pws.iter().enumerate() {
-                    pos[e] = k;
+            // iterate (its cones moved off the boundary by WARM_SHIFT when that round had
+            // converged); added edges start as in a cold start
+            let mut start = last
+                .take()
+                .map(|(pst, pws, tau)| self.map_ipm_state(pst, &pws, &ws, tau));
+            // the first round's interior point stops early, at PROBE_TOLERANCE, to check the
+            // omitted edges at its iterate: edges pulled past their bound show up there
+            // already, and joining them now costs less than a second round
+            if !probed {
+                probed = true;
+                let st = match sub.ipm(xh, PROBE_TOLERANCE, PROBE_TOLERANCE, start.take(), work) {
+                    Ok(st) => st,
+                    Err(_) => return Ok(None),
+                };
+                let violated: Vec<usize> = (0..m)
+                    .filter(|&e| !in_set[e] && ratio(&st.x, e) > 1.0)
+                    .collect();
+                if trace {
+                    eprintln!(
+                        "probe after {} iterations: {} omitted edges violated",
+                        st.iterations,
+                        violated.len()
+                    );
                 }
-                let tau = WARM_SHIFT;
-                let (mut sv, mut zv) = (Vec::with_capacity(ws.len()), Vec::with_capacity(ws.len()));
-                for &e in &ws {
-                    if pos[e] != usize::MAX {
-                        let (mut se, mut ze) = (pst.s[pos[e]], pst.z[pos[e]]);
-                        se[0] += tau;
-                        ze[0] += tau;
-                        sv.push(se);
-                        zv.push(ze);
-                    } else {
-                        let [i, j] = self.edges[e];
-                        let d = [
-                            pst.x[3 * i] - pst.x[3 * j],
-                            pst.x[3 * i + 1] - pst.x[3 * j + 1],
-                            pst.x[3 * i + 2] - pst.x[3 * j + 2],
-                        ];
-                        let l = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
-                        sv.push([l + self.lmax[e], d[0], d[1], d[2]]);
-                        zv.push([1.0, 0.0, 0.0, 0.0]);
-                    }
+                if !violated.is_empty() {
+                    self.grow_working_set(&mut in_set, &st.x, &violated, d2);
+                    iterations += st.iterations;
+                    last = Some((st, ws, 0.0));
+                    continue;
                 }
-                ipm::IpmState {
-                    x: pst.x,
-                    s: sv,
-                    z: zv,
-                    iterations: 0,
-                    primal_residual: f64::NAN,
-                    dual_residual: f64::NAN,
-                    gap: f64::NAN,
-                }
-            });
+                start = Some(st);
+            }
             let t_c = Instant::now();
             let core = match sub.solve_core(xh, start, work) {
                 Ok(c) => c,
@@ -650,39 +649,86 @@ impl InextensibilityLayer {
                     polish,
                 }));
             }
-            for (e, v) in in_set.iter_mut().enumerate() {
-                if !*v && ratio(&x, e) > 1.0 - d2 {
-                    *v = true;
-                }
-            }
-            // the violated edges and the one-ring of their vertices: what pulls them past
-            // their bound usually pulls their neighbours next
-            let mut near = vec![false; self.n];
-            for &e in &violated {
-                let [i, j] = self.edges[e];
-                near[i] = true;
-                near[j] = true;
-            }
-            let ring: Vec<bool> = {
-                let mut r = near.clone();
-                for &[i, j] in &self.edges {
-                    if near[i] || near[j] {
-                        r[i] = true;
-                        r[j] = true;
-                    }
-                }
-                r
-            };
-            for (e, v) in in_set.iter_mut().enumerate() {
-                let [i, j] = self.edges[e];
-                if ring[i] && ring[j] {
-                    *v = true;
-                }
-            }
+            self.grow_working_set(&mut in_set, &x, &violated, d2);
             iterations += st.iterations;
-            last = Some((st, ws));
+            last = Some((st, ws, WARM_SHIFT));
         }
         Ok(None)
+    }
+
+    /// Adds to the working set the `violated` edges, the edges between vertices of their
+    /// one-ring (what pulls an edge past its bound usually pulls its neighbours next), and
+    /// every edge within `margin` of its bound at `x`.
+    fn grow_working_set(&self, in_set: &mut [bool], x: &[f64], violated: &[usize], margin: f64) {
+        let mut near = vec![false; self.n];
+        for &e in violated {
+            let [i, j] = self.edges[e];
+            near[i] = true;
+            near[j] = true;
+        }
+        let mut ring = near.clone();
+        for &[i, j] in &self.edges {
+            if near[i] || near[j] {
+                ring[i] = true;
+                ring[j] = true;
+            }
+        }
+        for (e, v) in in_set.iter_mut().enumerate() {
+            let [i, j] = self.edges[e];
+            let l = (0..3)
+                .map(|a| (x[3 * i + a] - x[3 * j + a]).powi(2))
+                .sum::<f64>()
+                .sqrt();
+            if (ring[i] && ring[j]) || l > (1.0 - margin) * self.lmax[e] {
+                *v = true;
+            }
+        }
+    }
+
+    /// The interior-point state `pst` of the working set `pws` carried over to the working set
+    /// `ws` (full edge indices): kept cones moved off the boundary by `tau` along `e₀`, added
+    /// edges started as in a cold start from `pst.x`.
+    fn map_ipm_state(
+        &self,
+        pst: ipm::IpmState,
+        pws: &[usize],
+        ws: &[usize],
+        tau: f64,
+    ) -> ipm::IpmState {
+        let mut pos = vec![usize::MAX; self.edges.len()];
+        for (k, &e) in pws.iter().enumerate() {
+            pos[e] = k;
+        }
+        let (mut sv, mut zv) = (Vec::with_capacity(ws.len()), Vec::with_capacity(ws.len()));
+        for &e in ws {
+            if pos[e] != usize::MAX {
+                let (mut se, mut ze) = (pst.s[pos[e]], pst.z[pos[e]]);
+                se[0] += tau;
+                ze[0] += tau;
+                sv.push(se);
+                zv.push(ze);
+            } else {
+                let [i, j] = self.edges[e];
+                let x = &pst.x;
+                let d = [
+                    x[3 * i] - x[3 * j],
+                    x[3 * i + 1] - x[3 * j + 1],
+                    x[3 * i + 2] - x[3 * j + 2],
+                ];
+                let l = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
+                sv.push([l + self.lmax[e], d[0], d[1], d[2]]);
+                zv.push([1.0, 0.0, 0.0, 0.0]);
+            }
+        }
+        ipm::IpmState {
+            x: pst.x,
+            s: sv,
+            z: zv,
+            iterations: 0,
+            primal_residual: f64::NAN,
+            dual_residual: f64::NAN,
+            gap: f64::NAN,
+        }
     }
 
     /// Polishes and checks the KKT conditions of the full problem, adjusting the active set up
