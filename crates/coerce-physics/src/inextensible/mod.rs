@@ -528,7 +528,9 @@ impl InextensibilityLayer {
     /// point and polish on the working set's own pattern and symbolic analysis), every omitted
     /// edge is checked at the solution. When one is beyond its bound, it joins the set with
     /// the one-ring of its vertices and every edge within the margin of its bound, and the
-    /// interior point resumes from the previous round's iterate ([`WARM_SHIFT`]). At most
+    /// interior point resumes from the previous round's iterate ([`WARM_SHIFT`]). The first
+    /// round's interior point also pauses once at [`PROBE_TOLERANCE`] for the same check at
+    /// its iterate, and continues on the grown set from there. At most
     /// [`WORKING_SET_ROUNDS`] rounds. `None` (solve on every edge instead) when the set grows
     /// past [`WORKING_SET_MAX_FRACTION`] of the edges, when a round ends unpolished or fails,
     /// or when the rounds run out.
