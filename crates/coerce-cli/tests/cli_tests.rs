@@ -172,6 +172,31 @@ fn project_inextensible_contract() {
                 .args(["--density", "0.2"]),
         );
     });
+    // --no-working-set: the same projection, solved on every edge from the start
+    assert!(s["working_set_rounds"].as_u64().unwrap() >= 1, "{s}");
+    let (out2, stats2) = (dir.join("out_all_edges.obj"), dir.join("stats2.json"));
+    run_ok(
+        bin()
+            .args(["project", "inextensible", "--rest"])
+            .arg(&rest)
+            .arg("--input")
+            .arg(&pred)
+            .arg("--out")
+            .arg(&out2)
+            .args(["--density", "0.2", "--no-working-set", "--stats-json"])
+            .arg(&stats2),
+    );
+    let s2: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&stats2).unwrap()).unwrap();
+    assert_eq!(s2["working_set_rounds"].as_u64(), Some(0), "{s2}");
+    let o2 = read_obj(&out2).unwrap();
+    let d = o
+        .positions
+        .iter()
+        .zip(&o2.positions)
+        .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
+    println!("working set against every edge: max |Δr*| {d:.1e}");
+    assert!(d <= 1e-9, "{d}");
 }
 
 #[test]

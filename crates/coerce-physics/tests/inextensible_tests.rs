@@ -480,3 +480,48 @@ fn working_set_solve_equals_the_solve_on_every_edge() {
         "no fallback case: {rounds_seen:?}"
     );
 }
+
+/// A validation prediction of the `paper` shirt from a network fine-tuned one epoch with the
+/// inextensibility prior (edges up to 4.5× their rest length; 71 KB of little-endian f64 in
+/// tests/data). Solved on every edge, the interior point's dual residual grew past the
+/// normal equations' accuracy floor (4e-8 → 0.5 in nine iterations) until the iterate was
+/// NaN; `max` ignored the NaN merit, so that iterate became the "best" one, the polish of its
+/// empty active set "converged", and `forward` returned NaN positions as a success. Now the
+/// interior point stops at its best iterate once the merit has grown a hundredfold past it, a
+/// non-finite iterate is a breakdown, and a non-finite polish never passes.
+#[test]
+fn regression_dual_residual_grew_until_the_iterate_was_nan_and_nan_was_returned() {
+    let bytes = include_bytes!("data/fine_tuned_prediction_paper_shirt.f64");
+    let rh: Vec<f64> = bytes
+        .chunks_exact(8)
+        .map(|c| f64::from_le_bytes(c.try_into().unwrap()))
+        .collect();
+    let g = tshirt(TShirtPreset::Paper).unwrap();
+    assert_eq!(rh.len(), 3 * g.n_vertices);
+    let layer = |working_set| {
+        InextensibilityLayer::from_rest_mesh(
+            &g.pressed_flat_positions(),
+            &g.faces,
+            0.15,
+            InextensibleParams {
+                working_set,
+                ..Default::default()
+            },
+        )
+        .unwrap()
+    };
+    let (all, ws) = (layer(false), layer(true));
+    let a = all.forward(&rh).unwrap();
+    let b = ws.forward(&rh).unwrap();
+    println!(
+        "every edge: {} iterations, objective {:.15e}; working set: {} iterations, {:.15e}; input max violation {:.2}",
+        a.stats.iterations, a.stats.objective, b.stats.iterations, b.stats.objective,
+        a.stats.input_max_violation
+    );
+    assert!(a.r_star.iter().all(|v| v.is_finite()));
+    assert!(a.stats.polished, "{:?}", a.stats);
+    assert!(a.stats.max_violation <= 1e-9, "{:?}", a.stats);
+    assert!(a.stats.active_constraints > 1000, "{:?}", a.stats);
+    let d = (a.stats.objective - b.stats.objective).abs() / b.stats.objective;
+    assert!(d <= 1e-10, "objectives differ by {d:e}");
+}

@@ -57,6 +57,10 @@ pub(crate) struct Work {
     pub working_set_edges: usize,
 }
 
+/// Merit `max(pres, dres, μ)` below which an iterate is good enough for the polish (and the
+/// fallback of a breakdown).
+const FLOOR_MERIT: f64 = 1e-5;
+
 struct Residuals {
     rx: Vec<f64>,
     rz: Vec<V4>,
@@ -270,14 +274,39 @@ impl InextensibilityLayer {
         // enough for the polish if that merit is small.
         let mut best: Option<(f64, IpmState)> = None;
         let fallback = |best: Option<(f64, IpmState)>, err: PhysicsError| match best {
-            Some((m, st)) if m <= 1e-5 => Ok(st),
+            Some((m, st)) if m <= FLOOR_MERIT => Ok(st),
             _ => Err(err),
         };
         for it in it0..p.max_iterations {
             let res = self.residuals(xh, &x, &s, &z);
             last = (res.pres, res.dres, res.mu);
+            if !(res.pres.is_finite() && res.dres.is_finite() && res.mu.is_finite()) {
+                // a breakdown (f64::max would ignore the NaN and call this the best iterate)
+                return fallback(
+                    best,
+                    PhysicsError::NotConverged {
+                        solver: "coerce-ipm",
+                        iterations: it,
+                        residual: f64::NAN,
+                        reason: "non-finite residuals".into(),
+                    },
+                );
+            }
             let merit = res.pres.max(res.dres).max(res.mu);
-            if merit < best.as_ref().map_or(f64::INFINITY, |b| b.0) {
+            let best_merit = best.as_ref().map_or(f64::INFINITY, |b| b.0);
+            // Past the normal equations' accuracy floor the dual residual can grow again while
+            // the gap shrinks (seen on a network prediction: 4e-8 → 0.5 over nine iterations,
+            // then NaN). Once it has grown a hundredfold past a good iterate, that iterate is
+            // what the polish gets.
+            if best_merit <= FLOOR_MERIT && merit > 100.0 * best_merit {
+                if trace {
+                    eprintln!(
+                        "it {it:2} merit {merit:.2e} > 100 × best {best_merit:.2e}: stopping at the best iterate"
+                    );
+                }
+                return Ok(best.expect("a best iterate").1);
+            }
+            if merit < best_merit {
                 best = Some((
                     merit,
                     IpmState {

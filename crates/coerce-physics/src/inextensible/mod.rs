@@ -394,6 +394,19 @@ impl InextensibilityLayer {
         stats.dual_residual = st.dual_residual;
         stats.gap = st.gap;
         let r_star = self.unscale(&x, c);
+        if r_star.iter().any(|v| !v.is_finite()) {
+            if let Some(dir) = std::env::var_os("COERCE_DUMP_NONFINITE") {
+                let p = std::path::Path::new(&dir).join(format!("rhat_{}.txt", std::process::id()));
+                let txt: String = r_hat.iter().map(|v| format!("{v:e}\n")).collect();
+                let _ = std::fs::write(p, txt);
+            }
+            return Err(PhysicsError::NotConverged {
+                solver: "coerce-ipm",
+                iterations: stats.iterations,
+                residual: stats.primal_residual,
+                reason: "the solution is not finite".into(),
+            });
+        }
         stats.max_violation = self.max_violation(&r_star);
         stats.active_constraints = self.count_active(&r_star);
         stats.objective = self.objective(&r_star, r_hat);
@@ -551,6 +564,12 @@ impl InextensibilityLayer {
                 eprintln!("{what}: {:.2} ms", t.elapsed().as_secs_f64() * 1e3)
             }
         };
+        // a prediction with most edges near their bound (an untrained network's) is solved on
+        // every edge: no sweeps spent on it
+        let near_at_input = (0..m).filter(|&e| ratio(xh, e) > 1.0 - d1).count();
+        if near_at_input as f64 > WORKING_SET_MAX_FRACTION * m as f64 {
+            return Ok(None);
+        }
         let t_gs = Instant::now();
         let xg = self.strain_limited(xh, WORKING_SET_SWEEPS);
         trace_t("strain-limiting sweeps", t_gs);
@@ -760,7 +779,10 @@ impl InextensibilityLayer {
                     l > self.lmax[e] * (1.0 + 1e-13)
                 })
                 .collect();
-            let converged = p.constraint_residual <= 1e-12 && p.stationarity <= 1e-10;
+            // (NaN compares false: a non-finite polish never passes)
+            let converged = p.constraint_residual <= 1e-12
+                && p.stationarity <= 1e-10
+                && p.x.iter().all(|v| v.is_finite());
             if std::env::var_os("COERCE_IPM_TRACE").is_some() {
                 eprintln!(
                     "polish check: converged {converged} ({:.1e}, {:.1e}), {} violated, min λ {lam_min:.2e}",
