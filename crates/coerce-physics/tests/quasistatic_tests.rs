@@ -622,3 +622,38 @@ fn shifted_exact_hessian_reaches_a_local_minimum_in_fewer_iterations() {
     assert!(fix_min && shift_min, "ended at a saddle");
     assert!(shift.newton_iterations < fix.newton_iterations);
 }
+
+/// An external potential whose force is NaN at one vertex (a stand-in for any term that breaks
+/// down). The force residual was a max over |g| by `f64::max`, which skips NaN: a solve whose
+/// other forces were small was "converged". Now a NaN force is an error.
+#[test]
+fn regression_nan_force_was_skipped_by_the_residual_max() {
+    struct NanAt(usize);
+    impl coerce_physics::quasistatic::ExternalPotential for NanAt {
+        fn energy(&self, _x: &[f64]) -> f64 {
+            0.0
+        }
+        fn add_gradient(&self, _x: &[f64], g: &mut [f64]) {
+            g[3 * self.0] = f64::NAN;
+        }
+        fn add_hessian(
+            &self,
+            _x: &[f64],
+            _add: &mut dyn FnMut(usize, &coerce_physics::linalg::Mat3),
+        ) {
+        }
+    }
+    let (layer, x) = shirt_layer(QuasistaticParams::default());
+    // at r̂ = the rest-like pillow every other force is tiny: the solve would stop at once
+    let (r, _) = layer
+        .forward(&x, &Mu::Global(1.0))
+        .map(|s| (s.r_star, s.stats))
+        .unwrap();
+    let out = layer.minimize_with(&x, &Mu::Global(1.0), &r, &NanAt(7));
+    println!("{:?}", out.as_ref().map(|o| o.1.newton_iterations));
+    assert!(
+        matches!(out, Err(coerce_physics::PhysicsError::NonFinite(_))),
+        "{:?}",
+        out.map(|o| o.1)
+    );
+}

@@ -23,7 +23,7 @@
 
 use super::cone::{self, Nt, V4};
 use super::InextensibilityLayer;
-use crate::linalg::Mat3;
+use crate::linalg::{max_abs, Mat3};
 use crate::{PhysicsError, Result};
 
 /// The converged state of the interior-point method (scaled units).
@@ -99,8 +99,8 @@ impl InextensibilityLayer {
             ];
             gap += se[0] * ze[0] + se[1] * ze[1] + se[2] * ze[2] + se[3] * ze[3];
         }
-        let pres = rz.iter().flatten().fold(0.0f64, |m, v| m.max(v.abs()));
-        let dres = rx.iter().fold(0.0f64, |m, v| m.max(v.abs())) / (1.0 + px_max);
+        let pres = max_abs(rz.iter().flatten());
+        let dres = max_abs(&rx) / (1.0 + px_max);
         Residuals {
             rx,
             rz,
@@ -152,7 +152,7 @@ impl InextensibilityLayer {
         if !refine {
             return;
         }
-        let bn = b.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        let bn = max_abs(&b);
         let mut r = vec![0.0; b.len()];
         let mut prev = f64::INFINITY;
         for _ in 0..2 {
@@ -160,7 +160,7 @@ impl InextensibilityLayer {
             for (ri, bi) in r.iter_mut().zip(&b) {
                 *ri = bi - *ri;
             }
-            let rn = r.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+            let rn = max_abs(&r);
             if !(rn > 1e-10 * bn) || rn > 0.1 * prev {
                 break;
             }

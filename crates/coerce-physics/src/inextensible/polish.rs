@@ -25,7 +25,7 @@
 
 use super::ipm::Work;
 use super::InextensibilityLayer;
-use crate::linalg::{BlockPattern, Llt, Mat3, SymbolicLlt};
+use crate::linalg::{max_abs, BlockPattern, Llt, Mat3, SymbolicLlt};
 use crate::Result;
 
 /// The sparsity of `P + Σ_A (…)`: the diagonal blocks and the blocks of the active edges, in
@@ -124,7 +124,7 @@ impl InextensibilityLayer {
         let mut g: Vec<f64> = (0..3 * self.n)
             .map(|k| self.k[k / 3] * (x[k] - xh[k]))
             .collect();
-        let pmax = g.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        let pmax = max_abs(&g);
         let mut cs = Vec::with_capacity(active.len());
         for &(e, lam) in active {
             let [i, j] = self.edges[e];
@@ -188,7 +188,7 @@ impl InextensibilityLayer {
             let mut stepped_fresh = false;
             for _ in 0..8 {
                 let (g, _, pmax) = self.al_gradient(xh, &x, &active, rho);
-                let gmax = g.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+                let gmax = max_abs(&g);
                 if trace {
                     eprintln!("  inner: gmax {gmax:.2e} fresh {fresh}");
                 }
@@ -245,10 +245,10 @@ impl InextensibilityLayer {
             for ((_, lam), c) in active.iter_mut().zip(&cs) {
                 *lam += rho * c;
             }
-            let cres = cs.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+            let cres = max_abs(&cs);
             // stationarity of the plain Lagrangian with the updated multipliers
             let (g, _, pmax) = self.al_gradient(xh, &x, &active, 0.0);
-            let stat = g.iter().fold(0.0f64, |m, v| m.max(v.abs())) / (1.0 + pmax);
+            let stat = max_abs(&g) / (1.0 + pmax);
             best = (cres, stat);
             if trace {
                 eprintln!(
@@ -331,7 +331,7 @@ impl InextensibilityLayer {
                 nu[k] += RHO_TANGENT * cy;
                 cmax = cmax.max(cy.abs());
             }
-            let ymax = y.iter().fold(0.0f64, |m, v| m.max(v.abs())).max(1e-300);
+            let ymax = max_abs(&y).max(1e-300);
             // converged, or at the round-off floor of the solve (no more progress)
             if cmax <= 1e-15 * ymax || cmax >= 0.5 * prev_cmax {
                 if std::env::var_os("COERCE_IPM_TRACE").is_some() {

@@ -9,3 +9,30 @@ mod pcg;
 pub use cholesky::{Llt, SymbolicLlt};
 pub use pattern::{BlockPattern, LumpedPattern, Mat3};
 pub use pcg::{pcg, pcg_with, PcgInfo};
+
+/// `max_k |v_k|`, NaN as soon as any entry is NaN (a fold with `f64::max` skips NaN, and a
+/// residual computed that way can call a broken iterate converged).
+pub fn max_abs<'a>(v: impl IntoIterator<Item = &'a f64>) -> f64 {
+    let mut m = 0.0f64;
+    for x in v {
+        let a = x.abs();
+        if a.is_nan() {
+            return f64::NAN;
+        }
+        if a > m {
+            m = a;
+        }
+    }
+    m
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn max_abs_propagates_nan() {
+        assert_eq!(super::max_abs(&[1.0, -3.0, 2.0]), 3.0);
+        assert!(super::max_abs(&[1.0, f64::NAN, 2.0]).is_nan());
+        assert!(super::max_abs(&[f64::NAN, 5.0]).is_nan());
+        assert_eq!(super::max_abs(&[]), 0.0);
+    }
+}

@@ -168,7 +168,9 @@ impl QuasistaticLayer {
         let mut auto_pcg = true;
         for it in 0..p.max_iterations {
             let g = self.gradient(&x, r_hat, mu, ext);
-            let res = g.iter().fold(0.0f64, |m, v| m.max(v.abs())) / fscale;
+            // NaN-propagating: a fold with f64::max would skip a NaN force and call the solve
+            // done
+            let res = crate::linalg::max_abs(&g) / fscale;
             stats.residual = res;
             if !res.is_finite() {
                 return Err(PhysicsError::NonFinite(format!(
@@ -347,7 +349,7 @@ impl QuasistaticLayer {
                 let roundoff = (et - e).abs() <= 1e-12 * e.abs().max(f64::MIN_POSITIVE);
                 let ok = if roundoff {
                     let gt = self.gradient(&trial, r_hat, mu, ext);
-                    let rt = gt.iter().fold(0.0f64, |m, v| m.max(v.abs())) / fscale;
+                    let rt = crate::linalg::max_abs(&gt) / fscale;
                     rt < (1.0 - 1e-4 * alpha) * res
                 } else {
                     et <= e + 1e-4 * alpha * slope
