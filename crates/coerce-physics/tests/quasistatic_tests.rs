@@ -488,6 +488,24 @@ fn bad_input_is_an_error() {
     assert!(layer.forward(&x, &Mu::Global(0.0)).is_err());
     assert!(layer.forward(&x, &Mu::Global(f64::INFINITY)).is_err());
     assert!(layer.forward(&x, &Mu::PerVertex(vec![0.1; 5])).is_err());
+    // a relative force tolerance outside (0, 1)
+    let g = tshirt(TShirtPreset::Coarse).unwrap();
+    let topo = g.topology().unwrap();
+    let rest = g.rest_state(&topo).unwrap();
+    let m = rest.masses(&topo, &g.faces, 0.15);
+    for tolerance in [0.0, 1.0, 2.0, f64::NAN, -1e-8] {
+        let p = QuasistaticParams {
+            tolerance,
+            ..Default::default()
+        };
+        assert!(
+            matches!(
+                QuasistaticLayer::new(&topo, &rest, &m, p),
+                Err(coerce_physics::PhysicsError::Param(_))
+            ),
+            "tolerance {tolerance} accepted"
+        );
+    }
 }
 
 #[test]

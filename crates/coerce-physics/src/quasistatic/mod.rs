@@ -266,8 +266,12 @@ impl QuasistaticLayer {
             .map(|&m| if m > 0.0 { m } else { mbar })
             .collect();
         let masses = &masses[..];
-        if !(params.tolerance > 0.0) {
-            return Err(PhysicsError::Param("tolerance must be > 0".into()));
+        // a relative force tolerance of 1 or more would accept any starting point
+        if !(params.tolerance > 0.0 && params.tolerance < 1.0) {
+            return Err(PhysicsError::Param(format!(
+                "tolerance must be in (0, 1), got {}",
+                params.tolerance
+            )));
         }
         let model = SpringModel::new(topo, rest, masses, &params.material)?;
         let symbolic = SymbolicLlt::new(&model.pattern)?;
