@@ -237,6 +237,20 @@ impl InextensibilityLayer {
         (dx, dsv, dz)
     }
 
+    /// The standard starting point of edge `e`'s cone pair at positions `x`: the slack
+    /// `(l + l_e^max, x_i − x_j)`, strictly inside Q⁴ whatever the edge's length `l`, and the
+    /// dual `e₀`.
+    pub(crate) fn cold_cone(&self, x: &[f64], e: usize) -> (V4, V4) {
+        let [i, j] = self.edges[e];
+        let d = [
+            x[3 * i] - x[3 * j],
+            x[3 * i + 1] - x[3 * j + 1],
+            x[3 * i + 2] - x[3 * j + 2],
+        ];
+        let l = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
+        ([l + self.lmax[e], d[0], d[1], d[2]], [1.0, 0.0, 0.0, 0.0])
+    }
+
     /// Runs the interior-point method from the scaled prediction `xh` until the primal
     /// residual is below `tol` and the mean complementarity below `gap_tol`, either from the
     /// standard starting point or resuming from `start`.
@@ -253,18 +267,7 @@ impl InextensibilityLayer {
         let (mut x, mut s, mut z, it0) = match start {
             Some(st) => (st.x, st.s, st.z, st.iterations),
             None => {
-                let mut s: Vec<V4> = Vec::with_capacity(m);
-                let mut z: Vec<V4> = Vec::with_capacity(m);
-                for (e, &[i, j]) in self.edges.iter().enumerate() {
-                    let d = [
-                        xh[3 * i] - xh[3 * j],
-                        xh[3 * i + 1] - xh[3 * j + 1],
-                        xh[3 * i + 2] - xh[3 * j + 2],
-                    ];
-                    let l = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
-                    s.push([l + self.lmax[e], d[0], d[1], d[2]]);
-                    z.push([1.0, 0.0, 0.0, 0.0]);
-                }
+                let (s, z) = (0..m).map(|e| self.cold_cone(xh, e)).unzip();
                 (xh.to_vec(), s, z, 0)
             }
         };

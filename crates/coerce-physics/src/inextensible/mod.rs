@@ -729,16 +729,9 @@ impl InextensibilityLayer {
                 sv.push(se);
                 zv.push(ze);
             } else {
-                let [i, j] = self.edges[e];
-                let x = &pst.x;
-                let d = [
-                    x[3 * i] - x[3 * j],
-                    x[3 * i + 1] - x[3 * j + 1],
-                    x[3 * i + 2] - x[3 * j + 2],
-                ];
-                let l = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
-                sv.push([l + self.lmax[e], d[0], d[1], d[2]]);
-                zv.push([1.0, 0.0, 0.0, 0.0]);
+                let (se, ze) = self.cold_cone(&pst.x, e);
+                sv.push(se);
+                zv.push(ze);
             }
         }
         ipm::IpmState {
