@@ -241,13 +241,7 @@ impl InextensibilityLayer {
     /// `(l + l_e^max, x_i − x_j)`, strictly inside Q⁴ whatever the edge's length `l`, and the
     /// dual `e₀`.
     pub(crate) fn cold_cone(&self, x: &[f64], e: usize) -> (V4, V4) {
-        let [i, j] = self.edges[e];
-        let d = [
-            x[3 * i] - x[3 * j],
-            x[3 * i + 1] - x[3 * j + 1],
-            x[3 * i + 2] - x[3 * j + 2],
-        ];
-        let l = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
+        let (d, l) = self.edge_vector(x, e);
         ([l + self.lmax[e], d[0], d[1], d[2]], [1.0, 0.0, 0.0, 0.0])
     }
 

@@ -513,6 +513,17 @@ impl InextensibilityLayer {
         x
     }
 
+    /// Edge `e`'s vector `x_i − x_j` and its length.
+    pub(crate) fn edge_vector(&self, x: &[f64], e: usize) -> ([f64; 3], f64) {
+        let [i, j] = self.edges[e];
+        let d = [
+            x[3 * i] - x[3 * j],
+            x[3 * i + 1] - x[3 * j + 1],
+            x[3 * i + 2] - x[3 * j + 2],
+        ];
+        (d, (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt())
+    }
+
     /// The layer restricted to the edges `ws` (same vertices, masses and scales).
     fn restricted(&self, ws: &[usize]) -> Result<InextensibilityLayer> {
         let edges: Vec<[usize; 2]> = ws.iter().map(|&e| self.edges[e]).collect();
@@ -549,14 +560,7 @@ impl InextensibilityLayer {
     /// or when the rounds run out.
     fn solve_working_set(&self, xh: &[f64], work: &mut ipm::Work) -> Result<Option<Core>> {
         let m = self.edges.len();
-        let ratio = |x: &[f64], e: usize| {
-            let [i, j] = self.edges[e];
-            (0..3)
-                .map(|a| (x[3 * i + a] - x[3 * j + a]).powi(2))
-                .sum::<f64>()
-                .sqrt()
-                / self.lmax[e]
-        };
+        let ratio = |x: &[f64], e: usize| self.edge_vector(x, e).1 / self.lmax[e];
         let (d1, d2) = (WORKING_SET_MARGIN_INPUT, WORKING_SET_MARGIN);
         let trace = std::env::var_os("COERCE_IPM_TRACE").is_some();
         let trace_t = |what: &str, t: Instant| {
@@ -696,11 +700,7 @@ impl InextensibilityLayer {
         }
         for (e, v) in in_set.iter_mut().enumerate() {
             let [i, j] = self.edges[e];
-            let l = (0..3)
-                .map(|a| (x[3 * i + a] - x[3 * j + a]).powi(2))
-                .sum::<f64>()
-                .sqrt();
-            if (ring[i] && ring[j]) || l > (1.0 - margin) * self.lmax[e] {
+            if (ring[i] && ring[j]) || self.edge_vector(x, e).1 > (1.0 - margin) * self.lmax[e] {
                 *v = true;
             }
         }

@@ -63,13 +63,7 @@ pub(crate) struct Polished {
 
 impl InextensibilityLayer {
     fn edge_dir(&self, x: &[f64], e: usize) -> ([f64; 3], f64) {
-        let [i, j] = self.edges[e];
-        let d = [
-            x[3 * i] - x[3 * j],
-            x[3 * i + 1] - x[3 * j + 1],
-            x[3 * i + 2] - x[3 * j + 2],
-        ];
-        let l = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
+        let (d, l) = self.edge_vector(x, e);
         (d.map(|v| v / l), l)
     }
 
