@@ -171,6 +171,10 @@ pub const WARM_SHIFT: f64 = 0.1;
 /// check the omitted edges at its iterate.
 pub const PROBE_TOLERANCE: f64 = 1e-3;
 
+/// The slack of an edge added to the working set mid-solve starts at this multiple of
+/// `max(l, l^max)` along `e₀` (its length `l` at the iterate), just inside the cone.
+pub const ADDED_SLACK: f64 = 1.02;
+
 /// A working set larger than this fraction of the edges is not worth it: the problem is solved
 /// on every edge instead.
 pub const WORKING_SET_MAX_FRACTION: f64 = 0.6;
@@ -597,7 +601,7 @@ impl InextensibilityLayer {
             trace_t("working set's pattern and symbolic analysis", t_r);
             // from the second round on, the interior point resumes from the previous round's
             // iterate (its cones moved off the boundary by WARM_SHIFT when that round had
-            // converged); added edges start as in a cold start
+            // converged); added edges start just inside their cone (ADDED_SLACK)
             let mut start = last
                 .take()
                 .map(|(pst, pws, tau)| self.map_ipm_state(pst, &pws, &ws, tau));
@@ -708,7 +712,7 @@ impl InextensibilityLayer {
 
     /// The interior-point state `pst` of the working set `pws` carried over to the working set
     /// `ws` (full edge indices): kept cones moved off the boundary by `tau` along `e₀`, added
-    /// edges started as in a cold start from `pst.x`.
+    /// edges started just inside their cone at `pst.x` ([`ADDED_SLACK`]).
     fn map_ipm_state(
         &self,
         pst: ipm::IpmState,
@@ -729,7 +733,12 @@ impl InextensibilityLayer {
                 sv.push(se);
                 zv.push(ze);
             } else {
-                let (se, ze) = self.cold_cone(&pst.x, e);
+                // the slack just inside the cone, `(1.02 max(l, l^max), x_i − x_j)`, rather than
+                // the cold start's `l + l^max`: 15 % fewer interior-point iterations over 14
+                // network outputs (214 against 251), 21 against 23 on the large bench grid
+                let (d, l) = self.edge_vector(&pst.x, e);
+                let se = [ADDED_SLACK * l.max(self.lmax[e]), d[0], d[1], d[2]];
+                let ze = [1.0, 0.0, 0.0, 0.0];
                 sv.push(se);
                 zv.push(ze);
             }
