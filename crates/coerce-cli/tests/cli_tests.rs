@@ -40,6 +40,20 @@ fn one_triangle(dir: &Path) -> PathBuf {
     p
 }
 
+/// `max_k |a_k − b_k|`, NaN if any difference is (so that a bound on it fails).
+fn max_abs_diff(a: &[f64], b: &[f64]) -> f64 {
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| (x - y).abs())
+        .fold(0.0f64, |m, d| {
+            if d.is_nan() || m.is_nan() {
+                f64::NAN
+            } else {
+                m.max(d)
+            }
+        })
+}
+
 fn run_ok(cmd: &mut Command) -> String {
     let out = cmd.output().unwrap();
     assert!(
@@ -119,15 +133,21 @@ fn project_inextensible_contract() {
         dir.join("grad.txt"),
         dir.join("stats.json"),
     );
-    let msg = run_ok(
-        bin()
-            .args(["project", "inextensible", "--rest"])
+    // `coerce project inextensible --rest REST --input I --out O --density 0.2`, more to add
+    let project = |i: &Path, o: &Path| {
+        let mut c = bin();
+        c.args(["project", "inextensible", "--rest"])
             .arg(&rest)
             .arg("--input")
-            .arg(&pred)
+            .arg(i)
             .arg("--out")
-            .arg(&out)
-            .args(["--eps", "0.1", "--density", "0.2", "--target"])
+            .arg(o)
+            .args(["--density", "0.2"]);
+        c
+    };
+    let msg = run_ok(
+        project(&pred, &out)
+            .args(["--eps", "0.1", "--target"])
             .arg(&target)
             .arg("--grad-out")
             .arg(&gradf)
@@ -161,40 +181,21 @@ fn project_inextensible_contract() {
     assert_eq!(g.len(), p.positions.len());
     // the gradient agrees with a finite difference of the whole command
     check_grad_through_cli(&dir, &pred, &target, &g, 0, |i, o| {
-        run_ok(
-            bin()
-                .args(["project", "inextensible", "--rest"])
-                .arg(&rest)
-                .arg("--input")
-                .arg(i)
-                .arg("--out")
-                .arg(o)
-                .args(["--density", "0.2"]),
-        );
+        run_ok(&mut project(i, o));
     });
     // --no-working-set: the same projection, solved on every edge from the start
     assert!(s["working_set_rounds"].as_u64().unwrap() >= 1, "{s}");
     let (out2, stats2) = (dir.join("out_all_edges.obj"), dir.join("stats2.json"));
     run_ok(
-        bin()
-            .args(["project", "inextensible", "--rest"])
-            .arg(&rest)
-            .arg("--input")
-            .arg(&pred)
-            .arg("--out")
-            .arg(&out2)
-            .args(["--density", "0.2", "--no-working-set", "--stats-json"])
+        project(&pred, &out2)
+            .args(["--no-working-set", "--stats-json"])
             .arg(&stats2),
     );
     let s2: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(&stats2).unwrap()).unwrap();
     assert_eq!(s2["working_set_rounds"].as_u64(), Some(0), "{s2}");
     let o2 = read_obj(&out2).unwrap();
-    let d = o
-        .positions
-        .iter()
-        .zip(&o2.positions)
-        .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
+    let d = max_abs_diff(&o.positions, &o2.positions);
     println!("working set against every edge: max |Δr*| {d:.1e}");
     assert!(d <= 1e-9, "{d}");
 }
@@ -336,10 +337,7 @@ fn quasistatic_warm_start_from_a_previous_result() {
     let (cold, sc) = solve(&pred2, "frame2_cold.obj", None);
     let (warm, sw) = solve(&pred2, "frame2_warm.obj", Some(&dir.join("frame1.obj")));
     let its = |s: &serde_json::Value| s["newton_iterations"].as_u64().unwrap();
-    let diff = cold
-        .iter()
-        .zip(&warm)
-        .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
+    let diff = max_abs_diff(&cold, &warm);
     println!(
         "Newton iterations cold {}, warm {}; largest difference {diff:.2e} m",
         its(&sc),

@@ -86,29 +86,18 @@ fn main() {
     }
 }
 
-#[allow(dead_code)]
-pub fn histogram(
-    layer: &InextensibilityLayer,
-    rh: &[f64],
-    sol: &coerce_physics::InextensibleSolution,
-) {
+/// With `HIST` set: how far below their bound at r̂ the edges active at r* started (what a
+/// working set must take in).
+fn histogram(layer: &InextensibilityLayer, rh: &[f64], sol: &coerce_physics::InextensibleSolution) {
     let lam = sol.multipliers();
-    let b = layer.edge_bounds();
-    let ratio = |x: &[f64], e: usize| {
-        let [i, j] = layer.edges()[e];
-        (0..3)
-            .map(|a| (x[3 * i + a] - x[3 * j + a]).powi(2))
-            .sum::<f64>()
-            .sqrt()
-            / b[e]
-    };
+    let ratios = coerce_mesh::edge_ratios(rh, layer.edges(), layer.edge_bounds());
     let mut min_active = f64::INFINITY;
     let cuts = [0.8, 0.85, 0.9, 0.93, 0.95, 0.97, 0.98, 0.99, 1.0];
     let mut n_above = vec![0usize; cuts.len()];
     let mut act_above = vec![0usize; cuts.len()];
     let n_act = lam.iter().filter(|&&l| l > 0.0).count();
     for e in 0..lam.len() {
-        let r = ratio(rh, e);
+        let r = ratios[e];
         for (k, c) in cuts.iter().enumerate() {
             if r > *c {
                 n_above[k] += 1;

@@ -438,20 +438,12 @@ fn working_set_solve_equals_the_solve_on_every_edge() {
     for (c, rh) in cases.iter().enumerate() {
         let a = full.forward(rh).unwrap();
         let b = ws.forward(rh).unwrap();
-        let scale = rh.iter().fold(0.0f64, |s, v| s.max(v.abs()));
-        let dx = a
-            .r_star
-            .iter()
-            .zip(&b.r_star)
-            .fold(0.0f64, |s, (p, q)| s.max((p - q).abs()));
+        let scale = coerce_physics::linalg::max_abs(rh);
+        let dx = max_abs_diff(&a.r_star, &b.r_star);
         let dobj = (a.stats.objective - b.stats.objective).abs() / a.stats.objective;
         let gr = random_vec(rh.len(), 40 + c as u64);
         let (ga, gb) = (a.vjp(&gr).unwrap(), b.vjp(&gr).unwrap());
-        let dg = ga
-            .iter()
-            .zip(&gb)
-            .fold(0.0f64, |s, (p, q)| s.max((p - q).abs()))
-            / ga.iter().fold(0.0f64, |s, v| s.max(v.abs()));
+        let dg = max_abs_diff(&ga, &gb) / coerce_physics::linalg::max_abs(&ga);
         println!(
             "case {c}: {} rounds on {} of {} edges ({} / {} active); |Δr*| {:.1e} of {scale:.2}, \
              objective {dobj:.1e} relative, vjp {dg:.1e} relative; {} against {} factorizations",

@@ -61,7 +61,7 @@ pub enum Project {
         /// by measurement: docs/BENCHMARKS.md).
         #[arg(long, default_value = "auto")]
         solver: String,
-        /// Convergence: largest residual force ≤ TOL × the force scale (largest per-vertex
+        /// Convergence (0 < TOL < 1): largest residual force ≤ TOL × the force scale (largest per-vertex
         /// stiffness × mean rest edge length). Tighter than the library's default (1e-10,
         /// for training): a solve that stops just under 1e-10 can leave r* off by that
         /// residual times the Hessian's condition number, which finite differences of the
@@ -291,9 +291,6 @@ pub fn run(p: Project) -> anyhow::Result<()> {
             let solver = coerce_net::train::QuasistaticSolver::parse(&solver)
                 .context("--solver")?
                 .into();
-            if !(tolerance > 0.0 && tolerance < 1.0) {
-                bail!("--tolerance must be in (0, 1), got {tolerance}");
-            }
             let params = QuasistaticParams {
                 material,
                 solver,

@@ -44,10 +44,10 @@ pub enum LinearSolver {
     /// may take at most [`QuasistaticLayer::auto_cg_budget`] CG iterations (about 1.3
     /// factorizations' worth on the `paper` shirt); a solve that needs more is redone by
     /// Cholesky, and the remaining Newton steps use Cholesky too. Deterministic: the switch
-    /// depends on iteration counts, never on timings. PCG wins where the zero-length springs dominate the Newton matrix
-    /// (large μ) and in the loose-tolerance early steps; Cholesky where CG needs hundreds of
-    /// iterations (small μ, the tight final steps), and its last exact-Hessian factor then
-    /// serves the backward pass.
+    /// depends on iteration counts, never on timings. PCG wins where the zero-length springs
+    /// dominate the Newton matrix (large μ) and in the loose-tolerance early steps; Cholesky
+    /// where CG needs hundreds of iterations (small μ, the tight final steps), and its last
+    /// exact-Hessian factor then serves the backward pass.
     #[default]
     Auto,
 }
