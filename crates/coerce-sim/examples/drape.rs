@@ -30,6 +30,7 @@ fn main() {
     sp.newton_tolerance = env("TOL", sp.newton_tolerance);
     sp.strain_stiffness = env("STRAIN", sp.strain_stiffness);
     sp.friction = env("FRICTION", sp.friction);
+    sp.damping = env("DAMPING", sp.damping);
     sp.self_thickness = env("SELF_T", sp.self_thickness);
     sp.thickness = env("THICK", sp.thickness);
     sp.lump_bending = std::env::var("LUMP").map_or(sp.lump_bending, |v| v == "1");
@@ -45,6 +46,9 @@ fn main() {
     let mut pp = SampleParams::default();
     pp.settle_dt = env("SETTLE_DT", pp.settle_dt);
     pp.drive_dt = env("DRIVE_DT", pp.drive_dt);
+    if let Ok(v) = std::env::var("SETTLE_DAMPING") {
+        pp.settle_damping = v.parse().ok();
+    }
     let scene = Scene::new(body, g, TSHIRT_HEM, sp, pp, None).unwrap();
     println!(
         "drape: {:.2} s, stretch {:.4}",

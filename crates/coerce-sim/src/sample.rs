@@ -33,6 +33,12 @@ pub struct SampleParams {
     pub drape_seconds: f64,
     /// Time step of the neutral drape (s).
     pub drape_dt: f64,
+    /// Velocity damping rate (1/s) of the settling phase; `None`: the simulator's
+    /// [`SimParams::damping`], as in data sets from before this field existed. Settling looks
+    /// for the rest state, not for dynamics worth resolving: a stronger damping takes the cloth
+    /// there in fewer steps (measured in docs/BENCHMARKS.md, "Simulator and data set").
+    #[serde(default)]
+    pub settle_damping: Option<f64>,
 }
 
 impl Default for SampleParams {
@@ -45,6 +51,7 @@ impl Default for SampleParams {
             max_settle_seconds: 1.0,
             drape_seconds: 1.5,
             drape_dt: 0.02,
+            settle_damping: Some(5.0),
         }
     }
 }
@@ -151,7 +158,17 @@ impl Scene {
                 let mut v = vec![0.0; x.len()];
                 let steps = (params.drape_seconds / params.drape_dt).round().max(1.0) as usize;
                 for _ in 0..steps {
-                    step_retrying(&sim, &mut x, &mut v, &posed, params.drape_dt, &mut 0)?;
+                    step_retrying(
+                        &sim,
+                        &mut x,
+                        &mut v,
+                        &posed,
+                        Stepping {
+                            dt: params.drape_dt,
+                            damping: sim.params.damping,
+                        },
+                        &mut 0,
+                    )?;
                 }
                 sim.finalize(&mut x, Some(&posed));
                 x
@@ -201,7 +218,10 @@ impl Scene {
                 &mut x,
                 &mut v,
                 &posed,
-                p.drive_seconds / drive as f64,
+                Stepping {
+                    dt: p.drive_seconds / drive as f64,
+                    damping: self.sim.params.damping,
+                },
                 &mut st.retries,
             )?;
             note(&s, &mut st);
@@ -211,6 +231,7 @@ impl Scene {
         let t1 = Instant::now();
         let posed = self.body.posed(target).map_err(body_err)?;
         let settle = (p.max_settle_seconds / p.settle_dt).ceil().max(1.0) as usize;
+        let settle_damping = p.settle_damping.unwrap_or(self.sim.params.damping);
         let mut last = StepStats::default();
         for _ in 0..settle {
             last = step_retrying(
@@ -218,7 +239,10 @@ impl Scene {
                 &mut x,
                 &mut v,
                 &posed,
-                p.settle_dt,
+                Stepping {
+                    dt: p.settle_dt,
+                    damping: settle_damping,
+                },
                 &mut st.retries,
             )?;
             if std::env::var_os("COERCE_SIM_TRACE").is_some() {
@@ -277,15 +301,22 @@ fn body_err(e: coerce_body::BodyError) -> SimError {
 /// One step of `dt`; a failed implicit solve is retried as two steps of `dt/2` (up to three
 /// halvings) from the same state. The stats are those of the last sub-step, with the
 /// iteration and correction counts summed.
+/// A time step and the velocity damping rate (1/s) it applies.
+#[derive(Clone, Copy)]
+struct Stepping {
+    dt: f64,
+    damping: f64,
+}
+
 fn step_retrying(
     sim: &ClothSim,
     x: &mut [f64],
     v: &mut [f64],
     sdf: &dyn crate::Sdf,
-    dt: f64,
+    step: Stepping,
     retries: &mut usize,
 ) -> Result<StepStats> {
-    step_halving(sim, x, v, sdf, dt, 0, retries)
+    step_halving(sim, x, v, sdf, step, 0, retries)
 }
 
 fn step_halving(
@@ -293,18 +324,22 @@ fn step_halving(
     x: &mut [f64],
     v: &mut [f64],
     sdf: &dyn crate::Sdf,
-    dt: f64,
+    step: Stepping,
     depth: usize,
     retries: &mut usize,
 ) -> Result<StepStats> {
     let (x0, v0) = (x.to_vec(), v.to_vec());
-    match sim.step_dt(x, v, Some(sdf), dt) {
+    match sim.step_damped(x, v, Some(sdf), step.dt, step.damping) {
         Err(_) if depth < 3 => {
             *retries += 1;
             x.copy_from_slice(&x0);
             v.copy_from_slice(&v0);
-            let a = step_halving(sim, x, v, sdf, dt / 2.0, depth + 1, retries)?;
-            let b = step_halving(sim, x, v, sdf, dt / 2.0, depth + 1, retries)?;
+            let half = Stepping {
+                dt: step.dt / 2.0,
+                ..step
+            };
+            let a = step_halving(sim, x, v, sdf, half, depth + 1, retries)?;
+            let b = step_halving(sim, x, v, sdf, half, depth + 1, retries)?;
             Ok(StepStats {
                 newton_iterations: a.newton_iterations + b.newton_iterations,
                 self_collisions: a.self_collisions + b.self_collisions,

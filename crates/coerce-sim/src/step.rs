@@ -191,16 +191,30 @@ impl ClothSim {
         sdf: Option<&dyn Sdf>,
         dt: f64,
     ) -> Result<StepStats> {
+        self.step_damped(x, v, sdf, dt, self.params.damping)
+    }
+
+    /// [`ClothSim::step_dt`] with the velocity damping rate `damping` (1/s) instead of the
+    /// parameters' one (the settling phase of a sample damps harder: see
+    /// [`crate::SampleParams::settle_damping`]).
+    pub fn step_damped(
+        &self,
+        x: &mut [f64],
+        v: &mut [f64],
+        sdf: Option<&dyn Sdf>,
+        dt: f64,
+        damping: f64,
+    ) -> Result<StepStats> {
         let p = &self.params;
         let n = self.masses.len();
-        if !(dt > 0.0) || x.len() != 3 * n || v.len() != 3 * n {
+        if !(dt > 0.0 && damping >= 0.0) || x.len() != 3 * n || v.len() != 3 * n {
             return Err(SimError::Input(format!(
-                "step: dt = {dt}, {} positions and {} velocities for {n} vertices",
+                "step: dt = {dt}, damping = {damping}, {} positions and {} velocities for {n} vertices",
                 x.len() / 3,
                 v.len() / 3
             )));
         }
-        let keep = (1.0 - p.damping * dt).max(0.0);
+        let keep = (1.0 - damping * dt).max(0.0);
         let pred: Vec<f64> = x
             .iter()
             .zip(v.iter())

@@ -23,6 +23,7 @@ fn tiny() -> DataSpec {
             max_settle_seconds: 0.1,
             drape_seconds: 0.1,
             drape_dt: 0.05,
+            settle_damping: Some(5.0),
         },
         ..DataSpec::demo()
     }

@@ -114,3 +114,57 @@ fn energy_never_increases_when_nothing_drives_the_cloth() {
     }
     assert!(v[1] < -1.0, "it falls");
 }
+
+/// Steps until the largest speed stays below `speed` for ten steps in a row.
+fn steps_to_rest(damping: f64, speed: f64) -> usize {
+    let (sim, mut x) = square(11, 0.03, 0.2);
+    let mut v = vec![0.0; x.len()];
+    let ball = Sphere {
+        center: DVec3::ZERO,
+        radius: 0.15,
+    };
+    let mut calm = 0;
+    for step in 0..400 {
+        let s = sim
+            .step_damped(&mut x, &mut v, Some(&ball), sim.params.dt, damping)
+            .unwrap();
+        calm = if s.max_speed < speed { calm + 1 } else { 0 };
+        if calm == 10 {
+            return step + 1;
+        }
+    }
+    usize::MAX
+}
+
+#[test]
+fn stronger_damping_brings_the_cloth_to_rest_in_fewer_steps() {
+    // what the settling phase of a sample relies on (SampleParams::settle_damping)
+    let light = steps_to_rest(0.5, 0.05);
+    let strong = steps_to_rest(5.0, 0.05);
+    println!("steps to rest: damping 0.5/s {light}, 5/s {strong}");
+    assert!(strong < usize::MAX, "never came to rest with damping 5/s");
+    assert!(
+        strong < light,
+        "damping 5/s: {strong} steps, 0.5/s: {light}"
+    );
+    // a negative rate is an error, not a growing motion
+    let (sim, mut x) = square(5, 0.03, 0.2);
+    let mut v = vec![0.0; x.len()];
+    assert!(sim.step_damped(&mut x, &mut v, None, 0.01, -1.0).is_err());
+}
+
+#[test]
+fn sample_params_from_before_settle_damping_read_as_the_simulator_damping() {
+    // a meta.json written before the field existed: no settle_damping, which meant the
+    // simulator's own damping; the current default is a different setting, so such a data set
+    // cannot be resumed or extended by mistake with it
+    let old = r#"{"drive_seconds":0.4,"drive_dt":0.04,"settle_dt":0.05,"settle_speed":0.05,
+        "max_settle_seconds":1.0,"drape_seconds":1.5,"drape_dt":0.02}"#;
+    let p: coerce_sim::SampleParams = serde_json::from_str(old).unwrap();
+    assert_eq!(p.settle_damping, None);
+    assert_ne!(p, coerce_sim::SampleParams::default());
+    assert_eq!(
+        coerce_sim::SampleParams::default().settle_damping,
+        Some(5.0)
+    );
+}

@@ -404,6 +404,21 @@ impl QuasistaticLayer {
                 });
             }
             if std::env::var_os("COERCE_NEWTON_TRACE").is_some() {
+                // the vertex with the largest residual acceleration, and how many exceed the
+                // acceleration tolerance
+                let acc: Vec<f64> = g
+                    .chunks_exact(3)
+                    .zip(&self.masses)
+                    .map(|(f, m)| crate::linalg::max_abs(f) / m)
+                    .collect();
+                let worst = (0..acc.len()).max_by(|&a, &b| acc[a].total_cmp(&acc[b]));
+                let over = p
+                    .acceleration_tolerance
+                    .map_or(0, |t| acc.iter().filter(|&&a| a > t).count());
+                eprintln!(
+                    "newton {it}: worst vertex {worst:?} at {:.3e} m/s², {over} over the tolerance",
+                    worst.map_or(0.0, |w| acc[w])
+                );
                 eprintln!(
                     "newton {it}: res {res:.3e} alpha {alpha:.3e} exact {exact_used} E {e:.12e} factorizations {} cg {}",
                     stats.factorizations,
