@@ -5,8 +5,8 @@
 //! placement settled under gravity on the body in the neutral pose) is the shrink-wrap
 //! reference of the embedding: r̃(θ) and the local frames come from binding it to the body.
 //! [`Scene::simulate`] drives the body along a smooth path from the neutral pose to the target
-//! pose, starting from the drape at rest, then settles until the largest vertex speed is below
-//! a threshold. Every sample starts from the same drape, so samples are independent of each
+//! pose, starting from the drape at rest, then settles, with a stronger velocity damping
+//! ([`SampleParams::settle_damping`]), until the largest vertex speed is below a threshold. Every sample starts from the same drape, so samples are independent of each
 //! other and of the order (or the machine) they are computed in.
 
 use crate::{ClothSim, Result, SimError, SimParams, StepStats};
