@@ -6,8 +6,9 @@
 //! reference of the embedding: r̃(θ) and the local frames come from binding it to the body.
 //! [`Scene::simulate`] drives the body along a smooth path from the neutral pose to the target
 //! pose, starting from the drape at rest, then settles, with a stronger velocity damping
-//! ([`SampleParams::settle_damping`]), until the largest vertex speed is below a threshold. Every sample starts from the same drape, so samples are independent of each
-//! other and of the order (or the machine) they are computed in.
+//! ([`SampleParams::settle_damping`]), until the largest vertex speed is below a threshold.
+//! Every sample starts from the same drape, so samples are independent of each other and of
+//! the order (or the machine) they are computed in.
 
 use crate::{ClothSim, Result, SimError, SimParams, StepStats};
 use coerce_body::placement::{place_garment, Outfit};
@@ -298,9 +299,6 @@ fn body_err(e: coerce_body::BodyError) -> SimError {
     SimError::Input(e.to_string())
 }
 
-/// One step of `dt`; a failed implicit solve is retried as two steps of `dt/2` (up to three
-/// halvings) from the same state. The stats are those of the last sub-step, with the
-/// iteration and correction counts summed.
 /// A time step and the velocity damping rate (1/s) it applies.
 #[derive(Clone, Copy)]
 struct Stepping {
@@ -308,6 +306,9 @@ struct Stepping {
     damping: f64,
 }
 
+/// One step of `dt`; a failed implicit solve is retried as two steps of `dt/2` (up to three
+/// halvings) from the same state. The stats are those of the last sub-step, with the
+/// iteration and correction counts summed.
 fn step_retrying(
     sim: &ClothSim,
     x: &mut [f64],

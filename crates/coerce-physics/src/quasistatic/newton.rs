@@ -49,6 +49,12 @@ const REUSE_CG_ITERATIONS: usize = 12;
 
 type Ext<'a> = Option<&'a dyn ExternalPotential>;
 
+/// Whether the force `f` on a vertex of mass `m` is within the acceleration tolerance `a`
+/// ([`super::QuasistaticParams::acceleration_tolerance`]) in every component; false for NaN.
+fn within_acceleration(f: &[f64], m: f64, a: f64) -> bool {
+    f.iter().all(|v| v.abs() <= a * m)
+}
+
 pub(crate) struct NewtonOutcome {
     pub x: Vec<f64>,
     pub stats: QuasistaticStats,
@@ -181,7 +187,7 @@ impl QuasistaticLayer {
                 Some(a) => g
                     .chunks_exact(3)
                     .zip(&self.masses)
-                    .all(|(f, m)| f.iter().all(|v| v.abs() <= a * m)),
+                    .all(|(f, &m)| within_acceleration(f, m, a)),
                 None => res <= p.tolerance,
             };
             if done {
@@ -412,9 +418,12 @@ impl QuasistaticLayer {
                     .map(|(f, m)| crate::linalg::max_abs(f) / m)
                     .collect();
                 let worst = (0..acc.len()).max_by(|&a, &b| acc[a].total_cmp(&acc[b]));
-                let over = p
-                    .acceleration_tolerance
-                    .map_or(0, |t| acc.iter().filter(|&&a| a > t).count());
+                let over = p.acceleration_tolerance.map_or(0, |t| {
+                    g.chunks_exact(3)
+                        .zip(&self.masses)
+                        .filter(|(f, &m)| !within_acceleration(f, m, t))
+                        .count()
+                });
                 eprintln!(
                     "newton {it}: worst vertex {worst:?} at {:.3e} m/s², {over} over the tolerance",
                     worst.map_or(0.0, |w| acc[w])
