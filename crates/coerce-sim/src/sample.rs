@@ -22,9 +22,13 @@ use std::time::Instant;
 pub struct SampleParams {
     /// Duration of the drive from the neutral pose to the target (s).
     pub drive_seconds: f64,
-    /// Time step of the drive (s).
+    /// Time step of the drive (s). The default, 0.08 s, drives in 5 steps: on the `paper`
+    /// shirt it gives the same rejection rate and penetration as 10 steps of 0.04 s, where 3
+    /// steps let the body move through the cloth (docs/BENCHMARKS.md, "Simulator and data set").
     pub drive_dt: f64,
-    /// Time step of the settling phase (s).
+    /// Time step of the settling phase (s). The default, 0.1 s, ends as close to rest as
+    /// 0.05 s did (continued settling moves the cloth 1.5 mm RMS against 1.4), where 0.2 s
+    /// ends farther from it (2.3 mm): `cargo run --release -p coerce-sim --example rest_check`.
     pub settle_dt: f64,
     /// Settled when the largest vertex speed is below this (m/s).
     pub settle_speed: f64,
@@ -46,8 +50,8 @@ impl Default for SampleParams {
     fn default() -> Self {
         SampleParams {
             drive_seconds: 0.4,
-            drive_dt: 0.04,
-            settle_dt: 0.05,
+            drive_dt: 0.08,
+            settle_dt: 0.1,
             settle_speed: 0.05,
             max_settle_seconds: 1.0,
             drape_seconds: 1.5,

@@ -168,3 +168,42 @@ fn sample_params_from_before_settle_damping_read_as_the_simulator_damping() {
         Some(5.0)
     );
 }
+
+/// The default drive (5 steps of 0.08 s) and settling steps (0.1 s) on the coarse shirt: the
+/// sampler's first poses settle, end outside the body and within the strain limit. Drive
+/// steps of 0.13 s (3 steps) let the body through the cloth (39–46 mm on the `paper` shirt,
+/// docs/BENCHMARKS.md; 24 mm here on pose 0, checked): a default that moved the body too far
+/// per step fails this test.
+#[test]
+fn default_sample_steps_settle_coarse_samples_outside_the_body() {
+    use coerce_body::placement::TSHIRT_HEM;
+    use coerce_mesh::garment::{tshirt, TShirtPreset};
+    let p = coerce_sim::SampleParams::default();
+    assert_eq!((p.drive_dt, p.settle_dt), (0.08, 0.1));
+    let scene = coerce_sim::Scene::new(
+        coerce_body::ProceduralBody::new(0.012).unwrap(),
+        tshirt(TShirtPreset::Coarse).unwrap(),
+        TSHIRT_HEM,
+        coerce_sim::SimParams::default(),
+        p,
+        None,
+    )
+    .unwrap();
+    for s in 0..3 {
+        let pose = coerce_body::sampler::sample_pose(&scene.body, s, 0.45).unwrap();
+        let (x, st) = scene.simulate(&pose).unwrap();
+        println!(
+            "pose {s}: settled {} in {} steps, speed {:.3} m/s, penetration {:.3} mm, stretch {:.4}",
+            st.settled,
+            st.settle_steps,
+            st.final_speed,
+            st.max_penetration * 1e3,
+            st.max_stretch
+        );
+        assert_eq!(st.drive_steps, 5);
+        assert!(st.settled && st.final_speed < 0.05, "pose {s}: {st:?}");
+        assert!(st.max_penetration < 1e-3, "pose {s}: {st:?}");
+        assert!(st.max_stretch <= 0.1 + 1e-6, "pose {s}: {st:?}");
+        assert!(x.iter().all(|v| v.is_finite()));
+    }
+}
