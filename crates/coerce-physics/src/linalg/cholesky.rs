@@ -130,6 +130,31 @@ fn block_amd(p: &BlockPattern) -> Result<(Vec<usize>, Vec<usize>)> {
     Ok((fwd, inv))
 }
 
+/// A stable counting sort of `items` by `key` (in `0..n`): the start of each key's run
+/// (`n + 1` offsets) and the sorted items.
+fn counting_sort<T: Copy>(
+    items: &[T],
+    n: usize,
+    key: impl Fn(&T) -> usize,
+) -> (Vec<usize>, Vec<T>) {
+    let mut ptr = vec![0usize; n + 1];
+    for it in items {
+        ptr[key(it) + 1] += 1;
+    }
+    for c in 0..n {
+        ptr[c + 1] += ptr[c];
+    }
+    let mut next = ptr.clone();
+    // every slot is overwritten: the counts place each item exactly once
+    let mut out = items.to_vec();
+    for it in items {
+        let k = key(it);
+        out[next[k]] = *it;
+        next[k] += 1;
+    }
+    (ptr, out)
+}
+
 impl SymbolicLlt {
     /// Analyses the pattern. The fill-reducing ordering is approximate minimum degree on the
     /// vertex graph, expanded to the 3×3 blocks (each vertex's three unknowns stay together,
@@ -158,29 +183,20 @@ impl SymbolicLlt {
                 entries.push((a.min(b), a.max(b), k));
             }
         }
-        entries.sort_unstable();
-        let mut col_ptr = vec![0usize; n + 1];
-        for &(c, _, _) in &entries {
-            col_ptr[c + 1] += 1;
-        }
-        for c in 0..n {
-            col_ptr[c + 1] += col_ptr[c];
-        }
-        let row_idx: Vec<usize> = entries.iter().map(|e| e.1).collect();
-        let gather: Vec<usize> = entries.iter().map(|e| e.2).collect();
+        // Both triangles with their rows sorted, by three stable counting sorts (linear; a
+        // comparison sort of the entries was three quarters of the analysis on a 12 000-vertex
+        // grid): by column, then by row (the upper triangle, columns = rows of the lower one,
+        // each sorted by the stability), then by column again (the lower triangle).
+        let by_col = counting_sort(&entries, n, |e| e.0);
+        let by_row = counting_sort(&by_col.1, n, |e| e.1);
+        let (col_ptr, lower_entries) = counting_sort(&by_row.1, n, |e| e.0);
+        let row_idx: Vec<usize> = lower_entries.iter().map(|e| e.1).collect();
+        let gather: Vec<usize> = lower_entries.iter().map(|e| e.2).collect();
         // with the identity ordering faer's symbolic analysis reads its input as the upper
         // triangle whatever the side (the numeric factorization takes the lower one): give it
         // the transpose
-        let mut upper: Vec<(usize, usize)> = entries.iter().map(|e| (e.1, e.0)).collect();
-        upper.sort_unstable();
-        let mut up_ptr = vec![0usize; n + 1];
-        for &(c, _) in &upper {
-            up_ptr[c + 1] += 1;
-        }
-        for c in 0..n {
-            up_ptr[c + 1] += up_ptr[c];
-        }
-        let up_idx: Vec<usize> = upper.iter().map(|e| e.1).collect();
+        let (up_ptr, upper) = by_row;
+        let up_idx: Vec<usize> = upper.iter().map(|e| e.0).collect();
         let sym = SymbolicSparseColMatRef::new_checked(n, n, &up_ptr, None, &up_idx);
         let symbolic = factorize_symbolic_cholesky(
             sym,
