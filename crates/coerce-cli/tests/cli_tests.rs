@@ -637,6 +637,44 @@ fn reproduce_on_the_test_split_only_leaves_the_other_columns_empty() {
 }
 
 #[test]
+fn reproduce_only_inextensible_trains_and_reports_no_quasistatic_run() {
+    // `--only inextensible` (Table 2 with --train 8000): the baseline and the inextensibility
+    // run only, no quasistatic evaluation in the cached rows, no Table 3 and no Fig. 9
+    let d = tmp("reproduce_only");
+    run_ok(reproduce_tiny(&d).args(["--splits", "test", "--only", "inextensible"]));
+    let mut runs: Vec<String> = std::fs::read_dir(d.join("runs"))
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    runs.sort();
+    assert_eq!(runs, ["baseline", "inextensible"]);
+    let cached = std::fs::read_to_string(d.join("runs/baseline/eval_report.json")).unwrap();
+    let v: serde_json::Value = serde_json::from_str(&cached).unwrap();
+    let outputs: Vec<&str> = v["rows"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|r| r["output"].as_str().unwrap())
+        .collect();
+    assert_eq!(outputs, ["network", "network + inextensible"]);
+    let report = std::fs::read_to_string(d.join("report.md")).unwrap();
+    assert!(report.contains("Inextensibility (the analogue of Table 1)"));
+    assert!(report.contains("| trained with the prior + postprocess |"));
+    assert!(!report.contains("Table 3"), "{report}");
+    assert!(report.contains("energies_inextensible.svg"));
+    assert!(!report.contains("energies_quasistatic.svg"));
+    assert!(!d.join("energies_quasistatic.svg").exists());
+    let out = reproduce_tiny(&d)
+        .args(["--only", "quasi"])
+        .output()
+        .unwrap();
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("unknown family \"quasi\""), "{err}");
+    let _ = std::fs::remove_dir_all(d);
+}
+
+#[test]
 fn reproduce_report_only_reports_the_runs_trained_elsewhere_and_trains_nothing() {
     // a reproduction spread over sittings: the data set and some runs made with `coerce data
     // generate` and `coerce train` in reproduce's layout; --report-only reports on those

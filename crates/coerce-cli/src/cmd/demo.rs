@@ -57,6 +57,45 @@ pub struct ReproduceArgs {
     /// train` into `OUT/runs/KEY`.
     #[arg(long)]
     report_only: bool,
+    /// Train, evaluate and report only these families of prior runs (comma-separated:
+    /// inextensible, quasistatic; default both); the baseline is always trained. `--only
+    /// inextensible` trains no quasistatic run and evaluates no quasistatic postprocess
+    /// except for the figures: with `--train 8000`, the analogue of the paper's Table 2.
+    #[arg(long, value_delimiter = ',')]
+    only: Vec<String>,
+}
+
+/// Which families of prior runs a pipeline trains, evaluates and reports.
+#[derive(Clone, Copy, Debug)]
+struct Families {
+    inextensible: bool,
+    quasistatic: bool,
+}
+
+impl Families {
+    const ALL: Families = Families {
+        inextensible: true,
+        quasistatic: true,
+    };
+
+    /// From `--only` (empty: every family).
+    fn parse(only: &[String]) -> anyhow::Result<Families> {
+        if only.is_empty() {
+            return Ok(Families::ALL);
+        }
+        let mut f = Families {
+            inextensible: false,
+            quasistatic: false,
+        };
+        for o in only {
+            match o.as_str() {
+                "inextensible" => f.inextensible = true,
+                "quasistatic" => f.quasistatic = true,
+                _ => anyhow::bail!("unknown family {o:?} in --only (inextensible, quasistatic)"),
+            }
+        }
+        Ok(f)
+    }
 }
 
 /// Runs `coerce reproduce`.
@@ -75,12 +114,13 @@ pub fn reproduce(a: ReproduceArgs) -> anyhow::Result<()> {
             "unknown split {sp:?} in --splits (train, val, test)"
         );
     }
+    let families = Families::parse(&a.only)?;
     pipeline(
         &a.out,
         spec,
         (a.epochs, a.prior_epochs, a.batch_size),
         0.1,
-        true,
+        (true, families),
         &a.splits,
         a.report_only,
     )
@@ -345,7 +385,7 @@ pub fn run(a: Args) -> anyhow::Result<()> {
         DataSpec::demo(),
         (a.epochs, a.prior_epochs, 8),
         a.mu,
-        false,
+        (false, Families::ALL),
         &[],
         false,
     )
@@ -353,14 +393,14 @@ pub fn run(a: Args) -> anyhow::Result<()> {
 
 /// The pipeline: data, baseline, priors (`(epochs, prior epochs, batch size)`), evaluation
 /// on `splits` (all when empty), report; `full` trains every variant of Tables 1 and 3 and
-/// draws Figs. 7 and 10; `report_only` simulates and trains nothing and leaves out the runs
+/// draws Figs. 7 and 10, of the prior-run `families` only; `report_only` simulates and trains nothing and leaves out the runs
 /// that are not there.
 fn pipeline(
     out: &Path,
     spec: DataSpec,
     (epochs, prior_epochs, batch_size): (usize, usize, usize),
     mu0: f64,
-    full: bool,
+    (full, families): (bool, Families),
     splits: &[String],
     report_only: bool,
 ) -> anyhow::Result<()> {
@@ -488,6 +528,16 @@ fn pipeline(
             MuLearning::PerVertex,
         ));
     }
+    plan.retain(|(_, _, mode, _, _)| match mode {
+        Mode::Inextensible => families.inextensible,
+        _ => families.quasistatic,
+    });
+    // the baseline's quasistatic postprocess at every μ of Table 3
+    let mus = if families.quasistatic {
+        mus
+    } else {
+        Vec::new()
+    };
     let mut trained = vec![("baseline".to_string(), "baseline".to_string(), base)];
     for (key, label, mode, mu, learn) in &plan {
         if let Some(t) = train_run(
@@ -506,17 +556,23 @@ fn pipeline(
     for (key, label, t) in trained {
         // only the rows the report reads: each postprocess is one solve per example
         let (mu, outputs) = match t.cfg.mode {
-            Mode::Baseline => (
-                Mu::Global(a.mu),
-                &[Output::Network, Output::Inextensible, Output::Quasistatic][..],
-            ),
+            Mode::Baseline => {
+                let mut o = vec![Output::Network];
+                if families.inextensible {
+                    o.push(Output::Inextensible);
+                }
+                if families.quasistatic {
+                    o.push(Output::Quasistatic);
+                }
+                (Mu::Global(a.mu), o)
+            }
             Mode::Inextensible => (
                 Mu::Global(a.mu),
-                &[Output::Network, Output::Inextensible][..],
+                vec![Output::Network, Output::Inextensible],
             ),
-            Mode::Quasistatic => (t.mu(), &[Output::Network, Output::Quasistatic][..]),
+            Mode::Quasistatic => (t.mu(), vec![Output::Network, Output::Quasistatic]),
         };
-        let rows = evaluate_cached(&t, &runs_dir.join(&key), "report", &mu, outputs, splits)?;
+        let rows = evaluate_cached(&t, &runs_dir.join(&key), "report", &mu, &outputs, splits)?;
         println!("      {label}: evaluated");
         runs.push(Run {
             key,
@@ -597,7 +653,14 @@ fn pipeline(
             "network + inextensible",
         ));
     }
-    table(&mut md, "Inextensibility (the analogue of Table 1)", &lines);
+    if families.inextensible {
+        let title = if spec.train >= 8000 {
+            "Inextensibility (the analogue of Table 2: 8000 training examples)"
+        } else {
+            "Inextensibility (the analogue of Table 1)"
+        };
+        table(&mut md, title, &lines);
+    }
     let mut lines: Vec<(String, &[Row], &str)> =
         vec![("network (baseline)".into(), base_rows, "network")];
     for (m, rows) in &post_only {
@@ -632,7 +695,9 @@ fn pipeline(
         };
         lines.push((label, &r.rows[..], "network + quasistatic"));
     }
-    table(&mut md, "Quasistatic (the analogue of Table 3)", &lines);
+    if families.quasistatic {
+        table(&mut md, "Quasistatic (the analogue of Table 3)", &lines);
+    }
     let _ = writeln!(md, "## Energies on the test set (the analogue of Table 4)\n\nMean stretching and compression energies (J) of the edge springs, and their mean absolute errors against the ground truth.\n");
     let mut all = Vec::new();
     for r in &runs {
@@ -690,18 +755,25 @@ fn pipeline(
             qs_rows,
             "network + quasistatic",
         );
-        for (file, title, k) in [
-            (
+        let mut figs = Vec::new();
+        if families.inextensible {
+            figs.push((
                 "energies_inextensible.svg",
                 "Edge-spring energies, test-set mean (Fig. 5)",
                 n5,
-            ),
-            (
+                "inextensibility",
+            ));
+        }
+        if families.quasistatic {
+            figs.push((
                 "energies_quasistatic.svg",
                 "Edge-spring energies, test-set mean (Fig. 9)",
                 bars.len(),
-            ),
-        ] {
+                "quasistatic",
+            ));
+        }
+        let _ = writeln!(md, "## Energies before and after (Figs. 5 and 9)\n");
+        for &(file, title, k, what) in &figs {
             let chart = coerce_render::BarChart {
                 title: title.into(),
                 y_label: "energy (J)".into(),
@@ -715,11 +787,9 @@ fn pipeline(
                 ],
             };
             write_text(&a.out.join(file), &chart.to_svg()?)?;
+            let _ = writeln!(md, "![energies, {what}]({file})");
         }
-        let _ = writeln!(
-            md,
-            "## Energies before and after (Figs. 5 and 9)\n\n![energies, inextensibility](energies_inextensible.svg)\n![energies, quasistatic](energies_quasistatic.svg)\n"
-        );
+        md.push('\n');
     }
     // figures: the first test sample
     let test = &ds.splits[2];
