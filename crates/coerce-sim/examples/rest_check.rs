@@ -59,13 +59,7 @@ fn main() {
             }
             sc.sim.finalize(&mut x, Some(&posed));
             let d: Vec<f64> = (0..x.len() / 3)
-                .map(|i| {
-                    ((x[3 * i] - x0[3 * i]).powi(2)
-                        + (x[3 * i + 1] - x0[3 * i + 1]).powi(2)
-                        + (x[3 * i + 2] - x0[3 * i + 2]).powi(2))
-                    .sqrt()
-                        * 1000.0
-                })
+                .map(|i| (coerce_mesh::vec3(&x, i) - coerce_mesh::vec3(&x0, i)).length() * 1000.0)
                 .collect();
             let rms = (d.iter().map(|a| a * a).sum::<f64>() / d.len() as f64).sqrt();
             let mx = d.iter().cloned().fold(0.0, f64::max);

@@ -393,8 +393,8 @@ pub fn run(a: Args) -> anyhow::Result<()> {
 
 /// The pipeline: data, baseline, priors (`(epochs, prior epochs, batch size)`), evaluation
 /// on `splits` (all when empty), report; `full` trains every variant of Tables 1 and 3 and
-/// draws Figs. 7 and 10, of the prior-run `families` only; `report_only` simulates and trains nothing and leaves out the runs
-/// that are not there.
+/// draws Figs. 7 and 10, of the prior-run `families` only; `report_only` simulates and trains
+/// nothing and leaves out the runs that are not there.
 fn pipeline(
     out: &Path,
     spec: DataSpec,
