@@ -517,3 +517,88 @@ fn regression_dual_residual_grew_until_the_iterate_was_nan_and_nan_was_returned(
     let d = (a.stats.objective - b.stats.objective).abs() / b.stats.objective;
     assert!(d <= 1e-10, "objectives differ by {d:e}");
 }
+
+/// A strongly stretched 25 × 23 grid whose active set on the working set is degenerate: the
+/// polish cycles (an edge with a negative multiplier dropped, its neighbours then violated,
+/// added back…) and fails its check, so the answer is the interior point's. Until 2026-12-18
+/// such a working-set solve was thrown away and the problem solved again on every edge,
+/// where the interior point and the polish failed the same way: 508 polish factorizations
+/// and 10× the time. The tighter interior point's polish, on an unchanged active set, was
+/// also a repeat of the first. Now the working set's interior point is kept (every omitted
+/// edge is strictly feasible, so it is the optimum of the whole problem), a polish whose
+/// merit stops improving once its constraints hold ends early, and an unchanged active set
+/// is not polished twice.
+#[test]
+fn regression_degenerate_polish_was_repeated_on_every_edge() {
+    let nx = 25;
+    let (x, f) = grid(nx, nx - 2, 0.55 / (nx - 1) as f64);
+    let layer = |working_set| {
+        InextensibilityLayer::from_rest_mesh(
+            &x,
+            &f,
+            0.15,
+            InextensibleParams {
+                working_set,
+                ..Default::default()
+            },
+        )
+        .unwrap()
+    };
+    let (all, ws) = (layer(false), layer(true));
+    let rh = smooth_displacement(&x, 0.55, 0.3, 5);
+    let a = all.forward(&rh).unwrap();
+    let b = ws.forward(&rh).unwrap();
+    let scale = coerce_physics::linalg::max_abs(&rh);
+    let dx = max_abs_diff(&a.r_star, &b.r_star);
+    let dobj = (a.stats.objective - b.stats.objective).abs() / a.stats.objective;
+    let gr = random_vec(rh.len(), 77);
+    let (ga, gb) = (a.vjp(&gr).unwrap(), b.vjp(&gr).unwrap());
+    let dg = max_abs_diff(&ga, &gb) / coerce_physics::linalg::max_abs(&ga);
+    println!(
+        "every edge: polished {}, {} polish factorizations, objective {:.15e}; working set: \
+         polished {}, {} rounds on {} of {} edges, {} polish factorizations, objective \
+         {:.15e}; |Δr*| {dx:.1e} of {scale:.2}, objective {dobj:.1e}, vjp {dg:.1e} relative",
+        a.stats.polished,
+        a.stats.polish_factorizations,
+        a.stats.objective,
+        b.stats.polished,
+        b.stats.working_set_rounds,
+        b.stats.working_set_edges,
+        all.edges().len(),
+        b.stats.polish_factorizations,
+        b.stats.objective
+    );
+    // Central finite difference of gr · r* along a random direction. At a degenerate active
+    // set the projection is barely differentiable, and the interior point's derivative (its
+    // Newton matrix at the last iterate) is an approximation: both solves' read 0.6–0.8 %
+    // from the finite difference (4.871 and 4.883 against 4.842 at h = 1e-6 of the size).
+    let v = random_vec(rh.len(), 78);
+    let hh = 1e-6 * scale;
+    let at = |sgn: f64| {
+        let r: Vec<f64> = rh.iter().zip(&v).map(|(a, b)| a + sgn * hh * b).collect();
+        dot(&gr, &ws.forward(&r).unwrap().r_star)
+    };
+    let fd = (at(1.0) - at(-1.0)) / (2.0 * hh);
+    let rel_fd = (dot(&gb, &v) - fd).abs() / fd.abs();
+    println!(
+        "directional derivative: vjp {:.8e}, central difference {fd:.8e}, relative error {rel_fd:.1e}",
+        dot(&gb, &v)
+    );
+    assert!(rel_fd <= 2e-2, "{rel_fd:e}");
+    // the case this is about: a polish that fails on the working set
+    assert!(!b.stats.polished, "no longer degenerate: {:?}", b.stats);
+    // kept on the working set, not solved again on every edge
+    assert!(b.stats.working_set_rounds >= 1, "{:?}", b.stats);
+    assert!(
+        b.stats.working_set_edges < all.edges().len(),
+        "{:?}",
+        b.stats
+    );
+    assert!(b.stats.polish_factorizations <= 200, "{:?}", b.stats);
+    // and the same optimum, and nearly the same derivative, as the interior point on every
+    // edge (both approximate at this degenerate point, see above)
+    assert!(b.stats.max_violation <= 1e-9, "{:?}", b.stats);
+    assert!(dobj <= 1e-7, "objectives differ by {dobj:e}");
+    assert!(dx <= 1e-6 * scale, "r* differs by {dx:e}");
+    assert!(dg <= 1e-2, "derivatives differ by {dg:e}");
+}

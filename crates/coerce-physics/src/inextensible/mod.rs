@@ -441,17 +441,29 @@ impl InextensibilityLayer {
                 t_ipm.elapsed().as_secs_f64() * 1e3
             );
         }
+        // the active set of the last polish that failed
+        let mut failed: Option<Vec<usize>> = None;
         loop {
             // Active set: the dual exceeds the slack's distance to the cone boundary.
             let active: Vec<(usize, f64)> = (0..self.edges.len())
                 .filter(|&e| st.z[e][0] > cone::margin(&st.s[e]))
                 .map(|e| (e, st.z[e][0]))
                 .collect();
-            let t_pol = Instant::now();
-            let polished = self.polish_checked(xh, &st.x, active, work);
-            if trace {
-                eprintln!("polish {:.1} ms", t_pol.elapsed().as_secs_f64() * 1e3);
-            }
+            let edges: Vec<usize> = active.iter().map(|a| a.0).collect();
+            // A tighter interior point with the same active set gives the polish the same
+            // problem from a nearer start, and it fails the same way (seen on degenerate
+            // active sets: the same rounds, to the digit): skip it.
+            let polished = if failed.as_ref() == Some(&edges) {
+                None
+            } else {
+                let t_pol = Instant::now();
+                let p = self.polish_checked(xh, &st.x, active, work);
+                if trace {
+                    eprintln!("polish {:.1} ms", t_pol.elapsed().as_secs_f64() * 1e3);
+                }
+                p
+            };
+            failed = Some(edges);
             if let Some(p) = polished {
                 return Ok(Core {
                     x: p.x.clone(),
@@ -553,8 +565,11 @@ impl InextensibilityLayer {
     /// round's interior point also pauses once at [`PROBE_TOLERANCE`] for the same check at
     /// its iterate, and continues on the grown set from there. At most
     /// [`WORKING_SET_ROUNDS`] rounds. `None` (solve on every edge instead) when the set grows
-    /// past [`WORKING_SET_MAX_FRACTION`] of the edges, when a round ends unpolished or fails,
-    /// or when the rounds run out.
+    /// past [`WORKING_SET_MAX_FRACTION`] of the edges, when a round fails or ends unpolished
+    /// with an omitted edge violated, or when the rounds run out. A round that ends unpolished
+    /// (a degenerate active set on which the polish fails) with every omitted edge feasible is
+    /// the answer: its interior point, extended to every edge
+    /// ([`Self::interior_on_every_edge`]).
     fn solve_working_set(&self, xh: &[f64], work: &mut ipm::Work) -> Result<Option<Core>> {
         let m = self.edges.len();
         let ratio = |x: &[f64], e: usize| self.edge_vector(x, e).1 / self.lmax[e];
@@ -640,17 +655,7 @@ impl InextensibilityLayer {
                 st,
                 polish,
             } = core;
-            let Derivative::Active {
-                x: xa,
-                active,
-                pattern,
-            } = deriv
-            else {
-                return Ok(None);
-            };
             trace_t("solve on the working set", t_c);
-            // back to the full layer's edge indices
-            let active: Vec<(usize, f64)> = active.into_iter().map(|(e, l)| (ws[e], l)).collect();
             let violated = violated_at(&in_set, &x, 1.0 + 1e-13);
             if trace {
                 eprintln!(
@@ -660,24 +665,80 @@ impl InextensibilityLayer {
                 );
             }
             if violated.is_empty() {
+                // back to the full layer's edge indices
+                let deriv = match deriv {
+                    Derivative::Active {
+                        x: xa,
+                        active,
+                        pattern,
+                    } => Derivative::Active {
+                        x: xa,
+                        active: active.into_iter().map(|(e, l)| (ws[e], l)).collect(),
+                        pattern,
+                    },
+                    // The polish did not pass its check (a degenerate active set, on which
+                    // it can cycle), so the working set's interior point, at its tightest
+                    // tolerance, is the answer. Every omitted edge is strictly feasible
+                    // there: its constraint is inactive, with a zero multiplier, so solving
+                    // again on every edge (as this did until 2026-12-18) repeats the same
+                    // interior point and the same failing polish, at about 20× the cost.
+                    Derivative::Interior(nt, z0) => {
+                        let (nt, z0) = self.interior_on_every_edge(&x, &ws, nt, z0);
+                        Derivative::Interior(nt, z0)
+                    }
+                    Derivative::Identity => return Ok(None),
+                };
                 let mut st = st;
                 st.iterations += iterations;
                 return Ok(Some(Core {
                     x,
-                    deriv: Derivative::Active {
-                        x: xa,
-                        active,
-                        pattern,
-                    },
+                    deriv,
                     st,
                     polish,
                 }));
+            }
+            if !matches!(deriv, Derivative::Active { .. }) {
+                return Ok(None);
             }
             self.grow_working_set(&mut in_set, &x, &violated, d2);
             iterations += st.iterations;
             last = Some((st, ws, WARM_SHIFT));
         }
         Ok(None)
+    }
+
+    /// The interior-point derivative data of a working set's solution (`nt`, `z0` per edge of
+    /// `ws`) extended to every edge of this layer. An omitted edge is strictly inside its
+    /// bound at `x`: it gets a zero multiplier and the scaling of an inactive cone, slack
+    /// `(max(l^max, (1 + 1e-6) l), x_i − x_j)` with a dual of `1e-12 · l^max` on its axis, whose term in `M`
+    /// (about `z₀ / (l^max − l)`) is negligible against the mass term.
+    fn interior_on_every_edge(
+        &self,
+        x: &[f64],
+        ws: &[usize],
+        nt: Vec<cone::Nt>,
+        z0: Vec<f64>,
+    ) -> (Vec<cone::Nt>, Vec<f64>) {
+        let m = self.edges.len();
+        let mut pos = vec![usize::MAX; m];
+        for (k, &e) in ws.iter().enumerate() {
+            pos[e] = k;
+        }
+        let mut nt_full = Vec::with_capacity(m);
+        let mut z_full = vec![0.0; m];
+        for e in 0..m {
+            if pos[e] != usize::MAX {
+                nt_full.push(nt[pos[e]]);
+                z_full[e] = z0[pos[e]];
+            } else {
+                // (an omitted edge may sit within 1e-13 of its bound: keep the slack inside)
+                let (d, l) = self.edge_vector(x, e);
+                let s = [self.lmax[e].max(1.000_001 * l), d[0], d[1], d[2]];
+                let z = [1e-12 * self.lmax[e], 0.0, 0.0, 0.0];
+                nt_full.push(cone::Nt::new(&s, &z));
+            }
+        }
+        (nt_full, z_full)
     }
 
     /// Adds to the working set the `violated` edges, the edges between vertices of their

@@ -175,6 +175,10 @@ impl InextensibilityLayer {
         let mut fresh = true;
         let mut iterations = 0;
         let mut best = (f64::INFINITY, f64::INFINITY);
+        // the best round so far by `merit` (1 where both of polish_checked's tests are just
+        // met), and how many rounds since it
+        let merit = |cres: f64, stat: f64| (cres / 1e-12).max(stat / 1e-10);
+        let (mut best_merit, mut since_best, mut armed) = (f64::INFINITY, 0usize, false);
         let trace = std::env::var_os("COERCE_IPM_TRACE").is_some();
         for outer in 0..30 {
             iterations = outer + 1;
@@ -253,6 +257,23 @@ impl InextensibilityLayer {
             if !(cres.is_finite() && stat.is_finite()) {
                 break;
             }
+            // A degenerate active set (nearly dependent edges, or one that should not be
+            // active) can leave the multipliers wandering once the constraints hold: on a
+            // strongly stretched shirt |c| reached 1e-12 in 10 rounds and the merit its best,
+            // 20, in 12, and then it rose for the remaining 18 rounds. Once |c| has reached
+            // 1e-12, three rounds without a new best end the polish (it then fails
+            // polish_checked's test, as it would have after all 30). Before that the merit
+            // is not monotone: it rises while ρ is raised.
+            let mr = merit(cres, stat);
+            if mr < best_merit {
+                (best_merit, since_best) = (mr, 0);
+            } else if armed {
+                since_best += 1;
+                if since_best >= 3 {
+                    break;
+                }
+            }
+            armed |= cres <= 1e-12;
             if cres <= 1e-13 && stat <= 1e-10 {
                 break;
             }
