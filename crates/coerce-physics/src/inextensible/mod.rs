@@ -811,8 +811,9 @@ impl InextensibilityLayer {
     }
 
     /// Polishes and checks the KKT conditions of the full problem, adjusting the active set up
-    /// to three times (dropping negative multipliers, adding violated edges). `None` when the
-    /// check does not pass.
+    /// to three times after a converged polish (dropping negative multipliers, adding
+    /// violated edges). `None` when the check does not pass, or when a polish does not
+    /// converge.
     fn polish_checked(
         &self,
         xh: &[f64],
@@ -844,6 +845,13 @@ impl InextensibilityLayer {
             }
             if converged && violated.is_empty() && !(lam_min < -1e-12) {
                 return Some(p);
+            }
+            // An unconverged polish's multipliers and constraint values say little about
+            // which edges to drop or add: on 136 strongly stretched instances
+            // (`examples/inext_sweep.rs`) no adjustment after one ever led to a polish that
+            // passed, and each cost up to 30 rounds.
+            if !converged {
+                return None;
             }
             active = p.active.iter().copied().filter(|a| a.1 >= 0.0).collect();
             active.extend(violated.into_iter().map(|e| (e, 0.0)));
