@@ -13,6 +13,26 @@ fn layer_for(x: &[f64], f: &[[usize; 3]]) -> InextensibilityLayer {
     InextensibilityLayer::from_rest_mesh(x, f, 1.0, InextensibleParams::default()).unwrap()
 }
 
+/// The layer of a rest mesh (density 0.15) solved on every edge, and with the working set.
+fn every_edge_and_working_set(
+    x: &[f64],
+    f: &[[usize; 3]],
+) -> (InextensibilityLayer, InextensibilityLayer) {
+    let layer = |working_set| {
+        InextensibilityLayer::from_rest_mesh(
+            x,
+            f,
+            0.15,
+            InextensibleParams {
+                working_set,
+                ..Default::default()
+            },
+        )
+        .unwrap()
+    };
+    (layer(false), layer(true))
+}
+
 fn shirt_case(seed: u64) -> (InextensibilityLayer, Vec<f64>) {
     let g = tshirt(TShirtPreset::Coarse).unwrap();
     let topo = g.topology().unwrap();
@@ -490,19 +510,7 @@ fn regression_dual_residual_grew_until_the_iterate_was_nan_and_nan_was_returned(
         .collect();
     let g = tshirt(TShirtPreset::Paper).unwrap();
     assert_eq!(rh.len(), 3 * g.n_vertices);
-    let layer = |working_set| {
-        InextensibilityLayer::from_rest_mesh(
-            &g.pressed_flat_positions(),
-            &g.faces,
-            0.15,
-            InextensibleParams {
-                working_set,
-                ..Default::default()
-            },
-        )
-        .unwrap()
-    };
-    let (all, ws) = (layer(false), layer(true));
+    let (all, ws) = every_edge_and_working_set(&g.pressed_flat_positions(), &g.faces);
     let a = all.forward(&rh).unwrap();
     let b = ws.forward(&rh).unwrap();
     println!(
@@ -532,19 +540,7 @@ fn regression_dual_residual_grew_until_the_iterate_was_nan_and_nan_was_returned(
 fn regression_degenerate_polish_was_repeated_on_every_edge() {
     let nx = 25;
     let (x, f) = grid(nx, nx - 2, 0.55 / (nx - 1) as f64);
-    let layer = |working_set| {
-        InextensibilityLayer::from_rest_mesh(
-            &x,
-            &f,
-            0.15,
-            InextensibleParams {
-                working_set,
-                ..Default::default()
-            },
-        )
-        .unwrap()
-    };
-    let (all, ws) = (layer(false), layer(true));
+    let (all, ws) = every_edge_and_working_set(&x, &f);
     let rh = smooth_displacement(&x, 0.55, 0.3, 5);
     let a = all.forward(&rh).unwrap();
     let b = ws.forward(&rh).unwrap();
