@@ -832,8 +832,8 @@ impl InextensibilityLayer {
                 .filter(|&e| self.edge_vector(&p.x, e).1 > self.lmax[e] * (1.0 + 1e-13))
                 .collect();
             // (NaN compares false: a non-finite polish never passes)
-            let converged = p.constraint_residual <= 1e-12
-                && p.stationarity <= 1e-10
+            let converged = p.constraint_residual <= polish::CONSTRAINT_TOLERANCE
+                && p.stationarity <= polish::STATIONARITY_TOLERANCE
                 && p.x.iter().all(|v| v.is_finite());
             if std::env::var_os("COERCE_IPM_TRACE").is_some() {
                 eprintln!(

@@ -39,6 +39,11 @@ pub(crate) struct ActivePattern {
 /// start of a polish.
 pub(crate) const RHO: f64 = 1e4;
 
+/// A polish passes when `max |c_e|` (scaled) is at most this…
+pub(crate) const CONSTRAINT_TOLERANCE: f64 = 1e-12;
+/// …and its stationarity ([`Polished::stationarity`]) at most this.
+pub(crate) const STATIONARITY_TOLERANCE: f64 = 1e-10;
+
 /// The largest penalty a polish raises `ρ` to when its multipliers converge slowly.
 pub(crate) const RHO_MAX: f64 = 1e7;
 
@@ -177,7 +182,8 @@ impl InextensibilityLayer {
         let mut best = (f64::INFINITY, f64::INFINITY);
         // the best round so far by `merit` (1 where both of polish_checked's tests are just
         // met), and how many rounds since it
-        let merit = |cres: f64, stat: f64| (cres / 1e-12).max(stat / 1e-10);
+        let merit =
+            |cres: f64, stat: f64| (cres / CONSTRAINT_TOLERANCE).max(stat / STATIONARITY_TOLERANCE);
         let (mut best_merit, mut since_best, mut armed) = (f64::INFINITY, 0usize, false);
         let trace = std::env::var_os("COERCE_IPM_TRACE").is_some();
         for outer in 0..30 {
@@ -273,12 +279,12 @@ impl InextensibilityLayer {
                     break;
                 }
             }
-            armed |= cres <= 1e-12;
+            armed |= cres <= CONSTRAINT_TOLERANCE;
             if cres <= 1e-13 && stat <= 1e-10 {
                 break;
             }
             // the finish at the base penalty only has to meet `polish_checked`'s test
-            if finishing && cres <= 1e-12 && stat <= 1e-10 {
+            if finishing && cres <= CONSTRAINT_TOLERANCE && stat <= STATIONARITY_TOLERANCE {
                 break;
             }
             // a large ρ leaves round-off of about ρ·1e-16 in the multipliers, which the
