@@ -5,7 +5,7 @@
 //! plus polish factorizations, working-set rounds, how many cases were polished, time.
 //!
 //! ```text
-//! cargo run --release -p coerce-physics --example inext_sweep -- shirt [N]
+//! cargo run --release -p coerce-physics --example inext_sweep -- shirt [N [FIRST]]
 //! ```
 //!
 //! `AMPS=0.2,0.3,0.4` sets the amplitudes. The counts are deterministic, so the sweep also
@@ -22,6 +22,11 @@ fn main() {
         .nth(2)
         .and_then(|s| s.parse().ok())
         .unwrap_or(8);
+    // an optional third argument: the first seed (to rerun one case, e.g. `shirt 5 5`)
+    let first_seed: u64 = std::env::args()
+        .nth(3)
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(1);
     let amps: Vec<f64> = std::env::var("AMPS")
         .ok()
         .map(|s| s.split(',').filter_map(|a| a.parse().ok()).collect())
@@ -59,7 +64,7 @@ fn main() {
         }
     };
     let (mut factorizations, mut rounds, mut polished, mut seconds) = (0, 0, 0, 0.0);
-    for seed in 1..=n_seeds {
+    for seed in first_seed..=n_seeds {
         for &amp in &amps {
             let rh = smooth_displacement(&base, 0.55, amp, seed);
             let t0 = Instant::now();
@@ -86,7 +91,7 @@ fn main() {
     }
     println!(
         "{which}: {factorizations} factorizations, {rounds} rounds, {polished} of {} polished, {:.0} ms",
-        n_seeds as usize * amps.len(),
+        (n_seeds + 1 - first_seed.min(n_seeds + 1)) as usize * amps.len(),
         seconds * 1e3
     );
 }
