@@ -526,34 +526,95 @@ fn regression_dual_residual_grew_until_the_iterate_was_nan_and_nan_was_returned(
     assert!(d <= 1e-10, "objectives differ by {d:e}");
 }
 
-/// A strongly stretched 25 × 23 grid whose active set on the working set is degenerate: the
-/// polish cycles (an edge with a negative multiplier dropped, its neighbours then violated,
-/// added back…) and fails its check, so the answer is the interior point's. Until 2026-12-18
-/// such a working-set solve was thrown away and the problem solved again on every edge,
-/// where the interior point and the polish failed the same way: 508 polish factorizations
-/// and 10× the time. The tighter interior point's polish, on an unchanged active set, was
-/// also a repeat of the first. Now the working set's interior point is kept (every omitted
-/// edge is strictly feasible, so it is the optimum of the whole problem), a polish whose
-/// merit stops improving once its constraints hold ends early, and an unchanged active set
-/// is not polished twice.
+/// Central finite difference of `gr · r*` along `v` at `rh` (step `1e-6` of the size), and the
+/// relative error of the layer's vjp against it.
+fn directional_check(
+    layer: &InextensibilityLayer,
+    rh: &[f64],
+    gr: &[f64],
+    vjp: &[f64],
+    seed: u64,
+) -> f64 {
+    let v = random_vec(rh.len(), seed);
+    let hh = 1e-6 * coerce_physics::linalg::max_abs(rh);
+    let at = |sgn: f64| {
+        let r: Vec<f64> = rh.iter().zip(&v).map(|(a, b)| a + sgn * hh * b).collect();
+        dot(gr, &layer.forward(&r).unwrap().r_star)
+    };
+    let fd = (at(1.0) - at(-1.0)) / (2.0 * hh);
+    let rel = (dot(vjp, &v) - fd).abs() / fd.abs();
+    println!(
+        "directional derivative: vjp {:.8e}, central difference {fd:.8e}, relative error {rel:.1e}",
+        dot(vjp, &v)
+    );
+    rel
+}
+
+/// The interior point's dual residual grew as 1/μ in its last iterations (on this strongly
+/// stretched 25 × 23 grid from 1e-10 to 1e-7), because the Newton direction applied `W⁻²`,
+/// whose entries grow as 1/μ on active cones, to `W (λ \ d_s)`, which has O(1) components
+/// along the cone boundary that cancel. The interior point then stopped about 1e-6 above the
+/// optimum with the wrong weakly active edges, and the polish cycled and failed. Until
+/// 2026-12-18 this case ended unpolished, its derivative 0.6–0.8 % from a finite difference.
+/// Computing `W⁻¹ (λ \ d_s)` instead keeps the dual residual near 1e-13; the case polishes.
 #[test]
-fn regression_degenerate_polish_was_repeated_on_every_edge() {
+fn regression_dual_residual_grew_as_one_over_mu_and_the_polish_failed() {
     let nx = 25;
     let (x, f) = grid(nx, nx - 2, 0.55 / (nx - 1) as f64);
-    let (all, ws) = every_edge_and_working_set(&x, &f);
+    let layer = layer_for(&x, &f);
     let rh = smooth_displacement(&x, 0.55, 0.3, 5);
+    let sol = layer.forward(&rh).unwrap();
+    let c = layer.solve_clarabel(&rh, ConicForm::Quadratic).unwrap();
+    let (ours, theirs) = (sol.stats.objective, layer.objective(&c.r_star, &rh));
+    let dobj = (ours - theirs) / theirs;
+    println!(
+        "polished {}, {} + {} factorizations, interior-point dual residual {:.1e}, objective \
+         {ours:.15e}, Clarabel {theirs:.15e} ({dobj:.1e} relative)",
+        sol.stats.polished,
+        sol.stats.factorizations,
+        sol.stats.polish_factorizations,
+        sol.stats.dual_residual
+    );
+    assert!(sol.stats.polished, "{:?}", sol.stats);
+    assert!(sol.stats.dual_residual <= 1e-11, "{:?}", sol.stats);
+    assert!(sol.stats.max_violation <= 1e-9, "{:?}", sol.stats);
+    assert!(dobj <= 1e-8, "objective {dobj:e} above Clarabel's");
+    let gr = random_vec(rh.len(), 77);
+    let rel = directional_check(&layer, &rh, &gr, &sol.vjp(&gr).unwrap(), 78);
+    assert!(rel <= 1e-6, "{rel:e}");
+}
+
+/// A strongly stretched 55 × 53 grid whose active set on the working set is degenerate even
+/// with an accurate interior point: the polish cycles (an edge with a negative multiplier
+/// dropped, its neighbours then violated, added back…) and fails its check, so the answer is
+/// the interior point's. Until 2026-12-18 such a working-set solve was thrown away and the
+/// problem solved again on every edge, where the interior point and the polish failed the
+/// same way, at 10× the time (first seen on a 25 × 23 grid, which now polishes: see the test
+/// above). Now the working set's interior point is kept (every omitted edge is strictly
+/// feasible, so it is the optimum of the whole problem), a polish whose merit stops improving
+/// once its constraints hold ends early, and an unchanged active set is not polished twice.
+#[test]
+fn regression_degenerate_polish_was_repeated_on_every_edge() {
+    let nx = 55;
+    let (x, f) = grid(nx, nx - 2, 0.55 / (nx - 1) as f64);
+    let (all, ws) = every_edge_and_working_set(&x, &f);
+    let rh = smooth_displacement(&x, 0.55, 0.2, 5);
     let a = all.forward(&rh).unwrap();
     let b = ws.forward(&rh).unwrap();
+    let c = ws.solve_clarabel(&rh, ConicForm::Quadratic).unwrap();
+    let theirs = ws.objective(&c.r_star, &rh);
     let scale = coerce_physics::linalg::max_abs(&rh);
     let dx = max_abs_diff(&a.r_star, &b.r_star);
     let dobj = (a.stats.objective - b.stats.objective).abs() / a.stats.objective;
+    let dref = (b.stats.objective - theirs) / theirs;
     let gr = random_vec(rh.len(), 77);
     let (ga, gb) = (a.vjp(&gr).unwrap(), b.vjp(&gr).unwrap());
     let dg = max_abs_diff(&ga, &gb) / coerce_physics::linalg::max_abs(&ga);
     println!(
         "every edge: polished {}, {} polish factorizations, objective {:.15e}; working set: \
          polished {}, {} rounds on {} of {} edges, {} polish factorizations, objective \
-         {:.15e}; |Δr*| {dx:.1e} of {scale:.2}, objective {dobj:.1e}, vjp {dg:.1e} relative",
+         {:.15e} ({dref:.1e} from Clarabel's); |Δr*| {dx:.1e} of {scale:.2}, objective \
+         {dobj:.1e}, vjp {dg:.1e} relative",
         a.stats.polished,
         a.stats.polish_factorizations,
         a.stats.objective,
@@ -564,23 +625,6 @@ fn regression_degenerate_polish_was_repeated_on_every_edge() {
         b.stats.polish_factorizations,
         b.stats.objective
     );
-    // Central finite difference of gr · r* along a random direction. At a degenerate active
-    // set the projection is barely differentiable, and the interior point's derivative (its
-    // Newton matrix at the last iterate) is an approximation: both solves' read 0.6–0.8 %
-    // from the finite difference (4.871 and 4.883 against 4.842 at h = 1e-6 of the size).
-    let v = random_vec(rh.len(), 78);
-    let hh = 1e-6 * scale;
-    let at = |sgn: f64| {
-        let r: Vec<f64> = rh.iter().zip(&v).map(|(a, b)| a + sgn * hh * b).collect();
-        dot(&gr, &ws.forward(&r).unwrap().r_star)
-    };
-    let fd = (at(1.0) - at(-1.0)) / (2.0 * hh);
-    let rel_fd = (dot(&gb, &v) - fd).abs() / fd.abs();
-    println!(
-        "directional derivative: vjp {:.8e}, central difference {fd:.8e}, relative error {rel_fd:.1e}",
-        dot(&gb, &v)
-    );
-    assert!(rel_fd <= 2e-2, "{rel_fd:e}");
     // the case this is about: a polish that fails on the working set
     assert!(!b.stats.polished, "no longer degenerate: {:?}", b.stats);
     // kept on the working set, not solved again on every edge
@@ -590,11 +634,15 @@ fn regression_degenerate_polish_was_repeated_on_every_edge() {
         "{:?}",
         b.stats
     );
-    assert!(b.stats.polish_factorizations <= 200, "{:?}", b.stats);
-    // and the same optimum, and nearly the same derivative, as the interior point on every
-    // edge (both approximate at this degenerate point, see above)
+    assert!(b.stats.polish_factorizations <= 250, "{:?}", b.stats);
+    // the optimum: Clarabel's, and the interior point's on every edge
     assert!(b.stats.max_violation <= 1e-9, "{:?}", b.stats);
-    assert!(dobj <= 1e-7, "objectives differ by {dobj:e}");
+    assert!(dref.abs() <= 1e-8, "objective {dref:e} from Clarabel's");
+    assert!(dobj <= 1e-8, "objectives differ by {dobj:e}");
     assert!(dx <= 1e-6 * scale, "r* differs by {dx:e}");
+    // At a degenerate active set the projection is barely differentiable, and the interior
+    // point's derivative (its Newton matrix at the last iterate) approximates it.
     assert!(dg <= 1e-2, "derivatives differ by {dg:e}");
+    let rel = directional_check(&ws, &rh, &gr, &gb, 78);
+    assert!(rel <= 2e-2, "{rel:e}");
 }

@@ -185,18 +185,17 @@ impl InextensibilityLayer {
         work: &mut Work,
     ) -> (Vec<f64>, Vec<V4>, Vec<V4>) {
         let m = self.edges.len();
-        // t_e = r_z + W (λ \ d_s);  u_e = W⁻² t_e
+        // u_e = W⁻² (r_z + W (λ \ d_s)) = W⁻² r_z + W⁻¹ (λ \ d_s), and the second form is the
+        // one computed: W⁻²'s entries grow as 1/μ on active cones, where W (λ \ d_s) (about
+        // −s in the predictor) has O(1) components along the cone boundary that W⁻² would
+        // cancel, leaving errors of about ε/μ in u and so in the dual residual; W⁻¹'s entries
+        // grow only as 1/√μ, and r_z is small.
         let mut wl = Vec::with_capacity(m);
         let mut u = Vec::with_capacity(m);
         for e in 0..m {
-            let y = nt[e].apply(&cone::inv_circ(&lambda[e], &ds[e]));
-            let t = [
-                res.rz[e][0] + y[0],
-                res.rz[e][1] + y[1],
-                res.rz[e][2] + y[2],
-                res.rz[e][3] + y[3],
-            ];
-            u.push(nt[e].apply_inv_sq(&t));
+            let y = nt[e].apply_inv(&cone::inv_circ(&lambda[e], &ds[e]));
+            let a = nt[e].apply_inv_sq(&res.rz[e]);
+            u.push([a[0] + y[0], a[1] + y[1], a[2] + y[2], a[3] + y[3]]);
             wl.push(y);
         }
         let mut dx: Vec<f64> = res.rx.iter().map(|v| -v).collect();
@@ -218,13 +217,20 @@ impl InextensibilityLayer {
                 -(dx[3 * i + 1] - dx[3 * j + 1]),
                 -(dx[3 * i + 2] - dx[3 * j + 2]),
             ];
+            // Δz = W⁻² (A Δx + r_z) + W⁻¹ (λ \ d_s), for the same reason as u
             let t = [
-                adx[0] + res.rz[e][0] + wl[e][0],
-                adx[1] + res.rz[e][1] + wl[e][1],
-                adx[2] + res.rz[e][2] + wl[e][2],
-                adx[3] + res.rz[e][3] + wl[e][3],
+                adx[0] + res.rz[e][0],
+                adx[1] + res.rz[e][1],
+                adx[2] + res.rz[e][2],
+                adx[3] + res.rz[e][3],
             ];
-            dz.push(nt[e].apply_inv_sq(&t));
+            let a = nt[e].apply_inv_sq(&t);
+            dz.push([
+                a[0] + wl[e][0],
+                a[1] + wl[e][1],
+                a[2] + wl[e][2],
+                a[3] + wl[e][3],
+            ]);
             // Δs = W(λ\d_s) − W²Δz = −r_z − AΔx, taken in the form that keeps the primal
             // equation exact instead of cancelling W² against W⁻².
             dsv.push([
@@ -291,10 +297,10 @@ impl InextensibilityLayer {
             }
             let merit = res.pres.max(res.dres).max(res.mu);
             let best_merit = best.as_ref().map_or(f64::INFINITY, |b| b.0);
-            // Past the normal equations' accuracy floor the dual residual can grow again while
-            // the gap shrinks (seen on a network prediction: 4e-8 → 0.5 over nine iterations,
-            // then NaN). Once it has grown a hundredfold past a good iterate, that iterate is
-            // what the polish gets.
+            // The dual residual can grow again while the gap shrinks (seen on a network
+            // prediction: 4e-8 → 0.5 over nine iterations, then NaN; until 2026-12-18 it grew
+            // as 1/μ on every strongly stretched instance, see `newton_direction`). Once it has
+            // grown a hundredfold past a good iterate, that iterate is what the polish gets.
             if best_merit <= FLOOR_MERIT && merit > 100.0 * best_merit {
                 if trace {
                     eprintln!(
@@ -317,8 +323,9 @@ impl InextensibilityLayer {
                     },
                 ));
             }
-            // The dual residual has a floor near 1e-9..1e-7 in this normal-equation form; the
-            // active-set polish restores stationarity, so it is only bounded loosely here.
+            // The dual residual stays near 1e-13 (it had a floor of 1e-9 to 1e-7 before the
+            // cancellation-free direction of 2026-12-18); the active-set polish restores
+            // stationarity exactly, so it is only bounded loosely here.
             if res.pres <= tol && res.dres <= 1e3 * tol && res.mu <= gap_tol {
                 return Ok(IpmState {
                     x,

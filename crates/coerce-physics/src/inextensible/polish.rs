@@ -1,8 +1,9 @@
 //! Polishing the interior-point solution on its active set, and the exact derivative there.
 //!
 //! The interior-point method stops once it has identified the active set (edges whose dual
-//! `z_e₀` exceeds their slack margin), at a gap of about 1e-9, where normal-equation methods
-//! reach their accuracy floor. Polishing then solves the equality-constrained problem
+//! `z_e₀` exceeds their slack margin), at a gap of about 1e-9: its last iterations would each
+//! cost a factorization of the mesh's matrix and still leave the optimum to about the gap.
+//! Polishing then solves the equality-constrained problem
 //!
 //! ```text
 //! min ½ (x − x̂)ᵀ P (x − x̂)   s.t.  c_e(x) = ‖x_i − x_j‖ − l_e^max = 0,  e ∈ A,
