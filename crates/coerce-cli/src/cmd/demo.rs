@@ -532,8 +532,9 @@ fn pipeline(
         Mode::Inextensible => families.inextensible,
         _ => families.quasistatic,
     });
-    // the baseline's quasistatic postprocess at every μ of Table 3
-    let mus = if families.quasistatic {
+    // the baseline's quasistatic postprocess at every μ of Table 3 (its rows, and Fig. 7,
+    // belong to the quasistatic family)
+    let postprocess_mus = if families.quasistatic {
         mus
     } else {
         Vec::new()
@@ -583,7 +584,7 @@ fn pipeline(
     }
     // the baseline with the quasistatic postprocess at every μ of the table
     let mut post_only: Vec<(f64, Vec<Row>)> = Vec::new();
-    for &m in &mus {
+    for &m in &postprocess_mus {
         let rows = if m == a.mu {
             runs[0].rows.clone()
         } else {
@@ -859,11 +860,13 @@ fn pipeline(
             .collect();
         draw_strip_with(&cam, &bx, body.faces(), &g.faces, &paints)?
             .save_png(&a.out.join("test0_closeup.png"))?;
-        if full {
+        if full && !postprocess_mus.is_empty() {
             // Fig. 7: the quasistatic postprocess of the baseline at each μ, beside the truth
+            // (not drawn under `--only inextensible`: until 2026-12-18 it was, with the truth
+            // alone)
             let mut sweep: Vec<(Vec<f64>, String)> =
                 vec![(test.r_t[..3 * n].to_vec(), "ground truth".into())];
-            for &m in &mus {
+            for &m in &postprocess_mus {
                 sweep.push((qs_l.apply(&base_pred, &Mu::Global(m))?, format!("μ = {m}")));
             }
             let items: Vec<(&[f64], Vec<[f32; 3]>)> =

@@ -726,10 +726,7 @@ impl InextensibilityLayer {
         z0: Vec<f64>,
     ) -> (Vec<cone::Nt>, Vec<f64>) {
         let m = self.edges.len();
-        let mut pos = vec![usize::MAX; m];
-        for (k, &e) in ws.iter().enumerate() {
-            pos[e] = k;
-        }
+        let pos = self.positions_in(ws);
         let mut nt_full = Vec::with_capacity(m);
         let mut z_full = vec![0.0; m];
         for e in 0..m {
@@ -745,6 +742,16 @@ impl InextensibilityLayer {
             }
         }
         (nt_full, z_full)
+    }
+
+    /// For every edge of this layer, its position in the working set `ws` (edge indices of
+    /// this layer), or `usize::MAX` where it is not in it.
+    fn positions_in(&self, ws: &[usize]) -> Vec<usize> {
+        let mut pos = vec![usize::MAX; self.edges.len()];
+        for (k, &e) in ws.iter().enumerate() {
+            pos[e] = k;
+        }
+        pos
     }
 
     /// Adds to the working set the `violated` edges, the edges between vertices of their
@@ -782,10 +789,7 @@ impl InextensibilityLayer {
         ws: &[usize],
         tau: f64,
     ) -> ipm::IpmState {
-        let mut pos = vec![usize::MAX; self.edges.len()];
-        for (k, &e) in pws.iter().enumerate() {
-            pos[e] = k;
-        }
+        let pos = self.positions_in(pws);
         let (mut sv, mut zv) = (Vec::with_capacity(ws.len()), Vec::with_capacity(ws.len()));
         for &e in ws {
             if pos[e] != usize::MAX {
