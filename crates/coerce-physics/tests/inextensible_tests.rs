@@ -584,6 +584,37 @@ fn regression_dual_residual_grew_as_one_over_mu_and_the_polish_failed() {
     assert!(rel <= 1e-6, "{rel:e}");
 }
 
+/// A strongly stretched 55 × 53 grid where most edges of a region end active, so that their
+/// constraints are dependent and the multipliers are not unique: the polish met its constraints
+/// (|c| 5e-13) but its augmented-Lagrangian multipliers left a stationarity of 5.3e-8, short of
+/// 1e-10, and until 2026-12-18 the answer was the interior point's. A non-negative
+/// least-squares refit of the multipliers at the polished point certifies it.
+#[test]
+fn regression_dependent_active_constraints_left_the_polish_short_of_stationarity() {
+    let nx = 55;
+    let (x, f) = grid(nx, nx - 2, 0.55 / (nx - 1) as f64);
+    let layer = layer_for(&x, &f);
+    let rh = smooth_displacement(&x, 0.55, 0.2, 5);
+    let sol = layer.forward(&rh).unwrap();
+    let c = layer.solve_clarabel(&rh, ConicForm::Quadratic).unwrap();
+    let (ours, theirs) = (sol.stats.objective, layer.objective(&c.r_star, &rh));
+    let dobj = (ours - theirs) / theirs;
+    let lam = sol.multipliers();
+    let lam_min = lam.iter().cloned().fold(f64::INFINITY, f64::min);
+    println!(
+        "polished {}, {} polish factorizations, kkt residual {:.1e}, smallest multiplier \
+         {lam_min:.1e}, objective {ours:.15e}, Clarabel {theirs:.15e} ({dobj:.1e} relative)",
+        sol.stats.polished, sol.stats.polish_factorizations, sol.stats.kkt_residual
+    );
+    assert!(sol.stats.polished, "{:?}", sol.stats);
+    assert!(lam_min >= 0.0, "{lam_min:e}");
+    assert!(sol.stats.max_violation <= 1e-9, "{:?}", sol.stats);
+    assert!(dobj.abs() <= 1e-8, "objective {dobj:e} from Clarabel's");
+    let gr = random_vec(rh.len(), 77);
+    let rel = directional_check(&layer, &rh, &gr, &sol.vjp(&gr).unwrap(), 78);
+    assert!(rel <= 1e-2, "{rel:e}");
+}
+
 /// A strongly stretched 55 × 53 grid whose active set on the working set is degenerate even
 /// with an accurate interior point: the polish cycles (an edge with a negative multiplier
 /// dropped, its neighbours then violated, added back…) and fails its check, so the answer is
@@ -598,7 +629,7 @@ fn regression_degenerate_polish_was_repeated_on_every_edge() {
     let nx = 55;
     let (x, f) = grid(nx, nx - 2, 0.55 / (nx - 1) as f64);
     let (all, ws) = every_edge_and_working_set(&x, &f);
-    let rh = smooth_displacement(&x, 0.55, 0.2, 5);
+    let rh = smooth_displacement(&x, 0.55, 0.3, 5);
     let a = all.forward(&rh).unwrap();
     let b = ws.forward(&rh).unwrap();
     let c = ws.solve_clarabel(&rh, ConicForm::Quadratic).unwrap();

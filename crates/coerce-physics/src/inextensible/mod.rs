@@ -834,7 +834,21 @@ impl InextensibilityLayer {
         // each adjustment restarts from the previous polish, which is nearer than x0
         let mut start = x0.to_vec();
         for _ in 0..4 {
-            let p = self.polish(xh, &start, active.clone(), work).ok()?;
+            let mut p = self.polish(xh, &start, active.clone(), work).ok()?;
+            // Constraints that hold with multipliers that do not (yet) make the point
+            // stationary: where the active edges are dependent the multipliers are not
+            // unique and the augmented Lagrangian converges to them slowly; a non-negative
+            // least-squares fit can certify the point (on a strongly stretched 55 × 53 grid,
+            // stationarity 5.3e-8 → 5.1e-13 with every multiplier positive).
+            if p.constraint_residual <= polish::CONSTRAINT_TOLERANCE
+                && p.stationarity > polish::STATIONARITY_TOLERANCE
+            {
+                let before = p.stationarity;
+                let after = self.refit_multipliers(xh, &mut p);
+                if std::env::var_os("COERCE_IPM_TRACE").is_some() {
+                    eprintln!("refit multipliers: stationarity {before:.1e} -> {after:.1e}");
+                }
+            }
             let lam_min = p.active.iter().map(|a| a.1).fold(f64::INFINITY, f64::min);
             let in_set: std::collections::HashSet<usize> = p.active.iter().map(|a| a.0).collect();
             let violated: Vec<usize> = (0..self.edges.len())

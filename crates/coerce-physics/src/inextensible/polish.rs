@@ -45,6 +45,10 @@ pub(crate) const CONSTRAINT_TOLERANCE: f64 = 1e-12;
 /// …and its stationarity ([`Polished::stationarity`]) at most this.
 pub(crate) const STATIONARITY_TOLERANCE: f64 = 1e-10;
 
+/// Passes of [`InextensibilityLayer::refit_multipliers`] (each fixes the negative multipliers
+/// at zero and fits the others again).
+pub(crate) const REFIT_PASSES: usize = 6;
+
 /// The largest penalty a polish raises `ρ` to when its multipliers converge slowly.
 pub(crate) const RHO_MAX: f64 = 1e7;
 
@@ -316,6 +320,139 @@ impl InextensibilityLayer {
             constraint_residual: best.0,
             stationarity: best.1,
         })
+    }
+
+    /// Refits the multipliers of a polish whose constraints hold but whose stationarity does
+    /// not, keeping them non-negative: where the active constraints are dependent (most edges
+    /// of a region active, Fig. 11 at scale) they are not unique, the augmented Lagrangian
+    /// converges to them slowly, and the least-squares fit may pick negative ones where
+    /// non-negative ones exist. Each pass fits `min ‖Cᵀλ + P(x − x̂)‖` over the free
+    /// multipliers by CGLS (from the current ones: the minimum-norm correction), then fixes
+    /// the negative ones at zero; up to [`REFIT_PASSES`] passes. The multipliers are replaced
+    /// when the result is non-negative and more stationary. Returns the stationarity.
+    pub(crate) fn refit_multipliers(&self, xh: &[f64], p: &mut Polished) -> f64 {
+        let dirs: Vec<[f64; 3]> = p
+            .active
+            .iter()
+            .map(|&(e, _)| self.edge_dir(&p.x, e).0)
+            .collect();
+        let mut lam: Vec<f64> = p.active.iter().map(|a| a.1.max(0.0)).collect();
+        let mut free = vec![true; lam.len()];
+        let mut stat = f64::INFINITY;
+        for _ in 0..REFIT_PASSES {
+            let trial: Vec<(usize, f64)> =
+                p.active.iter().zip(&lam).map(|(a, &l)| (a.0, l)).collect();
+            let (r0, _, pmax) = self.al_gradient(xh, &p.x, &trial, 0.0);
+            let (delta, res) = self.cgls(&p.active, &dirs, &free, &r0, 1e-13 * (1.0 + pmax));
+            for (l, d) in lam.iter_mut().zip(&delta) {
+                *l += d;
+            }
+            stat = res / (1.0 + pmax);
+            let mut negative = false;
+            for (l, f) in lam.iter_mut().zip(free.iter_mut()) {
+                if *l < 0.0 {
+                    *l = 0.0;
+                    *f = false;
+                    negative = true;
+                }
+            }
+            if !negative {
+                break;
+            }
+            stat = f64::INFINITY; // clipped: not the fitted residual any more
+        }
+        if stat < p.stationarity {
+            for ((_, l), v) in p.active.iter_mut().zip(&lam) {
+                *l = *v;
+            }
+            p.stationarity = stat;
+        }
+        p.stationarity
+    }
+
+    /// CGLS for `min ‖Cᵀδ + r0‖` over the multipliers marked `free` (the others stay zero),
+    /// from δ = 0, until `‖Cᵀδ + r0‖∞ ≤ tol` or 2000 iterations. Returns the best δ seen and
+    /// its residual (∞-norm).
+    fn cgls(
+        &self,
+        active: &[(usize, f64)],
+        dirs: &[[f64; 3]],
+        free: &[bool],
+        r0: &[f64],
+        tol: f64,
+    ) -> (Vec<f64>, f64) {
+        let ct = |v: &[f64]| {
+            let mut out = vec![0.0; 3 * self.n];
+            for (k, &(e, _)) in active.iter().enumerate() {
+                let [i, j] = self.edges[e];
+                for a in 0..3 {
+                    out[3 * i + a] += v[k] * dirs[k][a];
+                    out[3 * j + a] -= v[k] * dirs[k][a];
+                }
+            }
+            out
+        };
+        let c = |u: &[f64]| -> Vec<f64> {
+            active
+                .iter()
+                .enumerate()
+                .map(|(k, &(e, _))| {
+                    if !free[k] {
+                        return 0.0;
+                    }
+                    let [i, j] = self.edges[e];
+                    (0..3)
+                        .map(|a| dirs[k][a] * (u[3 * i + a] - u[3 * j + a]))
+                        .sum()
+                })
+                .collect()
+        };
+        let mut delta = vec![0.0; active.len()];
+        let mut r: Vec<f64> = r0.iter().map(|v| -v).collect();
+        let mut sv = c(&r);
+        let mut q = sv.clone();
+        let mut gamma: f64 = sv.iter().map(|v| v * v).sum();
+        let (mut best, mut best_delta) = (max_abs(r0), delta.clone());
+        let mut since_best = 0;
+        for it in 0..2000 {
+            // converged, or 100 iterations without a new best (the floor, or a residual that
+            // Cᵀ's range cannot reach)
+            if best <= tol || since_best >= 100 {
+                if std::env::var_os("COERCE_IPM_TRACE").is_some() {
+                    eprintln!("cgls: {it} iterations, residual {best:.1e}");
+                }
+                break;
+            }
+            since_best += 1;
+            let t = ct(&q);
+            let tt: f64 = t.iter().map(|v| v * v).sum();
+            if !(tt > 0.0) {
+                break;
+            }
+            let alpha = gamma / tt;
+            for (d, qk) in delta.iter_mut().zip(&q) {
+                *d += alpha * qk;
+            }
+            for (ri, ti) in r.iter_mut().zip(&t) {
+                *ri -= alpha * ti;
+            }
+            let rn = max_abs(&r);
+            if rn < 0.9 * best {
+                since_best = 0;
+            }
+            if rn < best {
+                best = rn;
+                best_delta.clone_from(&delta);
+            }
+            sv = c(&r);
+            let gnew: f64 = sv.iter().map(|v| v * v).sum();
+            let beta = gnew / gamma;
+            gamma = gnew;
+            for (qk, sk) in q.iter_mut().zip(&sv) {
+                *qk = sk + beta * *qk;
+            }
+        }
+        (best_delta, best)
     }
 
     /// `y = Z (Zᵀ H Z)⁻¹ Zᵀ g` at a polished point, by augmented-Lagrangian iterations with
