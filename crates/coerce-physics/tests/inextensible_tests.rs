@@ -550,6 +550,22 @@ fn directional_check(
     rel
 }
 
+/// A grid sheet of `nx × (nx − 2)` vertices and the sweep's smooth displacement of it
+/// (`examples/inext_sweep.rs`: wavelength 0.55, amplitude `amp`, seed 5): rest positions,
+/// faces, prediction.
+fn stretched_grid(nx: usize, amp: f64) -> (Vec<f64>, Vec<[usize; 3]>, Vec<f64>) {
+    let (x, f) = grid(nx, nx - 2, 0.55 / (nx - 1) as f64);
+    let rh = smooth_displacement(&x, 0.55, amp, 5);
+    (x, f, rh)
+}
+
+/// Clarabel's objective on the same instance, and ours relative to it.
+fn against_clarabel(layer: &InextensibilityLayer, rh: &[f64], ours: f64) -> (f64, f64) {
+    let c = layer.solve_clarabel(rh, ConicForm::Quadratic).unwrap();
+    let theirs = layer.objective(&c.r_star, rh);
+    (theirs, (ours - theirs) / theirs)
+}
+
 /// The interior point's dual residual grew as 1/μ in its last iterations (on this strongly
 /// stretched 25 × 23 grid from 1e-10 to 1e-7), because the Newton direction applied `W⁻²`,
 /// whose entries grow as 1/μ on active cones, to `W (λ \ d_s)`, which has O(1) components
@@ -559,14 +575,11 @@ fn directional_check(
 /// Computing `W⁻¹ (λ \ d_s)` instead keeps the dual residual near 1e-13; the case polishes.
 #[test]
 fn regression_dual_residual_grew_as_one_over_mu_and_the_polish_failed() {
-    let nx = 25;
-    let (x, f) = grid(nx, nx - 2, 0.55 / (nx - 1) as f64);
+    let (x, f, rh) = stretched_grid(25, 0.3);
     let layer = layer_for(&x, &f);
-    let rh = smooth_displacement(&x, 0.55, 0.3, 5);
     let sol = layer.forward(&rh).unwrap();
-    let c = layer.solve_clarabel(&rh, ConicForm::Quadratic).unwrap();
-    let (ours, theirs) = (sol.stats.objective, layer.objective(&c.r_star, &rh));
-    let dobj = (ours - theirs) / theirs;
+    let ours = sol.stats.objective;
+    let (theirs, dobj) = against_clarabel(&layer, &rh, ours);
     println!(
         "polished {}, {} + {} factorizations, interior-point dual residual {:.1e}, objective \
          {ours:.15e}, Clarabel {theirs:.15e} ({dobj:.1e} relative)",
@@ -591,14 +604,11 @@ fn regression_dual_residual_grew_as_one_over_mu_and_the_polish_failed() {
 /// least-squares refit of the multipliers at the polished point certifies it.
 #[test]
 fn regression_dependent_active_constraints_left_the_polish_short_of_stationarity() {
-    let nx = 55;
-    let (x, f) = grid(nx, nx - 2, 0.55 / (nx - 1) as f64);
+    let (x, f, rh) = stretched_grid(55, 0.2);
     let layer = layer_for(&x, &f);
-    let rh = smooth_displacement(&x, 0.55, 0.2, 5);
     let sol = layer.forward(&rh).unwrap();
-    let c = layer.solve_clarabel(&rh, ConicForm::Quadratic).unwrap();
-    let (ours, theirs) = (sol.stats.objective, layer.objective(&c.r_star, &rh));
-    let dobj = (ours - theirs) / theirs;
+    let ours = sol.stats.objective;
+    let (theirs, dobj) = against_clarabel(&layer, &rh, ours);
     let lam = sol.multipliers();
     let lam_min = lam.iter().cloned().fold(f64::INFINITY, f64::min);
     println!(
@@ -626,18 +636,14 @@ fn regression_dependent_active_constraints_left_the_polish_short_of_stationarity
 /// once its constraints hold ends early, and an unchanged active set is not polished twice.
 #[test]
 fn regression_degenerate_polish_was_repeated_on_every_edge() {
-    let nx = 55;
-    let (x, f) = grid(nx, nx - 2, 0.55 / (nx - 1) as f64);
+    let (x, f, rh) = stretched_grid(55, 0.3);
     let (all, ws) = every_edge_and_working_set(&x, &f);
-    let rh = smooth_displacement(&x, 0.55, 0.3, 5);
     let a = all.forward(&rh).unwrap();
     let b = ws.forward(&rh).unwrap();
-    let c = ws.solve_clarabel(&rh, ConicForm::Quadratic).unwrap();
-    let theirs = ws.objective(&c.r_star, &rh);
+    let (_, dref) = against_clarabel(&ws, &rh, b.stats.objective);
     let scale = coerce_physics::linalg::max_abs(&rh);
     let dx = max_abs_diff(&a.r_star, &b.r_star);
     let dobj = (a.stats.objective - b.stats.objective).abs() / a.stats.objective;
-    let dref = (b.stats.objective - theirs) / theirs;
     let gr = random_vec(rh.len(), 77);
     let (ga, gb) = (a.vjp(&gr).unwrap(), b.vjp(&gr).unwrap());
     let dg = max_abs_diff(&ga, &gb) / coerce_physics::linalg::max_abs(&ga);
