@@ -323,8 +323,8 @@ impl InextensibilityLayer {
                     },
                 ));
             }
-            // The dual residual stays near 1e-13 (it had a floor of 1e-9 to 1e-7 before the
-            // cancellation-free direction of 2026-12-18); the active-set polish restores
+            // The dual residual stays below about 1e-11 (it had a floor of 1e-9 to 1e-7 before
+            // the cancellation-free direction of 2026-12-18); the active-set polish restores
             // stationarity exactly, so it is only bounded loosely here.
             if res.pres <= tol && res.dres <= 1e3 * tol && res.mu <= gap_tol {
                 return Ok(IpmState {

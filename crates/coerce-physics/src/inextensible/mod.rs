@@ -39,9 +39,10 @@ use std::sync::OnceLock;
 use std::time::Instant;
 
 /// The tightest tolerance the interior point resumes to when polishes fail; its answer then
-/// is the interior point's. 1e-10 until 2026-12-18, when the dual residual still grew as 1/μ
-/// (see `ipm::newton_direction`): with it at 1e-13, 1e-12 is reached, and on strong
-/// stretches of the `paper` shirt 40 of 40 polished instead of 39 (32 before the fix).
+/// is the interior point's. 1e-10 until 2026-12-18, while the dual residual still grew as 1/μ
+/// in the last iterations (see the Newton direction in `ipm.rs`); now that it stays below
+/// about 1e-11 down to μ = 1e-11, resuming to 1e-12 pays: on strong stretches of the `paper`
+/// shirt 40 of 40 polish, against 39 stopping at 1e-10 (and 32 before the fix).
 pub const TIGHTEST_TOLERANCE: f64 = 1e-12;
 
 /// Parameters of the inextensibility projection.
@@ -52,8 +53,8 @@ pub struct InextensibleParams {
     /// Primal residual tolerance of the interior-point phase (scaled units; the dual residual
     /// is allowed 1000×). The active-set polish then takes the solution to machine precision;
     /// where it cannot certify the KKT conditions, the interior point resumes 100× tighter
-    /// (down to [`TIGHTEST_TOLERANCE`]). Default 1e-8. At 1e-6 the bench instances and a `paper`-shirt network
-    /// prediction need two or three fewer interior-point iterations, but the active set is
+    /// (down to [`TIGHTEST_TOLERANCE`]). Default 1e-8. At 1e-6 the bench instances and a
+    /// `paper`-shirt network prediction need two or three fewer interior-point iterations, but the active set is
     /// identified less reliably: on the coarse test shirt four polish attempts failed before
     /// the interior point had to resume, and on the prediction three were needed (2026-12-17).
     pub tolerance: f64,
