@@ -45,6 +45,11 @@ use std::time::Instant;
 /// shirt 40 of 40 polish, against 39 stopping at 1e-10 (and 32 before the fix).
 pub const TIGHTEST_TOLERANCE: f64 = 1e-12;
 
+/// The multiplier refit of a polish is tried only where its stationarity is at most this
+/// (the case it certifies started at 5.3e-8; an augmented Lagrangian that ends far from
+/// stationary has not found the point, whatever its multipliers).
+const REFIT_BELOW: f64 = 1e-5;
+
 /// Parameters of the inextensibility projection.
 #[derive(Clone, Debug)]
 pub struct InextensibleParams {
@@ -843,6 +848,7 @@ impl InextensibilityLayer {
             // stationarity 5.3e-8 → 5.1e-13 with every multiplier positive).
             if p.constraint_residual <= polish::CONSTRAINT_TOLERANCE
                 && p.stationarity > polish::STATIONARITY_TOLERANCE
+                && p.stationarity <= REFIT_BELOW
             {
                 let before = p.stationarity;
                 let after = self.refit_multipliers(xh, &mut p);

@@ -49,6 +49,11 @@ pub(crate) const STATIONARITY_TOLERANCE: f64 = 1e-10;
 /// at zero and fits the others again).
 pub(crate) const REFIT_PASSES: usize = 6;
 
+/// At most this many CGLS iterations per pass of the multiplier refit: the case that needed
+/// it converged in 150 (a few ms on the 55 × 53 grid), and fits that cannot succeed stall
+/// within about 130.
+pub(crate) const CGLS_MAX_ITERATIONS: usize = 500;
+
 /// The largest penalty a polish raises `ρ` to when its multipliers converge slowly.
 pub(crate) const RHO_MAX: f64 = 1e7;
 
@@ -371,8 +376,9 @@ impl InextensibilityLayer {
     }
 
     /// CGLS for `min ‖Cᵀδ + r0‖` over the multipliers marked `free` (the others stay zero),
-    /// from δ = 0, until `‖Cᵀδ + r0‖∞ ≤ tol` or 2000 iterations. Returns the best δ seen and
-    /// its residual (∞-norm).
+    /// from δ = 0, until `‖Cᵀδ + r0‖∞ ≤ tol`, 100 iterations without a tenth off the best
+    /// residual, or [`CGLS_MAX_ITERATIONS`]. Returns the best δ seen and its residual
+    /// (∞-norm).
     fn cgls(
         &self,
         active: &[(usize, f64)],
@@ -414,7 +420,7 @@ impl InextensibilityLayer {
         let mut gamma: f64 = sv.iter().map(|v| v * v).sum();
         let (mut best, mut best_delta) = (max_abs(r0), delta.clone());
         let mut since_best = 0;
-        for it in 0..2000 {
+        for it in 0..CGLS_MAX_ITERATIONS {
             // converged, or 100 iterations without a new best (the floor, or a residual that
             // Cᵀ's range cannot reach)
             if best <= tol || since_best >= 100 {
