@@ -9,10 +9,12 @@
 //! ```
 //!
 //! `AMPS=0.2,0.3,0.4` sets the amplitudes. The counts are deterministic, so the sweep also
-//! compares builds on a busy machine.
+//! compares builds on a busy machine. `CLARABEL=1` also solves every case with Clarabel (the
+//! tests' reference, 1–2 s a case) and prints our objective relative to its, and the extremes.
 use coerce_mesh::garment::{tshirt, TShirtPreset};
 use coerce_mesh::{RestState, Topology};
 use coerce_physics::bench::{grid_sheet, smooth_displacement};
+use coerce_physics::inextensible::reference::ConicForm;
 use coerce_physics::{InextensibilityLayer, InextensibleParams};
 use std::time::Instant;
 
@@ -64,6 +66,8 @@ fn main() {
         }
     };
     let (mut factorizations, mut rounds, mut polished, mut seconds) = (0, 0, 0, 0.0);
+    let clarabel = std::env::var_os("CLARABEL").is_some();
+    let (mut dmin, mut dmax) = (f64::INFINITY, f64::NEG_INFINITY);
     for seed in first_seed..=n_seeds {
         for &amp in &amps {
             let rh = smooth_displacement(&base, 0.55, amp, seed);
@@ -87,7 +91,17 @@ fn main() {
                 s.max_violation,
                 dt * 1e3
             );
+            if clarabel && !sol.is_identity() {
+                let c = layer.solve_clarabel(&rh, ConicForm::Quadratic).unwrap();
+                let theirs = layer.objective(&c.r_star, &rh);
+                let d = (s.objective - theirs) / theirs;
+                (dmin, dmax) = (dmin.min(d), dmax.max(d));
+                println!("    objective minus Clarabel's, relative: {d:.2e}");
+            }
         }
+    }
+    if clarabel {
+        println!("objective minus Clarabel's, relative: from {dmin:.2e} to {dmax:.2e}");
     }
     println!(
         "{which}: {factorizations} factorizations, {rounds} rounds, {polished} of {} polished, {:.0} ms",
