@@ -66,6 +66,7 @@ fn main() {
         }
     };
     let (mut factorizations, mut rounds, mut polished, mut seconds) = (0, 0, 0, 0.0);
+    let mut cases = 0;
     let clarabel = std::env::var_os("CLARABEL").is_some();
     let (mut dmin, mut dmax) = (f64::INFINITY, f64::NEG_INFINITY);
     for seed in first_seed..=n_seeds {
@@ -74,6 +75,7 @@ fn main() {
             let t0 = Instant::now();
             let sol = layer.forward(&rh).unwrap();
             let dt = t0.elapsed().as_secs_f64();
+            cases += 1;
             let s = &sol.stats;
             seconds += dt;
             factorizations += s.factorizations + s.polish_factorizations;
@@ -104,8 +106,7 @@ fn main() {
         println!("objective minus Clarabel's, relative: from {dmin:.2e} to {dmax:.2e}");
     }
     println!(
-        "{which}: {factorizations} factorizations, {rounds} rounds, {polished} of {} polished, {:.0} ms",
-        (n_seeds + 1 - first_seed.min(n_seeds + 1)) as usize * amps.len(),
+        "{which}: {factorizations} factorizations, {rounds} rounds, {polished} of {cases} polished, {:.0} ms",
         seconds * 1e3
     );
 }

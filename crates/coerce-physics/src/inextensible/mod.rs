@@ -59,9 +59,10 @@ pub struct InextensibleParams {
     /// is allowed 1000×). The active-set polish then takes the solution to machine precision;
     /// where it cannot certify the KKT conditions, the interior point resumes 100× tighter
     /// (down to [`TIGHTEST_TOLERANCE`]). Default 1e-8. At 1e-6 the bench instances and a
-    /// `paper`-shirt network prediction need two or three fewer interior-point iterations, but the active set is
-    /// identified less reliably: on the coarse test shirt four polish attempts failed before
-    /// the interior point had to resume, and on the prediction three were needed (2026-12-17).
+    /// `paper`-shirt network prediction need two or three fewer interior-point iterations,
+    /// but the active set is identified less reliably: on the coarse test shirt four polish
+    /// attempts failed before the interior point had to resume, and on the prediction three
+    /// were needed (2026-12-17).
     pub tolerance: f64,
     /// Tolerance on the mean complementarity `sᵀz / m` of the interior-point phase.
     pub gap_tolerance: f64,

@@ -375,6 +375,40 @@ impl InextensibilityLayer {
         p.stationarity
     }
 
+    /// `out += s · Cᵀv`: each active edge's `v_k` along its direction `dirs[k]`, on its two
+    /// ends with opposite signs.
+    fn add_ct(
+        &self,
+        active: &[(usize, f64)],
+        dirs: &[[f64; 3]],
+        v: &[f64],
+        s: f64,
+        out: &mut [f64],
+    ) {
+        for (k, &(e, _)) in active.iter().enumerate() {
+            let [i, j] = self.edges[e];
+            let f = s * v[k];
+            for a in 0..3 {
+                out[3 * i + a] += f * dirs[k][a];
+                out[3 * j + a] -= f * dirs[k][a];
+            }
+        }
+    }
+
+    /// `C u`: each active edge's rate of stretch `dirs[k] · (u_i − u_j)`.
+    fn c_apply(&self, active: &[(usize, f64)], dirs: &[[f64; 3]], u: &[f64]) -> Vec<f64> {
+        active
+            .iter()
+            .enumerate()
+            .map(|(k, &(e, _))| {
+                let [i, j] = self.edges[e];
+                (0..3)
+                    .map(|a| dirs[k][a] * (u[3 * i + a] - u[3 * j + a]))
+                    .sum()
+            })
+            .collect()
+    }
+
     /// CGLS for `min ‖Cᵀδ + r0‖` over the multipliers marked `free` (the others stay zero),
     /// from δ = 0, until `‖Cᵀδ + r0‖∞ ≤ tol`, 100 iterations without a tenth off the best
     /// residual, or [`CGLS_MAX_ITERATIONS`]. Returns the best δ seen and its residual
@@ -389,29 +423,18 @@ impl InextensibilityLayer {
     ) -> (Vec<f64>, f64) {
         let ct = |v: &[f64]| {
             let mut out = vec![0.0; 3 * self.n];
-            for (k, &(e, _)) in active.iter().enumerate() {
-                let [i, j] = self.edges[e];
-                for a in 0..3 {
-                    out[3 * i + a] += v[k] * dirs[k][a];
-                    out[3 * j + a] -= v[k] * dirs[k][a];
-                }
-            }
+            self.add_ct(active, dirs, v, 1.0, &mut out);
             out
         };
+        // C restricted to the free multipliers
         let c = |u: &[f64]| -> Vec<f64> {
-            active
-                .iter()
-                .enumerate()
-                .map(|(k, &(e, _))| {
-                    if !free[k] {
-                        return 0.0;
-                    }
-                    let [i, j] = self.edges[e];
-                    (0..3)
-                        .map(|a| dirs[k][a] * (u[3 * i + a] - u[3 * j + a]))
-                        .sum()
-                })
-                .collect()
+            let mut cu = self.c_apply(active, dirs, u);
+            for (v, &f) in cu.iter_mut().zip(free) {
+                if !f {
+                    *v = 0.0;
+                }
+            }
+            cu
         };
         let mut delta = vec![0.0; active.len()];
         let mut r: Vec<f64> = r0.iter().map(|v| -v).collect();
@@ -421,8 +444,8 @@ impl InextensibilityLayer {
         let (mut best, mut best_delta) = (max_abs(r0), delta.clone());
         let mut since_best = 0;
         for it in 0..CGLS_MAX_ITERATIONS {
-            // converged, or 100 iterations without a new best (the floor, or a residual that
-            // Cᵀ's range cannot reach)
+            // converged, or 100 iterations without taking a tenth off the best residual (the
+            // floor, or a residual that Cᵀ's range cannot reach)
             if best <= tol || since_best >= 100 {
                 if std::env::var_os("COERCE_IPM_TRACE").is_some() {
                     eprintln!("cgls: {it} iterations, residual {best:.1e}");
@@ -472,28 +495,18 @@ impl InextensibilityLayer {
         llt: &Llt,
         g: &[f64],
     ) -> Vec<f64> {
-        let dirs: Vec<([f64; 3], f64)> = active.iter().map(|&(e, _)| self.edge_dir(x, e)).collect();
+        let dirs: Vec<[f64; 3]> = active.iter().map(|&(e, _)| self.edge_dir(x, e).0).collect();
         let mut nu = vec![0.0; active.len()];
         let mut y = vec![0.0; g.len()];
         let mut prev_cmax = f64::INFINITY;
         for _it in 0..30 {
             let mut rhs = g.to_vec();
-            for (k, &(e, _)) in active.iter().enumerate() {
-                let [i, j] = self.edges[e];
-                for a in 0..3 {
-                    rhs[3 * i + a] -= nu[k] * dirs[k].0[a];
-                    rhs[3 * j + a] += nu[k] * dirs[k].0[a];
-                }
-            }
+            self.add_ct(active, &dirs, &nu, -1.0, &mut rhs);
             ap.symbolic.solve_in_place(llt, &mut rhs);
             y = rhs;
             let mut cmax: f64 = 0.0;
-            for (k, &(e, _)) in active.iter().enumerate() {
-                let [i, j] = self.edges[e];
-                let cy: f64 = (0..3)
-                    .map(|a| dirs[k].0[a] * (y[3 * i + a] - y[3 * j + a]))
-                    .sum();
-                nu[k] += RHO_TANGENT * cy;
+            for (n, cy) in nu.iter_mut().zip(self.c_apply(active, &dirs, &y)) {
+                *n += RHO_TANGENT * cy;
                 cmax = cmax.max(cy.abs());
             }
             let ymax = max_abs(&y).max(1e-300);
