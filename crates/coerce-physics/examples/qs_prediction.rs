@@ -5,14 +5,19 @@
 //! ```text
 //! cargo run --release -p coerce-physics --example qs_prediction -- tolerance REST.obj PRED.obj [mu] [density]
 //! cargo run --release -p coerce-physics --example qs_prediction -- warm REST.obj PRED.obj [mu] [density]
+//! cargo run --release -p coerce-physics --example qs_prediction -- lbfgs REST.obj PRED.obj [mu] [density]
 //! ```
 //!
 //! `tolerance`: how the tolerance trades Newton iterations for accuracy (iterations, time and
 //! the distance to the tightest solve). `warm`: would warm starts help the quasistatic prior in
 //! training? The prediction is moved by a smooth displacement, as one training step would move
 //! it, and solved from scratch and from the previous solution; the warm solve and its backward
-//! pass are timed for each linear solver. μ defaults to 1, the density
-//! (kg/m², for the lumped masses) to 0.15.
+//! pass are timed for each linear solver. `lbfgs`: an alternative first phase that was tried
+//! and not kept (docs/BENCHMARKS.md, "L-BFGS first phase"): L-BFGS whose initial inverse
+//! Hessian is a fixed, once-factored scalar spring Laplacian (Liu, Bouaziz & Kavan 2017), run
+//! to a relative force residual of 1e-5 or 1e-6, then the layer's Newton from there; compared
+//! with the layer's own solve from r̂. μ defaults to 1, the density (kg/m², for the lumped
+//! masses) to 0.15.
 use coerce_mesh::obj::read_obj;
 use coerce_mesh::TriMesh;
 use coerce_physics::bench::smooth_displacement;
@@ -21,7 +26,7 @@ use std::time::Instant;
 
 fn main() {
     let args: Vec<String> = std::env::args().collect();
-    let usage = "usage: qs_prediction tolerance|warm REST.obj PRED.obj [mu] [density]";
+    let usage = "usage: qs_prediction tolerance|warm|lbfgs REST.obj PRED.obj [mu] [density]";
     let (Some(mode), Some(rest), Some(pred)) = (args.get(1), args.get(2), args.get(3)) else {
         eprintln!("{usage}");
         std::process::exit(2);
@@ -33,6 +38,7 @@ fn main() {
     match mode.as_str() {
         "tolerance" => tolerance(&rest, &pred, mu, density),
         "warm" => warm(&rest, &pred, Mu::Global(mu), density),
+        "lbfgs" => lbfgs::compare(&rest, &pred, mu, density),
         _ => {
             eprintln!("{usage}");
             std::process::exit(2);
@@ -167,6 +173,251 @@ fn warm(rest: &TriMesh, pred: &TriMesh, mu: Mu, density: f64) {
                 fwd * 1e3,
                 t.elapsed().as_secs_f64() * 1e3
             );
+        }
+    }
+}
+
+mod lbfgs {
+    //! The L-BFGS first phase, on the layer's public energy and gradient.
+    use coerce_mesh::TriMesh;
+    use coerce_physics::quasistatic::LinearSolver;
+    use coerce_physics::{Mu, QuasistaticLayer, QuasistaticParams};
+    use faer::dyn_stack::{MemBuffer, MemStack};
+    use faer::linalg::cholesky::llt::factor::LltRegularization;
+    use faer::sparse::linalg::cholesky::{
+        factorize_symbolic_cholesky, CholeskySymbolicParams, LltRef, SymbolicCholesky,
+        SymmetricOrdering,
+    };
+    use faer::sparse::{SparseColMat, Triplet};
+    use faer::{Conj, MatMut, Par, Side};
+    use std::time::Instant;
+
+    /// The factored scalar matrix `Σ k (e_i − e_j)(e_i − e_j)ᵀ + Σ_axial k w wᵀ + diag(μ m)`
+    /// (every spring as if of zero rest length), applied to each coordinate.
+    struct SpringLaplacian {
+        symbolic: SymbolicCholesky<usize>,
+        l_values: Vec<f64>,
+        buf: MemBuffer,
+    }
+
+    impl SpringLaplacian {
+        fn new(l: &QuasistaticLayer, mu: f64) -> Self {
+            let (m, n) = (l.model(), l.n_vertices());
+            let mut t: Vec<(usize, usize, f64)> = Vec::new();
+            let mut push = |a: usize, b: usize, v: f64| {
+                t.push((a, b, v));
+                if a != b {
+                    t.push((b, a, v));
+                }
+            };
+            for (i, mi) in l.masses().iter().enumerate() {
+                push(i, i, mu * mi);
+            }
+            for s in m.edges.iter().chain(&m.bends) {
+                push(s.i, s.i, s.k);
+                push(s.j, s.j, s.k);
+                push(s.i, s.j, -s.k);
+            }
+            for s in &m.axials {
+                for p in 0..4 {
+                    for q in 0..p {
+                        push(s.v[p], s.v[q], s.k * s.w[p] * s.w[q]);
+                    }
+                    push(s.v[p], s.v[p], s.k * s.w[p] * s.w[p]);
+                }
+            }
+            // sum the duplicates, column by column
+            t.sort_by_key(|a| (a.1, a.0));
+            let mut merged: Vec<Triplet<usize, usize, f64>> = Vec::new();
+            for (r, c, v) in t {
+                match merged.last_mut() {
+                    Some(e) if e.row == r && e.col == c => e.val += v,
+                    _ => merged.push(Triplet::new(r, c, v)),
+                }
+            }
+            let a = SparseColMat::<usize, f64>::try_new_from_triplets(n, n, &merged).unwrap();
+            let symbolic = factorize_symbolic_cholesky(
+                a.symbolic(),
+                Side::Lower,
+                SymmetricOrdering::Amd,
+                CholeskySymbolicParams::default(),
+            )
+            .unwrap();
+            let mut l_values = vec![0.0; symbolic.len_val()];
+            let req = symbolic.factorize_numeric_llt_scratch::<f64>(Par::Seq, Default::default());
+            symbolic
+                .factorize_numeric_llt(
+                    &mut l_values,
+                    a.as_ref(),
+                    Side::Lower,
+                    LltRegularization::default(),
+                    Par::Seq,
+                    MemStack::new(&mut MemBuffer::new(req)),
+                    Default::default(),
+                )
+                .unwrap();
+            let buf = MemBuffer::new(symbolic.solve_in_place_scratch::<f64>(3, Par::Seq));
+            SpringLaplacian {
+                symbolic,
+                l_values,
+                buf,
+            }
+        }
+
+        /// `x ← A⁻¹ x` for the three coordinates of flat `x`.
+        fn solve(&mut self, x: &mut [f64]) {
+            let n = x.len() / 3;
+            let mut cols = vec![0.0; 3 * n];
+            for (k, v) in x.iter().enumerate() {
+                cols[(k % 3) * n + k / 3] = *v;
+            }
+            LltRef::<'_, usize, f64>::new(&self.symbolic, &self.l_values).solve_in_place_with_conj(
+                Conj::No,
+                MatMut::from_column_major_slice_mut(&mut cols, n, 3),
+                Par::Seq,
+                MemStack::new(&mut self.buf),
+            );
+            for (k, v) in x.iter_mut().enumerate() {
+                *v = cols[(k % 3) * n + k / 3];
+            }
+        }
+    }
+
+    fn dot(a: &[f64], b: &[f64]) -> f64 {
+        a.iter().zip(b).map(|(x, y)| x * y).sum()
+    }
+
+    /// The layer's force scale F (`QuasistaticParams::tolerance`): the largest per-vertex
+    /// stiffness sum times the mean rest edge length.
+    fn force_scale(l: &QuasistaticLayer, mu: f64) -> f64 {
+        let m = l.model();
+        let mut k: Vec<f64> = l.masses().iter().map(|mi| mu * mi).collect();
+        let mut len = 0.0;
+        for s in &m.edges {
+            len += s.rest;
+        }
+        for s in m.edges.iter().chain(&m.bends) {
+            k[s.i] += s.k;
+            k[s.j] += s.k;
+        }
+        for s in &m.axials {
+            for q in 0..4 {
+                k[s.v[q]] += s.k * s.w[q].abs();
+            }
+        }
+        k.iter().cloned().fold(0.0, f64::max) * len / m.edges.len() as f64
+    }
+
+    /// L-BFGS (memory 8, Armijo backtracking from the unit step) from `x` to a relative
+    /// residual `stop`; returns the iterations and energy evaluations.
+    fn run(
+        l: &QuasistaticLayer,
+        h0: &mut SpringLaplacian,
+        r_hat: &[f64],
+        mu: f64,
+        x: &mut Vec<f64>,
+        stop: f64,
+    ) -> (usize, usize) {
+        let mu_i = vec![mu; l.n_vertices()];
+        let energy = |x: &[f64]| l.energy_terms(x, r_hat, &mu_i).total();
+        let fscale = force_scale(l, mu);
+        let mut g = l.gradient_at(x, r_hat, &mu_i);
+        let mut e = energy(x);
+        let (mut ss, mut ys): (Vec<Vec<f64>>, Vec<Vec<f64>>) = (Vec::new(), Vec::new());
+        let (mut it, mut evals) = (0, 0);
+        while it < 5000 && g.iter().fold(0.0f64, |m, v| m.max(v.abs())) / fscale > stop {
+            // the two-loop recursion
+            let mut q = g.clone();
+            let mut alpha = vec![0.0; ss.len()];
+            for j in (0..ss.len()).rev() {
+                alpha[j] = dot(&ss[j], &q) / dot(&ys[j], &ss[j]);
+                q.iter_mut()
+                    .zip(&ys[j])
+                    .for_each(|(a, y)| *a -= alpha[j] * y);
+            }
+            h0.solve(&mut q);
+            for j in 0..ss.len() {
+                let b = dot(&ys[j], &q) / dot(&ys[j], &ss[j]);
+                q.iter_mut()
+                    .zip(&ss[j])
+                    .for_each(|(a, s)| *a += (alpha[j] - b) * s);
+            }
+            let slope = -dot(&g, &q);
+            let mut a = 1.0;
+            let mut trial = x.clone();
+            let mut accepted = None;
+            for _ in 0..30 {
+                trial
+                    .iter_mut()
+                    .zip(x.iter())
+                    .zip(&q)
+                    .for_each(|((t, xi), d)| *t = xi - a * d);
+                let et = energy(&trial);
+                evals += 1;
+                if et <= e + 1e-4 * a * slope {
+                    accepted = Some(et);
+                    break;
+                }
+                a *= 0.5;
+            }
+            let Some(et) = accepted else { break };
+            let gt = l.gradient_at(&trial, r_hat, &mu_i);
+            let s: Vec<f64> = trial.iter().zip(x.iter()).map(|(a, b)| a - b).collect();
+            let y: Vec<f64> = gt.iter().zip(&g).map(|(a, b)| a - b).collect();
+            if dot(&s, &y) > 1e-12 * dot(&s, &s).sqrt() * dot(&y, &y).sqrt() {
+                if ss.len() == 8 {
+                    ss.remove(0);
+                    ys.remove(0);
+                }
+                ss.push(s);
+                ys.push(y);
+            }
+            (*x, g, e) = (trial, gt, et);
+            it += 1;
+        }
+        (it, evals)
+    }
+
+    pub fn compare(rest: &TriMesh, pred: &TriMesh, mu: f64, density: f64) {
+        for solver in [LinearSolver::Auto, LinearSolver::Cholesky] {
+            let params = QuasistaticParams {
+                solver,
+                ..Default::default()
+            };
+            let l = QuasistaticLayer::from_rest_mesh(&rest.positions, &rest.faces, density, params)
+                .unwrap();
+            let r_hat = &pred.positions;
+            let t = Instant::now();
+            let cold = l.forward(r_hat, &Mu::Global(mu)).unwrap();
+            println!(
+                "{solver:?}, μ = {mu}: from r̂ {} Newton iterations, {} factorizations, {:.0} ms",
+                cold.stats.newton_iterations,
+                cold.stats.factorizations,
+                t.elapsed().as_secs_f64() * 1e3
+            );
+            for stop in [1e-5, 1e-6] {
+                let t = Instant::now();
+                let mut h0 = SpringLaplacian::new(&l, mu);
+                let tf = t.elapsed().as_secs_f64();
+                let mut x = r_hat.clone();
+                let (it, evals) = run(&l, &mut h0, r_hat, mu, &mut x, stop);
+                let tl = t.elapsed().as_secs_f64();
+                let s = l.forward_from(r_hat, &Mu::Global(mu), &x).unwrap();
+                let d = s
+                    .r_star
+                    .iter()
+                    .zip(&cold.r_star)
+                    .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
+                println!(
+                    "    L-BFGS to {stop:.0e}: {it} iterations ({evals} energies, H0 factor {:.0} ms), {:.0} ms; then {} Newton iterations, {} factorizations: {:.0} ms in all; max |Δr*| against the solve from r̂ {:.3} mm",
+                    tf * 1e3,
+                    tl * 1e3,
+                    s.stats.newton_iterations,
+                    s.stats.factorizations,
+                    t.elapsed().as_secs_f64() * 1e3,
+                    d * 1e3
+                );
+            }
         }
     }
 }
