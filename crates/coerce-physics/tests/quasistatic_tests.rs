@@ -506,6 +506,52 @@ fn bad_input_is_an_error() {
             "tolerance {tolerance} accepted"
         );
     }
+    for below in [0.0, -1e-3, f64::NAN, f64::INFINITY] {
+        let p = QuasistaticParams {
+            exact_cg_below: below,
+            ..Default::default()
+        };
+        assert!(
+            matches!(
+                QuasistaticLayer::new(&topo, &rest, &m, p),
+                Err(coerce_physics::PhysicsError::Param(_))
+            ),
+            "exact_cg_below {below} accepted"
+        );
+    }
+}
+
+#[test]
+fn exact_hessian_is_tried_by_cg_below_its_threshold_only() {
+    // With the threshold under the tolerance every CG step uses the definiteness fix; with the
+    // default the last steps use the exact Hessian and converge quadratically, to the same
+    // equilibrium.
+    let solve = |below: f64| {
+        let (layer, x) = shirt_layer(QuasistaticParams {
+            solver: LinearSolver::Pcg,
+            exact_cg_below: below,
+            ..Default::default()
+        });
+        let s = layer.forward(&prediction(&x, 7), &Mu::Global(0.1)).unwrap();
+        (s.r_star.clone(), s.stats.clone())
+    };
+    let (x_fix, fix) = solve(1e-11);
+    let (x_def, def) = solve(QuasistaticParams::default().exact_cg_below);
+    let dmax = x_fix
+        .iter()
+        .zip(&x_def)
+        .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
+    println!(
+        "fix only: {} Newton iterations ({} fixed); default: {} ({} fixed); max |Δr*| {dmax:.2e} m",
+        fix.newton_iterations,
+        fix.fixed_hessian_iterations,
+        def.newton_iterations,
+        def.fixed_hessian_iterations
+    );
+    assert_eq!(fix.fixed_hessian_iterations, fix.newton_iterations);
+    assert!(def.fixed_hessian_iterations < def.newton_iterations);
+    assert!(def.newton_iterations < fix.newton_iterations);
+    assert!(dmax < 1e-6, "different equilibria: {dmax:.2e} m");
 }
 
 #[test]
@@ -560,7 +606,8 @@ fn regression_compressed_prediction_crept_one_short_newton_step_at_a_time() {
     // iterations, to an equilibrium. The comparison is of Newton steps with the
     // definiteness-fixed Hessian, so it is made with Cholesky steps: PCG steps on the exact
     // Hessian, truncated at negative curvature, are another method (with the default solver
-    // plain Newton took 47 iterations on the first case, and the extrapolated one 65).
+    // plain Newton takes 48 iterations on the first case, and the extrapolated one 44; 47 and
+    // 65 when CG steps tried the exact Hessian only below a residual of 1e-3).
     let solve_with = |solver, extrapolate: bool, shrink: f64, seed: u64, noise: f64| {
         let (layer, x) = shirt_layer(QuasistaticParams {
             extrapolate,
@@ -612,10 +659,12 @@ fn regression_compressed_prediction_crept_one_short_newton_step_at_a_time() {
 #[test]
 fn shifted_exact_hessian_reaches_a_local_minimum_in_fewer_iterations() {
     use coerce_physics::quasistatic::NewtonMatrix;
-    // the 20 %-compressed case of the test above
+    // the 20 %-compressed case of the test above, with Cholesky steps (the shift applies to
+    // factorizations only)
     let run = |newton_matrix| {
         let (layer, x) = shirt_layer(QuasistaticParams {
             newton_matrix,
+            solver: LinearSolver::Cholesky,
             ..Default::default()
         });
         let n = x.len() / 3;

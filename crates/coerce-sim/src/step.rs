@@ -143,6 +143,9 @@ impl ClothSim {
             // sets generated before the option existed stay reproducible
             extrapolate: false,
             newton_matrix: coerce_physics::quasistatic::NewtonMatrix::DefinitenessFix,
+            // the threshold of the data sets generated before the layer's default became 1e-2
+            // (it matters with the PCG solvers only)
+            exact_cg_below: 1e-3,
         };
         Ok(ClothSim {
             layer: QuasistaticLayer::new(topo, rest, masses, qp)?,

@@ -92,6 +92,15 @@ pub struct QuasistaticParams {
     /// The Newton matrix far from the solution (close to it the exact Hessian is always tried
     /// first).
     pub newton_matrix: NewtonMatrix,
+    /// The relative force residual below which a Newton step solved by CG ([`LinearSolver::Pcg`],
+    /// [`LinearSolver::Auto`] while on PCG) uses the exact Hessian, with CG truncated at
+    /// negative curvature, instead of the definiteness-fixed one. (A step by factorization
+    /// tries the exact Hessian below 1e-3.) Default 1e-2: on five trained-network outputs of
+    /// the `paper` shirt, Auto did 9 % less work than with 1e-3 (CG iterations plus 150 per
+    /// factorization) and 4.5 % more on 24 synthetic distortions (docs/BENCHMARKS.md, "When to
+    /// try the exact Hessian"). The simulator keeps 1e-3, so that its data sets stay
+    /// reproducible.
+    pub exact_cg_below: f64,
 }
 
 /// The SPD matrix of a Newton step where the exact Hessian may be indefinite.
@@ -125,6 +134,7 @@ impl Default for QuasistaticParams {
             acceleration_tolerance: None,
             extrapolate: true,
             newton_matrix: NewtonMatrix::DefinitenessFix,
+            exact_cg_below: 1e-2,
         }
     }
 }
@@ -271,6 +281,12 @@ impl QuasistaticLayer {
             return Err(PhysicsError::Param(format!(
                 "tolerance must be in (0, 1), got {}",
                 params.tolerance
+            )));
+        }
+        if !(params.exact_cg_below > 0.0 && params.exact_cg_below.is_finite()) {
+            return Err(PhysicsError::Param(format!(
+                "exact_cg_below must be finite and > 0, got {}",
+                params.exact_cg_below
             )));
         }
         let model = SpringModel::new(topo, rest, masses, &params.material)?;

@@ -2,7 +2,8 @@
 //!
 //! Far from the solution the Newton matrix is the definiteness-fixed Hessian (Teran et al.
 //! 2005: compressed springs lose their negative transverse stiffness), which is always SPD
-//! thanks to the zero-length springs. Close to it (relative residual below 1e-4) the exact
+//! thanks to the zero-length springs. Closer to it (relative residual below 1e-3 for a step by
+//! factorization, below [`super::QuasistaticParams::exact_cg_below`] for a step by CG) the exact
 //! Hessian is tried, for quadratic convergence; if it is not positive definite the fixed one
 //! is used again. An accepted full step with the fixed Hessian is extended by doubling while
 //! the energy keeps falling ([`super::QuasistaticParams::extrapolate`]): in compressed regions
@@ -40,6 +41,13 @@ const INITIAL_SHIFT: f64 = 1e-2;
 const MIN_SHIFT: f64 = 1e-8;
 /// Shifts tried per iteration before falling back to the definiteness fix.
 const MAX_SHIFTS: usize = 6;
+
+/// The relative force residual below which a Newton step solved by factorization tries the
+/// exact Hessian first. A failed attempt costs a factorization and the next three iterations
+/// use the definiteness fix; on a 20 %-compressed coarse shirt with Cholesky steps, 3e-3 took
+/// 84 Newton iterations against 62 (`regression_compressed_prediction_crept_one_short_newton_
+/// step_at_a_time`). For steps by CG: [`super::QuasistaticParams::exact_cg_below`].
+const EXACT_FACTOR_BELOW: f64 = 1e-3;
 
 /// Doublings of an accepted full step tried by [`super::QuasistaticParams::extrapolate`].
 const MAX_EXTRAPOLATIONS: usize = 4;
@@ -201,7 +209,10 @@ impl QuasistaticLayer {
                     last_exact,
                 });
             }
-            let try_exact = it >= exact_after && res < 1e-3;
+            // the exact Hessian for a step by CG (truncated at negative curvature: always a
+            // descent direction), and for a factorization (which fails where it is indefinite)
+            let try_exact = it >= exact_after && res < p.exact_cg_below;
+            let try_exact_chol = it >= exact_after && res < EXACT_FACTOR_BELOW;
             if let Some(h) = cholesky_below {
                 if p.solver == LinearSolver::Auto && auto_pcg && res <= h {
                     // where PCG ran out of its budget on a nearby problem: skip the attempt
@@ -218,7 +229,7 @@ impl QuasistaticLayer {
             let factor = |stats: &mut QuasistaticStats, exact_after: &mut usize| {
                 if p.newton_matrix == NewtonMatrix::ShiftedExact
                     && self.lumped.is_none()
-                    && !try_exact
+                    && !try_exact_chol
                 {
                     // the exact Hessian plus the smallest shift τ·diag(k_i) found SPD
                     let base = self.hessian_values(&x, mu, false, ext);
@@ -241,7 +252,7 @@ impl QuasistaticLayer {
                     }
                     // no SPD shift found: the definiteness fix below
                 }
-                if try_exact {
+                if try_exact_chol {
                     stats.factorizations += 1;
                     if let Ok(f) = self.newton_factor(&x, mu, false, ext) {
                         return Ok((f, true));
@@ -296,7 +307,7 @@ impl QuasistaticLayer {
                 (LinearSolver::CholeskyReuse, None) => {
                     let mut sol = None;
                     if let Some(f) = &reused {
-                        let vals = self.hessian_values(&x, mu, !try_exact, ext);
+                        let vals = self.hessian_values(&x, mu, !try_exact_chol, ext);
                         let (s, info) = pcg_with(
                             &self.model.pattern,
                             &vals,
@@ -311,7 +322,7 @@ impl QuasistaticLayer {
                         stats.cg_iterations += info.iterations;
                         if !info.breakdown && info.residual <= cg_tol {
                             sol = Some(s);
-                            exact_used = try_exact;
+                            exact_used = try_exact_chol;
                         }
                     }
                     d = match sol {
