@@ -287,27 +287,6 @@ mod lbfgs {
         a.iter().zip(b).map(|(x, y)| x * y).sum()
     }
 
-    /// The layer's force scale F (`QuasistaticParams::tolerance`): the largest per-vertex
-    /// stiffness sum times the mean rest edge length.
-    fn force_scale(l: &QuasistaticLayer, mu: f64) -> f64 {
-        let m = l.model();
-        let mut k: Vec<f64> = l.masses().iter().map(|mi| mu * mi).collect();
-        let mut len = 0.0;
-        for s in &m.edges {
-            len += s.rest;
-        }
-        for s in m.edges.iter().chain(&m.bends) {
-            k[s.i] += s.k;
-            k[s.j] += s.k;
-        }
-        for s in &m.axials {
-            for q in 0..4 {
-                k[s.v[q]] += s.k * s.w[q].abs();
-            }
-        }
-        k.iter().cloned().fold(0.0, f64::max) * len / m.edges.len() as f64
-    }
-
     /// L-BFGS (memory 8, Armijo backtracking from the unit step) from `x` to a relative
     /// residual `stop`; returns the iterations and energy evaluations.
     fn run(
@@ -320,7 +299,7 @@ mod lbfgs {
     ) -> (usize, usize) {
         let mu_i = vec![mu; l.n_vertices()];
         let energy = |x: &[f64]| l.energy_terms(x, r_hat, &mu_i).total();
-        let fscale = force_scale(l, mu);
+        let fscale = l.force_scale(&mu_i);
         let mut g = l.gradient_at(x, r_hat, &mu_i);
         let mut e = energy(x);
         let (mut ss, mut ys): (Vec<Vec<f64>>, Vec<Vec<f64>>) = (Vec::new(), Vec::new());

@@ -493,30 +493,26 @@ fn bad_input_is_an_error() {
     let topo = g.topology().unwrap();
     let rest = g.rest_state(&topo).unwrap();
     let m = rest.masses(&topo, &g.faces, 0.15);
-    for tolerance in [0.0, 1.0, 2.0, f64::NAN, -1e-8] {
-        let p = QuasistaticParams {
-            tolerance,
+    let bad_tolerances = [0.0, 1.0, 2.0, f64::NAN, -1e-8].map(|tolerance| QuasistaticParams {
+        tolerance,
+        ..Default::default()
+    });
+    let bad_thresholds =
+        [0.0, -1e-3, f64::NAN, f64::INFINITY].map(|exact_cg_below| QuasistaticParams {
+            exact_cg_below,
             ..Default::default()
-        };
-        assert!(
-            matches!(
-                QuasistaticLayer::new(&topo, &rest, &m, p),
-                Err(coerce_physics::PhysicsError::Param(_))
-            ),
-            "tolerance {tolerance} accepted"
+        });
+    for p in bad_tolerances.into_iter().chain(bad_thresholds) {
+        let what = format!(
+            "tolerance {}, exact_cg_below {}",
+            p.tolerance, p.exact_cg_below
         );
-    }
-    for below in [0.0, -1e-3, f64::NAN, f64::INFINITY] {
-        let p = QuasistaticParams {
-            exact_cg_below: below,
-            ..Default::default()
-        };
         assert!(
             matches!(
                 QuasistaticLayer::new(&topo, &rest, &m, p),
                 Err(coerce_physics::PhysicsError::Param(_))
             ),
-            "exact_cg_below {below} accepted"
+            "{what} accepted"
         );
     }
 }

@@ -125,8 +125,9 @@ impl QuasistaticLayer {
         }
     }
 
-    /// Force scale F: largest per-vertex stiffness times the mean rest edge length.
-    fn force_scale(&self, mu: &[f64]) -> f64 {
+    /// Force scale F of the convergence test ([`super::QuasistaticParams::tolerance`]): the
+    /// largest per-vertex stiffness `μ_i m_i + Σ k` times the mean rest edge length.
+    pub fn force_scale(&self, mu: &[f64]) -> f64 {
         (0..self.model.n)
             .map(|i| mu[i] * self.masses[i] + self.vertex_stiffness[i])
             .fold(0.0, f64::max)
