@@ -533,10 +533,7 @@ fn exact_hessian_is_tried_by_cg_below_its_threshold_only() {
     };
     let (x_fix, fix) = solve(1e-11);
     let (x_def, def) = solve(QuasistaticParams::default().exact_cg_below);
-    let dmax = x_fix
-        .iter()
-        .zip(&x_def)
-        .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
+    let dmax = max_abs_diff(&x_fix, &x_def);
     println!(
         "fix only: {} Newton iterations ({} fixed); default: {} ({} fixed); max |Δr*| {dmax:.2e} m",
         fix.newton_iterations,
