@@ -299,7 +299,7 @@ mod lbfgs {
     ) -> (usize, usize) {
         let mu_i = vec![mu; l.n_vertices()];
         let energy = |x: &[f64]| l.energy_terms(x, r_hat, &mu_i).total();
-        let fscale = l.force_scale(&mu_i);
+        let fscale = l.force_scale(&Mu::Global(mu)).unwrap();
         let mut g = l.gradient_at(x, r_hat, &mu_i);
         let mut e = energy(x);
         let (mut ss, mut ys): (Vec<Vec<f64>>, Vec<Vec<f64>>) = (Vec::new(), Vec::new());

@@ -488,6 +488,8 @@ fn bad_input_is_an_error() {
     assert!(layer.forward(&x, &Mu::Global(0.0)).is_err());
     assert!(layer.forward(&x, &Mu::Global(f64::INFINITY)).is_err());
     assert!(layer.forward(&x, &Mu::PerVertex(vec![0.1; 5])).is_err());
+    assert!(layer.force_scale(&Mu::PerVertex(vec![0.1; 5])).is_err());
+    assert!(layer.force_scale(&Mu::Global(-1.0)).is_err());
     // a relative force tolerance outside (0, 1)
     let g = tshirt(TShirtPreset::Coarse).unwrap();
     let topo = g.topology().unwrap();
@@ -528,7 +530,13 @@ fn exact_hessian_is_tried_by_cg_below_its_threshold_only() {
             exact_cg_below: below,
             ..Default::default()
         });
-        let s = layer.forward(&prediction(&x, 7), &Mu::Global(0.1)).unwrap();
+        let r_hat = prediction(&x, 7);
+        let s = layer.forward(&r_hat, &Mu::Global(0.1)).unwrap();
+        // the reported residual is ‖∇E(r*)‖∞ / F
+        let g = layer.gradient_at(&s.r_star, &r_hat, &vec![0.1; layer.n_vertices()]);
+        let f = layer.force_scale(&Mu::Global(0.1)).unwrap();
+        let res = g.iter().fold(0.0f64, |m, v| m.max(v.abs())) / f;
+        assert!((res - s.stats.residual).abs() <= 1e-12 * s.stats.residual.max(1e-300));
         (s.r_star.clone(), s.stats.clone())
     };
     let (x_fix, fix) = solve(1e-11);

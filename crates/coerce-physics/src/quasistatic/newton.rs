@@ -126,8 +126,14 @@ impl QuasistaticLayer {
     }
 
     /// Force scale F of the convergence test ([`super::QuasistaticParams::tolerance`]): the
-    /// largest per-vertex stiffness `μ_i m_i + Σ k` times the mean rest edge length.
-    pub fn force_scale(&self, mu: &[f64]) -> f64 {
+    /// largest per-vertex stiffness `μ_i m_i + Σ k` times the mean rest edge length. The
+    /// relative force residual of positions `x` is `‖∇E(x)‖∞ / F`.
+    pub fn force_scale(&self, mu: &super::Mu) -> Result<f64> {
+        Ok(self.force_scale_of(&self.mu_per_vertex(mu)?))
+    }
+
+    /// [`Self::force_scale`] for checked per-vertex `mu`.
+    fn force_scale_of(&self, mu: &[f64]) -> f64 {
         (0..self.model.n)
             .map(|i| mu[i] * self.masses[i] + self.vertex_stiffness[i])
             .fold(0.0, f64::max)
@@ -167,7 +173,7 @@ impl QuasistaticLayer {
     ) -> Result<NewtonOutcome> {
         let t0 = Instant::now();
         let p = &self.params;
-        let fscale = self.force_scale(mu).max(f64::MIN_POSITIVE);
+        let fscale = self.force_scale_of(mu).max(f64::MIN_POSITIVE);
         let mut x = init.to_vec();
         self.nudge_degenerate(&mut x);
         let mut e = self.total_energy(&x, r_hat, mu, ext);
