@@ -46,6 +46,13 @@ fn main() {
     }
 }
 
+/// The largest entry of |a − b|.
+fn max_abs_diff(a: &[f64], b: &[f64]) -> f64 {
+    a.iter()
+        .zip(b)
+        .fold(0.0f64, |m, (x, y)| m.max((x - y).abs()))
+}
+
 fn tolerance(rest: &TriMesh, pred: &TriMesh, mu: f64, density: f64) {
     let mut sols = Vec::new();
     for (tol, extrapolate) in [
@@ -135,17 +142,10 @@ fn warm(rest: &TriMesh, pred: &TriMesh, mu: Mu, density: f64) {
     for amp in [0.0005, 0.002, 0.01, 0.05] {
         // a smooth change of r̂ with strain amplitude `amp` (about amp × 0.6 m in position)
         let r1 = smooth_displacement(&r0, 0.6, amp, 9);
-        let dmax = r1
-            .iter()
-            .zip(&r0)
-            .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
+        let dmax = max_abs_diff(&r1, &r0);
         let cold = l.forward(&r1, &mu).unwrap();
         let warm = l.forward_from(&r1, &mu, &s0.r_star).unwrap();
-        let diff = cold
-            .r_star
-            .iter()
-            .zip(&warm.r_star)
-            .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
+        let diff = max_abs_diff(&cold.r_star, &warm.r_star);
         println!(
             "r̂ moved by up to {:.2} mm: cold {} iterations, warm {} iterations; results differ by up to {:.3} mm",
             dmax * 1e3,
@@ -179,6 +179,7 @@ fn warm(rest: &TriMesh, pred: &TriMesh, mu: Mu, density: f64) {
 
 mod lbfgs {
     //! The L-BFGS first phase, on the layer's public energy and gradient.
+    use super::max_abs_diff;
     use coerce_mesh::TriMesh;
     use coerce_physics::quasistatic::LinearSolver;
     use coerce_physics::{Mu, QuasistaticLayer, QuasistaticParams};
@@ -382,11 +383,7 @@ mod lbfgs {
                 let (it, evals) = run(&l, &mut h0, r_hat, mu, &mut x, stop);
                 let tl = t.elapsed().as_secs_f64();
                 let s = l.forward_from(r_hat, &Mu::Global(mu), &x).unwrap();
-                let d = s
-                    .r_star
-                    .iter()
-                    .zip(&cold.r_star)
-                    .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
+                let d = max_abs_diff(&s.r_star, &cold.r_star);
                 println!(
                     "    L-BFGS to {stop:.0e}: {it} iterations ({evals} energies, H0 factor {:.0} ms), {:.0} ms; then {} Newton iterations, {} factorizations: {:.0} ms in all; max |Δr*| against the solve from r̂ {:.3} mm",
                     tf * 1e3,
