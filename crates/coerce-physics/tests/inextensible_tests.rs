@@ -49,7 +49,7 @@ fn kkt_residual(layer: &InextensibilityLayer, rh: &[f64], r: &[f64], lam: &[f64]
     let k = layer.stiffnesses();
     let bounds = layer.edge_bounds();
     let mut res: Vec<f64> = (0..rh.len()).map(|q| k[q / 3] * (r[q] - rh[q])).collect();
-    let fmax = res.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    let fmax = max_abs(&res);
     for (e, &[i, j]) in layer.edges().iter().enumerate() {
         let d: Vec<f64> = (0..3).map(|a| r[3 * i + a] - r[3 * j + a]).collect();
         let l = d.iter().map(|v| v * v).sum::<f64>().sqrt();
@@ -72,7 +72,7 @@ fn kkt_residual(layer: &InextensibilityLayer, rh: &[f64], r: &[f64], lam: &[f64]
             res[3 * j + a] -= lam[e] * d[a] / l;
         }
     }
-    res.iter().fold(0.0f64, |m, v| m.max(v.abs())) / fmax
+    max_abs(&res) / fmax
 }
 
 #[test]
@@ -188,12 +188,7 @@ fn our_solver_agrees_with_clarabel_in_both_conic_forms() {
         let o = ours.stats.objective;
         let dq = (o - quad.objective).abs() / o;
         let de = (o - epi.objective).abs() / o;
-        let dx = ours
-            .r_star
-            .iter()
-            .zip(&epi.r_star)
-            .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()))
-            / layer.edge_bounds()[0];
+        let dx = max_abs_diff(&ours.r_star, &epi.r_star) / layer.edge_bounds()[0];
         println!(
             "{name}: ours {o:.12e} ({} it + {} polish), clarabel quadratic {:.12e} ({} it), epigraph {:.12e} ({} it); rel diff {dq:.2e} / {de:.2e}, max |Δr|/l {dx:.2e}",
             ours.stats.iterations, ours.stats.polish_iterations, quad.objective, quad.iterations, epi.objective, epi.iterations
@@ -239,14 +234,13 @@ fn check_gradients(layer: &InextensibilityLayer, rh: &[f64], seed: u64, label: &
         let rel = (fd - an).abs() / an.abs().max(1e-300);
         // jvp against the finite difference of r*
         let jv = sol.jvp(&v).unwrap();
-        let jrel = sp
+        let jv_fd: Vec<f64> = sp
             .r_star
             .iter()
             .zip(&sm.r_star)
-            .zip(&jv)
-            .map(|((p, m), j)| ((p - m) / (2.0 * h) - j).abs())
-            .fold(0.0f64, f64::max)
-            / jv.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+            .map(|(p, m)| (p - m) / (2.0 * h))
+            .collect();
+        let jrel = max_abs_diff(&jv_fd, &jv) / max_abs(&jv);
         println!(
             "{label} dir {d}: fd {fd:.10e} vjp {an:.10e} rel err {rel:.2e}; jvp rel err {jrel:.2e}"
         );
@@ -350,11 +344,7 @@ fn invariant_to_units_and_to_scaling_of_k() {
     let heavy =
         InextensibilityLayer::from_rest_mesh(&x, &f, 37.0, InextensibleParams::default()).unwrap();
     let r2 = heavy.forward(&rh).unwrap().r_star;
-    let dk = r0
-        .iter()
-        .zip(&r2)
-        .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()))
-        / 0.03;
+    let dk = max_abs_diff(&r0, &r2) / 0.03;
     println!("unit change: {du:.2e} edge lengths; k scaling: {dk:.2e} edge lengths");
     assert!(du < 1e-10 && dk < 1e-10);
 }
@@ -458,12 +448,12 @@ fn working_set_solve_equals_the_solve_on_every_edge() {
     for (c, rh) in cases.iter().enumerate() {
         let a = full.forward(rh).unwrap();
         let b = ws.forward(rh).unwrap();
-        let scale = coerce_physics::linalg::max_abs(rh);
+        let scale = max_abs(rh);
         let dx = max_abs_diff(&a.r_star, &b.r_star);
         let dobj = (a.stats.objective - b.stats.objective).abs() / a.stats.objective;
         let gr = random_vec(rh.len(), 40 + c as u64);
         let (ga, gb) = (a.vjp(&gr).unwrap(), b.vjp(&gr).unwrap());
-        let dg = max_abs_diff(&ga, &gb) / coerce_physics::linalg::max_abs(&ga);
+        let dg = max_abs_diff(&ga, &gb) / max_abs(&ga);
         println!(
             "case {c}: {} rounds on {} of {} edges ({} / {} active); |Δr*| {:.1e} of {scale:.2}, \
              objective {dobj:.1e} relative, vjp {dg:.1e} relative; {} against {} factorizations",
@@ -536,7 +526,7 @@ fn directional_check(
     seed: u64,
 ) -> f64 {
     let v = random_vec(rh.len(), seed);
-    let hh = 1e-6 * coerce_physics::linalg::max_abs(rh);
+    let hh = 1e-6 * max_abs(rh);
     let at = |sgn: f64| {
         let r: Vec<f64> = rh.iter().zip(&v).map(|(a, b)| a + sgn * hh * b).collect();
         dot(gr, &layer.forward(&r).unwrap().r_star)
@@ -641,12 +631,12 @@ fn regression_degenerate_polish_was_repeated_on_every_edge() {
     let a = all.forward(&rh).unwrap();
     let b = ws.forward(&rh).unwrap();
     let (_, dref) = against_clarabel(&ws, &rh, b.stats.objective);
-    let scale = coerce_physics::linalg::max_abs(&rh);
+    let scale = max_abs(&rh);
     let dx = max_abs_diff(&a.r_star, &b.r_star);
     let dobj = (a.stats.objective - b.stats.objective).abs() / a.stats.objective;
     let gr = random_vec(rh.len(), 77);
     let (ga, gb) = (a.vjp(&gr).unwrap(), b.vjp(&gr).unwrap());
-    let dg = max_abs_diff(&ga, &gb) / coerce_physics::linalg::max_abs(&ga);
+    let dg = max_abs_diff(&ga, &gb) / max_abs(&ga);
     println!(
         "every edge: polished {}, {} polish factorizations, objective {:.15e}; working set: \
          polished {}, {} rounds on {} of {} edges, {} polish factorizations, objective \

@@ -55,13 +55,12 @@ fn energy_forces_and_hessian_match_finite_differences() {
         let hv = layer.hessian_times(&xr, &mu, false, &v);
         let gp = layer.gradient_at(&p, &rh, &mu);
         let gm = layer.gradient_at(&m, &rh, &mu);
-        let hrel = gp
+        let fd: Vec<f64> = gp
             .iter()
             .zip(&gm)
-            .zip(&hv)
-            .map(|((a, b), c)| ((a - b) / (2.0 * h) - c).abs())
-            .fold(0.0f64, f64::max)
-            / hv.iter().fold(0.0f64, |mx, c| mx.max(c.abs()));
+            .map(|(a, b)| (a - b) / (2.0 * h))
+            .collect();
+        let hrel = max_abs_diff(&fd, &hv) / max_abs(&hv);
         println!("dir {s}: energy/force rel err {rel:.2e}, hessian rel err {hrel:.2e}");
         assert!(rel < 1e-7 && hrel < 1e-6);
     }
@@ -84,7 +83,7 @@ fn solution_is_stationary_and_solvers_agree() {
         let sol = layer.forward(&rh, &Mu::Global(mu)).unwrap();
         let mui = layer.mu_per_vertex(&Mu::Global(mu)).unwrap();
         let g = layer.gradient_at(&sol.r_star, &rh, &mui);
-        let gmax = g.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        let gmax = max_abs(&g);
         println!("mu {mu}: {:?}; max |∇E| {gmax:.2e}", sol.stats);
         assert!(sol.stats.residual <= 1e-10);
         assert!(sol.stats.energy.total() < layer.energy_terms(&rh, &rh, &mui).total());
@@ -120,11 +119,7 @@ fn solution_is_stationary_and_solvers_agree() {
         )
         .unwrap();
         let b = other.forward(&rh, &Mu::Global(mu)).unwrap();
-        let d = a
-            .r_star
-            .iter()
-            .zip(&b.r_star)
-            .fold(0.0f64, |m, (p, q)| m.max((p - q).abs()));
+        let d = max_abs_diff(&a.r_star, &b.r_star);
         println!("cholesky vs {name}: max |Δr| {d:.2e} m; {:?}", b.stats);
         assert!(d < 1e-7, "{name}: {d}");
         assert!(b.stats.residual <= 1e-10);
@@ -140,12 +135,7 @@ fn solution_is_stationary_and_solvers_agree() {
         // its last Newton iterate, at a residual below 1e-6: differences of that order)
         let ga = a.vjp(&rh).unwrap();
         let gb = b.vjp(&rh).unwrap();
-        let e = ga
-            .r_hat
-            .iter()
-            .zip(&gb.r_hat)
-            .fold(0.0f64, |m, (p, q)| m.max((p - q).abs()))
-            / ga.r_hat.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        let e = max_abs_diff(&ga.r_hat, &gb.r_hat) / max_abs(&ga.r_hat);
         println!("  adjoint difference {e:.2e} (relative)");
         assert!(e < 1e-5, "{name}: adjoint {e}");
     }
@@ -203,11 +193,7 @@ fn auto_solver_hint_skips_the_pcg_attempt_that_ran_out_of_budget_before() {
     assert_eq!(hinted.stats.switched_to_cholesky, Some(0));
     assert_eq!(hinted.stats.cg_iterations, 0);
     assert_eq!(hinted.stats.switched_at_residual, Some(h));
-    let d = plain
-        .r_star
-        .iter()
-        .zip(&hinted.r_star)
-        .fold(0.0f64, |m, (p, q)| m.max((p - q).abs()));
+    let d = max_abs_diff(&plain.r_star, &hinted.r_star);
     println!("max |Δr*| {d:.2e} m");
     assert!(d < 1e-9, "{d}");
     // a hint below the start's residual leaves PCG its chance
@@ -256,12 +242,7 @@ fn regression_adjoint_solved_with_the_last_newton_iterates_hessian() {
                 .collect();
             let mui = layer.mu_per_vertex(&Mu::Global(mu)).unwrap();
             let h_eta = layer.hessian_times(&sol.r_star, &mui, false, &eta);
-            let gmax = g.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-            let res = h_eta
-                .iter()
-                .zip(&g)
-                .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()))
-                / gmax;
+            let res = max_abs_diff(&h_eta, &g) / max_abs(&g);
             println!("{solver:?}, μ = {mu}: ‖H(r*) η − g‖∞ / ‖g‖∞ = {res:.2e}");
             assert!(res <= 1e-10, "{solver:?}, μ = {mu}: {res:.2e}");
         }
@@ -361,13 +342,12 @@ fn adjoint_gradients_match_central_finite_differences() {
     let p: Vec<f64> = rh.iter().zip(&v).map(|(a, b)| a + h * b).collect();
     let m: Vec<f64> = rh.iter().zip(&v).map(|(a, b)| a - h * b).collect();
     let (sp, sm) = (solve(&p, &mu0), solve(&m, &mu0));
-    let jrel = sp
+    let fd: Vec<f64> = sp
         .iter()
         .zip(&sm)
-        .zip(&jv)
-        .map(|((a, b), c)| ((a - b) / (2.0 * h) - c).abs())
-        .fold(0.0f64, f64::max)
-        / jv.iter().fold(0.0f64, |mx, c| mx.max(c.abs()));
+        .map(|(a, b)| (a - b) / (2.0 * h))
+        .collect();
+    let jrel = max_abs_diff(&fd, &jv) / max_abs(&jv);
     println!("jvp rel {jrel:.2e}");
     worst = worst.max(jrel);
     assert!(worst <= 1e-5, "worst relative error {worst:.2e}");
@@ -535,7 +515,7 @@ fn exact_hessian_is_tried_by_cg_below_its_threshold_only() {
         // the reported residual is ‖∇E(r*)‖∞ / F
         let g = layer.gradient_at(&s.r_star, &r_hat, &vec![0.1; layer.n_vertices()]);
         let f = layer.force_scale(&Mu::Global(0.1)).unwrap();
-        let res = g.iter().fold(0.0f64, |m, v| m.max(v.abs())) / f;
+        let res = max_abs(&g) / f;
         assert!((res - s.stats.residual).abs() <= 1e-12 * s.stats.residual.max(1e-300));
         (s.r_star.clone(), s.stats.clone())
     };
@@ -645,10 +625,7 @@ fn regression_compressed_prediction_crept_one_short_newton_step_at_a_time() {
     // 10 % compression and 3 mm noise: both converge, to the same equilibrium
     let (xp, p) = solve(false, 0.9, 5, 0.003).unwrap();
     let (xe, e) = solve(true, 0.9, 5, 0.003).unwrap();
-    let dmax = xp
-        .iter()
-        .zip(&xe)
-        .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
+    let dmax = max_abs_diff(&xp, &xe);
     println!(
         "10 % compression + noise: plain {} iterations, extrapolated {}; max |Δr*| {dmax:.2e} m",
         p.newton_iterations, e.newton_iterations
