@@ -21,6 +21,7 @@
 use coerce_mesh::obj::read_obj;
 use coerce_mesh::TriMesh;
 use coerce_physics::bench::smooth_displacement;
+use coerce_physics::linalg::max_abs;
 use coerce_physics::{Mu, QuasistaticLayer, QuasistaticParams};
 use std::time::Instant;
 
@@ -46,11 +47,10 @@ fn main() {
     }
 }
 
-/// The largest entry of |a − b|.
+/// The largest entry of |a − b|, NaN if any is ([`max_abs`]).
 fn max_abs_diff(a: &[f64], b: &[f64]) -> f64 {
-    a.iter()
-        .zip(b)
-        .fold(0.0f64, |m, (x, y)| m.max((x - y).abs()))
+    let d: Vec<f64> = a.iter().zip(b).map(|(x, y)| x - y).collect();
+    max_abs(&d)
 }
 
 fn tolerance(rest: &TriMesh, pred: &TriMesh, mu: f64, density: f64) {
@@ -179,7 +179,7 @@ fn warm(rest: &TriMesh, pred: &TriMesh, mu: Mu, density: f64) {
 
 mod lbfgs {
     //! The L-BFGS first phase, on the layer's public energy and gradient.
-    use super::max_abs_diff;
+    use super::{max_abs, max_abs_diff};
     use coerce_mesh::TriMesh;
     use coerce_physics::quasistatic::LinearSolver;
     use coerce_physics::{Mu, QuasistaticLayer, QuasistaticParams};
@@ -305,7 +305,7 @@ mod lbfgs {
         let mut e = energy(x);
         let (mut ss, mut ys): (Vec<Vec<f64>>, Vec<Vec<f64>>) = (Vec::new(), Vec::new());
         let (mut it, mut evals) = (0, 0);
-        while it < 5000 && g.iter().fold(0.0f64, |m, v| m.max(v.abs())) / fscale > stop {
+        while it < 5000 && max_abs(&g) / fscale > stop {
             // the two-loop recursion
             let mut q = g.clone();
             let mut alpha = vec![0.0; ss.len()];
