@@ -216,9 +216,11 @@ impl QuasistaticLayer {
                     last_exact,
                 });
             }
-            // the exact Hessian for a step by CG (truncated at negative curvature: always a
-            // descent direction), and for a factorization (which fails where it is indefinite)
-            let try_exact = it >= exact_after && res < p.exact_cg_below;
+            // the exact Hessian for a step by block-Jacobi CG (truncated at negative curvature:
+            // always a descent direction), and for a step that factors (Cholesky, or the CG of
+            // `CholeskyReuse` that falls back to a factorization), where an indefinite matrix
+            // costs a whole factorization
+            let try_exact_cg = it >= exact_after && res < p.exact_cg_below;
             let try_exact_chol = it >= exact_after && res < EXACT_FACTOR_BELOW;
             if let Some(h) = cholesky_below {
                 if p.solver == LinearSolver::Auto && auto_pcg && res <= h {
@@ -282,7 +284,7 @@ impl QuasistaticLayer {
             };
             let mut pcg_step = None;
             if let Some(cap) = pcg_cap {
-                let vals = self.hessian_values(&x, mu, !try_exact, ext);
+                let vals = self.hessian_values(&x, mu, !try_exact_cg, ext);
                 let (sol, info) = pcg(&self.model.pattern, &vals, &rhs, cg_tol, cap);
                 stats.cg_iterations += info.iterations;
                 if p.solver == LinearSolver::Pcg || info.breakdown || info.residual <= cg_tol {
@@ -296,7 +298,7 @@ impl QuasistaticLayer {
             match (p.solver, pcg_step) {
                 (_, Some(sol)) => {
                     d = sol;
-                    exact_used = try_exact;
+                    exact_used = try_exact_cg;
                     last_exact = None;
                 }
                 // Cholesky, or Auto once it has switched (Pcg always has a step)
