@@ -84,6 +84,95 @@ fn default_shape(s: &Skeleton) -> Shape {
     Shape { parts, blend: 0.03 }
 }
 
+/// The joint transforms of the neutral pose and their inverses.
+type Frames<'a> = (&'a [DAffine3], &'a [DAffine3]);
+
+/// The surface of `shape` in the neutral pose (`fwd`, `inv`), meshed by surface nets on a
+/// grid of spacing `h` over the body's box, each vertex projected onto the zero level set,
+/// the faces oriented outwards.
+fn mesh_shape(shape: &Shape, (fwd, inv): Frames, h: f64) -> Result<(Vec<f64>, Vec<[usize; 3]>)> {
+    let (lo, hi) = (DVec3::new(-0.95, 0.75, -0.22), DVec3::new(0.95, 1.85, 0.22));
+    let dims = ((hi - lo) / h).ceil().as_uvec3() + glam::UVec3::splat(1);
+    let shape_nd =
+        fast_surface_nets::ndshape::RuntimeShape::<u32, 3>::new([dims.x, dims.y, dims.z]);
+    let mut field = vec![0f32; (dims.x * dims.y * dims.z) as usize];
+    for z in 0..dims.z {
+        for y in 0..dims.y {
+            for x in 0..dims.x {
+                let p = lo + h * DVec3::new(x as f64, y as f64, z as f64);
+                let idx = (x + dims.x * (y + dims.y * z)) as usize;
+                field[idx] = shape.sdf(fwd, inv, p).0 as f32;
+            }
+        }
+    }
+    let mut buf = fast_surface_nets::SurfaceNetsBuffer::default();
+    fast_surface_nets::surface_nets(
+        &field,
+        &shape_nd,
+        [0; 3],
+        [dims.x - 1, dims.y - 1, dims.z - 1],
+        &mut buf,
+    );
+    if buf.indices.is_empty() {
+        return Err(BodyError::Build("surface nets produced no surface".into()));
+    }
+    let mut verts = Vec::with_capacity(buf.positions.len() * 3);
+    for q in &buf.positions {
+        let mut p = lo + h * DVec3::new(q[0] as f64, q[1] as f64, q[2] as f64);
+        for _ in 0..4 {
+            let (d, g) = shape.sdf(fwd, inv, p);
+            p -= d * g / g.length_squared().max(1e-12);
+        }
+        verts.extend_from_slice(&[p.x, p.y, p.z]);
+    }
+    let mut faces: Vec<[usize; 3]> = buf
+        .indices
+        .chunks_exact(3)
+        .map(|t| [t[0] as usize, t[1] as usize, t[2] as usize])
+        .collect();
+    // orient outwards: compare with the SDF gradient at the centroid
+    let mut outward = 0i64;
+    for t in &faces {
+        let v = |k: usize| DVec3::new(verts[3 * t[k]], verts[3 * t[k] + 1], verts[3 * t[k] + 2]);
+        let nrm = (v(1) - v(0)).cross(v(2) - v(0));
+        let g = shape.sdf(fwd, inv, (v(0) + v(1) + v(2)) / 3.0).1;
+        outward += if nrm.dot(g) > 0.0 { 1 } else { -1 };
+    }
+    if outward < 0 {
+        for t in &mut faces {
+            t.swap(1, 2);
+        }
+    }
+    Ok((verts, faces))
+}
+
+/// Linear-blend-skinning weights of every vertex: the four joints whose parts are nearest,
+/// weighted by `exp(−(d − d_min) / 1.5 cm)` and normalized.
+fn skinning_weights(
+    shape: &Shape,
+    inv: &[DAffine3],
+    verts: &[f64],
+    nj: usize,
+) -> Vec<Vec<(usize, f64)>> {
+    (0..verts.len() / 3)
+        .map(|i| {
+            let p = DVec3::new(verts[3 * i], verts[3 * i + 1], verts[3 * i + 2]);
+            let d = shape.joint_distances(inv, p, nj);
+            let dmin = d.iter().cloned().fold(f64::INFINITY, f64::min);
+            let mut w: Vec<(usize, f64)> = d
+                .iter()
+                .enumerate()
+                .filter(|(_, v)| v.is_finite())
+                .map(|(j, v)| (j, (-(v - dmin) / 0.015).exp()))
+                .collect();
+            w.sort_by(|a, b| b.1.partial_cmp(&a.1).unwrap());
+            w.truncate(4);
+            let s: f64 = w.iter().map(|x| x.1).sum();
+            w.iter().map(|&(j, v)| (j, v / s)).collect()
+        })
+        .collect()
+}
+
 impl ProceduralBody {
     /// Builds the default mannequin, meshed at grid spacing `h` (metres; 0.012 gives about
     /// 20 k triangles, 0.02 suits tests).
@@ -98,86 +187,8 @@ impl ProceduralBody {
         let neutral = Pose::neutral(&skeleton);
         let fwd = skeleton.transforms(&neutral)?;
         let inv: Vec<DAffine3> = fwd.iter().map(|t| t.inverse()).collect();
-        let (lo, hi) = (DVec3::new(-0.95, 0.75, -0.22), DVec3::new(0.95, 1.85, 0.22));
-        let dims = ((hi - lo) / h).ceil().as_uvec3() + glam::UVec3::splat(1);
-        let shape_nd =
-            fast_surface_nets::ndshape::RuntimeShape::<u32, 3>::new([dims.x, dims.y, dims.z]);
-        let mut field = vec![0f32; (dims.x * dims.y * dims.z) as usize];
-        for z in 0..dims.z {
-            for y in 0..dims.y {
-                for x in 0..dims.x {
-                    let p = lo + h * DVec3::new(x as f64, y as f64, z as f64);
-                    let idx = (x + dims.x * (y + dims.y * z)) as usize;
-                    field[idx] = shape.sdf(&fwd, &inv, p).0 as f32;
-                }
-            }
-        }
-        let mut buf = fast_surface_nets::SurfaceNetsBuffer::default();
-        fast_surface_nets::surface_nets(
-            &field,
-            &shape_nd,
-            [0; 3],
-            [dims.x - 1, dims.y - 1, dims.z - 1],
-            &mut buf,
-        );
-        if buf.indices.is_empty() {
-            return Err(BodyError::Build("surface nets produced no surface".into()));
-        }
-        let mut rest_vertices = Vec::with_capacity(buf.positions.len() * 3);
-        for q in &buf.positions {
-            let mut p = lo + h * DVec3::new(q[0] as f64, q[1] as f64, q[2] as f64);
-            for _ in 0..4 {
-                let (d, g) = shape.sdf(&fwd, &inv, p);
-                p -= d * g / g.length_squared().max(1e-12);
-            }
-            rest_vertices.extend_from_slice(&[p.x, p.y, p.z]);
-        }
-        let mut faces: Vec<[usize; 3]> = buf
-            .indices
-            .chunks_exact(3)
-            .map(|t| [t[0] as usize, t[1] as usize, t[2] as usize])
-            .collect();
-        // orient outwards: compare with the SDF gradient at the centroid
-        let mut outward = 0i64;
-        for t in &faces {
-            let v = |k: usize| {
-                DVec3::new(
-                    rest_vertices[3 * t[k]],
-                    rest_vertices[3 * t[k] + 1],
-                    rest_vertices[3 * t[k] + 2],
-                )
-            };
-            let nrm = (v(1) - v(0)).cross(v(2) - v(0));
-            let g = shape.sdf(&fwd, &inv, (v(0) + v(1) + v(2)) / 3.0).1;
-            outward += if nrm.dot(g) > 0.0 { 1 } else { -1 };
-        }
-        if outward < 0 {
-            for t in &mut faces {
-                t.swap(1, 2);
-            }
-        }
-        let nj = skeleton.joints.len();
-        let weights = (0..rest_vertices.len() / 3)
-            .map(|i| {
-                let p = DVec3::new(
-                    rest_vertices[3 * i],
-                    rest_vertices[3 * i + 1],
-                    rest_vertices[3 * i + 2],
-                );
-                let d = shape.joint_distances(&inv, p, nj);
-                let dmin = d.iter().cloned().fold(f64::INFINITY, f64::min);
-                let mut w: Vec<(usize, f64)> = d
-                    .iter()
-                    .enumerate()
-                    .filter(|(_, v)| v.is_finite())
-                    .map(|(j, v)| (j, (-(v - dmin) / 0.015).exp()))
-                    .collect();
-                w.sort_by(|a, b| b.1.partial_cmp(&a.1).unwrap());
-                w.truncate(4);
-                let s: f64 = w.iter().map(|x| x.1).sum();
-                w.iter().map(|&(j, v)| (j, v / s)).collect()
-            })
-            .collect();
+        let (rest_vertices, faces) = mesh_shape(&shape, (&fwd, &inv), h)?;
+        let weights = skinning_weights(&shape, &inv, &rest_vertices, skeleton.joints.len());
         Ok(ProceduralBody {
             skeleton,
             shape,

@@ -1,5 +1,5 @@
-//! `coerce`: the command-line front end. Subcommands only; the logic lives in the library
-//! crates.
+//! `coerce`: the command-line front end. It parses arguments, calls the library crates
+//! (`coerce-experiments` for the pipelines, benchmarks and postprocesses) and prints.
 
 mod cmd;
 
@@ -12,6 +12,13 @@ use clap::{Parser, Subcommand};
     about = "Coercing learned cloth to be physically accurate"
 )]
 struct Cli {
+    /// What the solvers and the simulator log to stderr, as a `tracing` filter: a level
+    /// (error, warn, info, debug, trace) or per-module directives, e.g.
+    /// `coerce_physics::inextensible=trace` (every interior-point iteration and polish
+    /// round), `coerce_physics::quasistatic=trace` (every Newton iteration),
+    /// `coerce_sim=trace` (every settling step).
+    #[arg(long, global = true, default_value = "warn")]
+    log: String,
     #[command(subcommand)]
     command: Command,
 }
@@ -46,7 +53,16 @@ enum Command {
 }
 
 fn main() -> anyhow::Result<()> {
-    match Cli::parse().command {
+    let cli = Cli::parse();
+    let filter = tracing_subscriber::EnvFilter::try_new(&cli.log)
+        .map_err(|e| anyhow::anyhow!("--log {:?}: {e}", cli.log))?;
+    tracing_subscriber::fmt()
+        .with_env_filter(filter)
+        .with_writer(std::io::stderr)
+        .without_time()
+        .with_target(false)
+        .init();
+    match cli.command {
         Command::Demo(a) => cmd::demo::run(a),
         Command::Garment(a) => cmd::garment::run(a),
         Command::Body(a) => cmd::body::run(a),

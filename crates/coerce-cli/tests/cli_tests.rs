@@ -665,7 +665,7 @@ fn reproduce_only_inextensible_trains_and_reports_no_quasistatic_run() {
     assert!(!report.contains("energies_quasistatic.svg"));
     assert!(!d.join("energies_quasistatic.svg").exists());
     // Fig. 7 (the baseline's quasistatic postprocess at each μ) belongs to the quasistatic
-    // family: until 2026-12-18 it was drawn here with the ground truth alone
+    // family: it used to be drawn here with the ground truth alone
     assert!(!report.contains("Fig. 7"), "{report}");
     assert!(!d.join("mu_sweep.png").exists());
     let out = reproduce_tiny(&d)

@@ -43,21 +43,13 @@ pub fn read_obj(path: impl AsRef<Path>) -> Result<ObjData> {
 
 /// Parses OBJ text; `name` is used in error messages.
 pub fn parse_obj(text: &str, name: &str) -> Result<ObjData> {
-    let err = |line: usize, msg: String| MeshError::Parse {
-        path: name.to_string(),
-        line,
-        msg,
+    let mut p = Parser {
+        name,
+        d: ObjData::default(),
+        group: None,
+        raw_faces: Vec::new(),
     };
-    let mut d = ObjData::default();
-    let mut face_uvs: Vec<[usize; 3]> = Vec::new();
-    let mut all_have_uv = true;
-    let mut group: Option<usize> = None;
-    // Faces are resolved at the end so that forward references are reported cleanly.
-    // (line, corners as (vertex, texture) indices)
-    type RawFace = (usize, Vec<(i64, Option<i64>)>);
-    let mut raw_faces: Vec<RawFace> = Vec::new();
     for (k, raw) in text.lines().enumerate() {
-        let ln = k + 1;
         let line = raw.split('#').next().unwrap_or("").trim();
         if line.is_empty() {
             continue;
@@ -65,129 +57,168 @@ pub fn parse_obj(text: &str, name: &str) -> Result<ObjData> {
         let mut it = line.split_whitespace();
         let tag = it.next().unwrap_or("");
         let rest: Vec<&str> = it.collect();
-        let num = |s: &str| -> Result<f64> {
-            let v: f64 = s
-                .parse()
-                .map_err(|_| err(ln, format!("`{s}` is not a number")))?;
-            if !v.is_finite() {
-                return Err(err(ln, format!("non-finite value `{s}`")));
-            }
-            Ok(v)
-        };
+        p.statement(k + 1, tag, &rest)?;
+    }
+    p.finish()
+}
+
+/// A face as read: its line, and its corners as resolved (vertex, texture) indices.
+type RawFace = (usize, Vec<(usize, Option<usize>)>);
+
+/// The state of [`parse_obj`].
+struct Parser<'a> {
+    name: &'a str,
+    d: ObjData,
+    /// The current group.
+    group: Option<usize>,
+    /// Faces are triangulated at the end.
+    raw_faces: Vec<RawFace>,
+}
+
+impl Parser<'_> {
+    fn err(&self, line: usize, msg: String) -> MeshError {
+        MeshError::Parse {
+            path: self.name.to_string(),
+            line,
+            msg,
+        }
+    }
+
+    /// A finite number.
+    fn num(&self, ln: usize, s: &str) -> Result<f64> {
+        let v: f64 = s
+            .parse()
+            .map_err(|_| self.err(ln, format!("`{s}` is not a number")))?;
+        if !v.is_finite() {
+            return Err(self.err(ln, format!("non-finite value `{s}`")));
+        }
+        Ok(v)
+    }
+
+    /// One statement of line `ln`.
+    fn statement(&mut self, ln: usize, tag: &str, rest: &[&str]) -> Result<()> {
         match tag {
             "v" => {
                 if rest.len() < 3 {
-                    return Err(err(
-                        ln,
-                        format!("vertex needs 3 coordinates, got {}", rest.len()),
-                    ));
+                    let msg = format!("vertex needs 3 coordinates, got {}", rest.len());
+                    return Err(self.err(ln, msg));
                 }
                 for s in &rest[..3] {
-                    d.positions.push(num(s)?);
+                    let v = self.num(ln, s)?;
+                    self.d.positions.push(v);
                 }
                 for s in &rest[3..] {
-                    num(s)?; // w or colour: checked, ignored
+                    self.num(ln, s)?; // w or colour: checked, ignored
                 }
             }
             "vt" => {
                 if rest.is_empty() {
-                    return Err(err(ln, "texture coordinate needs at least 1 value".into()));
+                    let msg = "texture coordinate needs at least 1 value".into();
+                    return Err(self.err(ln, msg));
                 }
-                let u = num(rest[0])?;
-                let v = if rest.len() > 1 { num(rest[1])? } else { 0.0 };
-                d.uvs.push([u, v]);
+                let u = self.num(ln, rest[0])?;
+                let v = if rest.len() > 1 {
+                    self.num(ln, rest[1])?
+                } else {
+                    0.0
+                };
+                self.d.uvs.push([u, v]);
             }
-            "f" => {
-                if rest.len() < 3 {
-                    return Err(err(
-                        ln,
-                        format!("face needs at least 3 vertices, got {}", rest.len()),
-                    ));
-                }
-                let mut corners = Vec::with_capacity(rest.len());
-                for s in &rest {
-                    let mut parts = s.split('/');
-                    let vi: i64 = parts
-                        .next()
-                        .unwrap_or("")
-                        .parse()
-                        .map_err(|_| err(ln, format!("bad face vertex `{s}`")))?;
-                    let ti = match parts.next() {
-                        Some("") | None => None,
-                        Some(t) => Some(
-                            t.parse::<i64>()
-                                .map_err(|_| err(ln, format!("bad texture index in `{s}`")))?,
-                        ),
-                    };
-                    corners.push((vi, ti));
-                }
-                // Resolve relative indices against the counts so far.
-                let nv = (d.positions.len() / 3) as i64;
-                let nt = d.uvs.len() as i64;
-                let mut resolved = Vec::with_capacity(corners.len());
-                for (vi, ti) in corners {
-                    let v = resolve(vi, nv).ok_or_else(|| {
-                        err(
-                            ln,
-                            format!("vertex index {vi} out of range (1..={nv} so far)"),
-                        )
-                    })?;
-                    let t = match ti {
-                        Some(t) => Some(resolve(t, nt).ok_or_else(|| {
-                            err(
-                                ln,
-                                format!("texture index {t} out of range (1..={nt} so far)"),
-                            )
-                        })?),
-                        None => None,
-                    };
-                    resolved.push((v as i64, t.map(|t| t as i64)));
-                }
-                raw_faces.push((ln, resolved));
-                d.face_groups
-                    .extend(std::iter::repeat_n(group, rest.len() - 2));
-            }
+            "f" => self.face(ln, rest)?,
             "g" | "o" => {
                 let gname = rest.join(" ");
-                let idx = match d.groups.iter().position(|g| *g == gname) {
+                let idx = match self.d.groups.iter().position(|g| *g == gname) {
                     Some(i) => i,
                     None => {
-                        d.groups.push(gname);
-                        d.groups.len() - 1
+                        self.d.groups.push(gname);
+                        self.d.groups.len() - 1
                     }
                 };
-                group = Some(idx);
+                self.group = Some(idx);
             }
             _ => {}
         }
+        Ok(())
     }
-    for (ln, corners) in raw_faces {
-        for k in 1..corners.len() - 1 {
-            let tri = [corners[0], corners[k], corners[k + 1]];
-            let f = [tri[0].0 as usize, tri[1].0 as usize, tri[2].0 as usize];
-            if f[0] == f[1] || f[1] == f[2] || f[0] == f[2] {
-                return Err(err(
+
+    /// A face: its corners `v`, `v/t`, `v/t/n` or `v//n`, relative indices resolved against
+    /// the counts so far.
+    fn face(&mut self, ln: usize, rest: &[&str]) -> Result<()> {
+        if rest.len() < 3 {
+            let msg = format!("face needs at least 3 vertices, got {}", rest.len());
+            return Err(self.err(ln, msg));
+        }
+        let nv = (self.d.positions.len() / 3) as i64;
+        let nt = self.d.uvs.len() as i64;
+        let mut resolved = Vec::with_capacity(rest.len());
+        for s in rest {
+            let mut parts = s.split('/');
+            let vi: i64 = parts
+                .next()
+                .unwrap_or("")
+                .parse()
+                .map_err(|_| self.err(ln, format!("bad face vertex `{s}`")))?;
+            let ti = match parts.next() {
+                Some("") | None => None,
+                Some(t) => Some(
+                    t.parse::<i64>()
+                        .map_err(|_| self.err(ln, format!("bad texture index in `{s}`")))?,
+                ),
+            };
+            let v = resolve(vi, nv).ok_or_else(|| {
+                self.err(
                     ln,
-                    format!("face repeats a vertex: {:?}", f.map(|v| v + 1)),
-                ));
-            }
-            d.faces.push(f);
-            match (tri[0].1, tri[1].1, tri[2].1) {
-                (Some(a), Some(b), Some(c)) => face_uvs.push([a as usize, b as usize, c as usize]),
-                _ => all_have_uv = false,
+                    format!("vertex index {vi} out of range (1..={nv} so far)"),
+                )
+            })?;
+            let t = match ti {
+                Some(t) => Some(resolve(t, nt).ok_or_else(|| {
+                    self.err(
+                        ln,
+                        format!("texture index {t} out of range (1..={nt} so far)"),
+                    )
+                })?),
+                None => None,
+            };
+            resolved.push((v, t));
+        }
+        self.raw_faces.push((ln, resolved));
+        self.d
+            .face_groups
+            .extend(std::iter::repeat_n(self.group, rest.len() - 2));
+        Ok(())
+    }
+
+    /// Fan-triangulates the faces and checks that the mesh is not empty.
+    fn finish(mut self) -> Result<ObjData> {
+        let mut face_uvs: Vec<[usize; 3]> = Vec::new();
+        let mut all_have_uv = true;
+        for (ln, corners) in std::mem::take(&mut self.raw_faces) {
+            for k in 1..corners.len() - 1 {
+                let tri = [corners[0], corners[k], corners[k + 1]];
+                let f = [tri[0].0, tri[1].0, tri[2].0];
+                if f[0] == f[1] || f[1] == f[2] || f[0] == f[2] {
+                    let msg = format!("face repeats a vertex: {:?}", f.map(|v| v + 1));
+                    return Err(self.err(ln, msg));
+                }
+                self.d.faces.push(f);
+                match (tri[0].1, tri[1].1, tri[2].1) {
+                    (Some(a), Some(b), Some(c)) => face_uvs.push([a, b, c]),
+                    _ => all_have_uv = false,
+                }
             }
         }
+        if self.d.positions.is_empty() {
+            return Err(self.err(0, "empty mesh: no vertices".into()));
+        }
+        if self.d.faces.is_empty() {
+            return Err(self.err(0, "empty mesh: no faces".into()));
+        }
+        if all_have_uv && !face_uvs.is_empty() {
+            self.d.face_uvs = Some(face_uvs);
+        }
+        Ok(self.d)
     }
-    if d.positions.is_empty() {
-        return Err(err(0, "empty mesh: no vertices".into()));
-    }
-    if d.faces.is_empty() {
-        return Err(err(0, "empty mesh: no faces".into()));
-    }
-    if all_have_uv && !face_uvs.is_empty() {
-        d.face_uvs = Some(face_uvs);
-    }
-    Ok(d)
 }
 
 fn resolve(i: i64, n: i64) -> Option<usize> {

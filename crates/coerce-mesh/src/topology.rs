@@ -49,34 +49,7 @@ impl Topology {
                 faces.len()
             )));
         }
-        let mut map: HashMap<[usize; 2], usize> = HashMap::with_capacity(faces.len() * 2);
-        let mut edges: Vec<[usize; 2]> = Vec::with_capacity(faces.len() * 2);
-        for (f, t) in faces.iter().enumerate() {
-            for k in 0..3 {
-                let (a, b) = (t[k], t[(k + 1) % 3]);
-                if a >= n_vertices || b >= n_vertices {
-                    return Err(MeshError::BadIndex {
-                        face: f,
-                        index: a.max(b),
-                        n: n_vertices,
-                    });
-                }
-                if a == b {
-                    return Err(MeshError::Degenerate(format!(
-                        "face {f} repeats vertex {a}"
-                    )));
-                }
-                let key = [a.min(b), a.max(b)];
-                if let std::collections::hash_map::Entry::Vacant(v) = map.entry(key) {
-                    v.insert(edges.len());
-                    edges.push(key);
-                }
-            }
-        }
-        edges.sort_unstable();
-        for (i, e) in edges.iter().enumerate() {
-            map.insert(*e, i);
-        }
+        let (edges, map) = unique_edges(n_vertices, faces)?;
         let mut edge_faces = vec![Vec::with_capacity(2); edges.len()];
         for (f, t) in faces.iter().enumerate() {
             for k in 0..3 {
@@ -84,74 +57,17 @@ impl Topology {
                 edge_faces[map[&[a.min(b), a.max(b)]]].push(f);
             }
         }
-        let opposite = |f: usize, e: [usize; 2]| -> usize {
-            *faces[f]
-                .iter()
-                .find(|&&v| v != e[0] && v != e[1])
-                .expect("triangle")
-        };
-        let mut hinges = Vec::new();
-        for (i, (e, fs)) in edges.iter().zip(&edge_faces).enumerate() {
-            if fs.len() == 2 {
-                hinges.push(Hinge {
-                    edge: i,
-                    ab: *e,
-                    cd: [opposite(fs[0], *e), opposite(fs[1], *e)],
-                    faces: [fs[0], fs[1]],
-                });
-            }
-        }
-        // Boundary loops: directed boundary half-edges, chained head to tail.
-        let mut next: HashMap<usize, Vec<usize>> = HashMap::new();
-        for t in faces {
-            for k in 0..3 {
-                let (a, b) = (t[k], t[(k + 1) % 3]);
-                if edge_faces[map[&[a.min(b), a.max(b)]]].len() == 1 {
-                    next.entry(a).or_default().push(b);
-                }
-            }
-        }
-        let mut starts: Vec<usize> = next.keys().copied().collect();
-        starts.sort_unstable();
-        let mut boundary_loops = Vec::new();
-        for s in starts {
-            while next.get(&s).is_some_and(|v| !v.is_empty()) {
-                let mut lp = vec![s];
-                let mut cur = s;
-                while let Some(nx) = next.get_mut(&cur).and_then(|v| v.pop()) {
-                    if nx == s {
-                        break;
-                    }
-                    lp.push(nx);
-                    cur = nx;
-                }
-                boundary_loops.push(lp);
-            }
-        }
-        let mut counts = vec![0usize; n_vertices + 1];
-        for t in faces {
-            for &v in t {
-                counts[v + 1] += 1;
-            }
-        }
-        for i in 0..n_vertices {
-            counts[i + 1] += counts[i];
-        }
-        let mut fill = counts.clone();
-        let mut vertex_face_list = vec![0; counts[n_vertices]];
-        for (f, t) in faces.iter().enumerate() {
-            for &v in t {
-                vertex_face_list[fill[v]] = f;
-                fill[v] += 1;
-            }
-        }
+        let hinges = hinges(faces, &edges, &edge_faces);
+        let boundary = |a: usize, b: usize| edge_faces[map[&[a.min(b), a.max(b)]]].len() == 1;
+        let boundary_loops = boundary_loops(faces, boundary);
+        let (vertex_face_offsets, vertex_face_list) = vertex_faces(n_vertices, faces);
         Ok(Topology {
             n_vertices,
             edges,
             edge_faces,
             hinges,
             boundary_loops,
-            vertex_face_offsets: counts,
+            vertex_face_offsets,
             vertex_face_list,
         })
     }
@@ -182,4 +98,119 @@ impl Topology {
     pub fn edge_index(&self, i: usize, j: usize) -> Option<usize> {
         self.edges.binary_search(&[i.min(j), i.max(j)]).ok()
     }
+}
+
+/// Edge `[i, j]` (`i < j`) → its index in the sorted edge list.
+type EdgeIndex = HashMap<[usize; 2], usize>;
+
+/// The unique edges of `faces`, each `[i, j]` with `i < j`, sorted, and the index of each;
+/// an error for a vertex index out of range or a face that repeats a vertex.
+fn unique_edges(n_vertices: usize, faces: &[[usize; 3]]) -> Result<(Vec<[usize; 2]>, EdgeIndex)> {
+    let mut map: EdgeIndex = HashMap::with_capacity(faces.len() * 2);
+    let mut edges: Vec<[usize; 2]> = Vec::with_capacity(faces.len() * 2);
+    for (f, t) in faces.iter().enumerate() {
+        for k in 0..3 {
+            let (a, b) = (t[k], t[(k + 1) % 3]);
+            if a >= n_vertices || b >= n_vertices {
+                return Err(MeshError::BadIndex {
+                    face: f,
+                    index: a.max(b),
+                    n: n_vertices,
+                });
+            }
+            if a == b {
+                return Err(MeshError::Degenerate(format!(
+                    "face {f} repeats vertex {a}"
+                )));
+            }
+            let key = [a.min(b), a.max(b)];
+            if let std::collections::hash_map::Entry::Vacant(v) = map.entry(key) {
+                v.insert(edges.len());
+                edges.push(key);
+            }
+        }
+    }
+    edges.sort_unstable();
+    for (i, e) in edges.iter().enumerate() {
+        map.insert(*e, i);
+    }
+    Ok((edges, map))
+}
+
+/// One hinge per edge with exactly two faces.
+fn hinges(faces: &[[usize; 3]], edges: &[[usize; 2]], edge_faces: &[Vec<usize>]) -> Vec<Hinge> {
+    let opposite = |f: usize, e: [usize; 2]| -> usize {
+        *faces[f]
+            .iter()
+            .find(|&&v| v != e[0] && v != e[1])
+            .expect("triangle")
+    };
+    let mut hinges = Vec::new();
+    for (i, (e, fs)) in edges.iter().zip(edge_faces).enumerate() {
+        if fs.len() == 2 {
+            hinges.push(Hinge {
+                edge: i,
+                ab: *e,
+                cd: [opposite(fs[0], *e), opposite(fs[1], *e)],
+                faces: [fs[0], fs[1]],
+            });
+        }
+    }
+    hinges
+}
+
+/// Boundary loops: the directed boundary half-edges (`boundary(a, b)`), chained head to tail.
+fn boundary_loops(
+    faces: &[[usize; 3]],
+    boundary: impl Fn(usize, usize) -> bool,
+) -> Vec<Vec<usize>> {
+    let mut next: HashMap<usize, Vec<usize>> = HashMap::new();
+    for t in faces {
+        for k in 0..3 {
+            let (a, b) = (t[k], t[(k + 1) % 3]);
+            if boundary(a, b) {
+                next.entry(a).or_default().push(b);
+            }
+        }
+    }
+    let mut starts: Vec<usize> = next.keys().copied().collect();
+    starts.sort_unstable();
+    let mut loops = Vec::new();
+    for s in starts {
+        while next.get(&s).is_some_and(|v| !v.is_empty()) {
+            let mut lp = vec![s];
+            let mut cur = s;
+            while let Some(nx) = next.get_mut(&cur).and_then(|v| v.pop()) {
+                if nx == s {
+                    break;
+                }
+                lp.push(nx);
+                cur = nx;
+            }
+            loops.push(lp);
+        }
+    }
+    loops
+}
+
+/// The faces around each vertex in CSR form: offsets and the concatenated list.
+fn vertex_faces(n_vertices: usize, faces: &[[usize; 3]]) -> (Vec<usize>, Vec<usize>) {
+    let mut counts = vec![0usize; n_vertices + 1];
+    for t in faces {
+        for &v in t {
+            counts[v + 1] += 1;
+        }
+    }
+    for i in 0..n_vertices {
+        counts[i + 1] += counts[i];
+    }
+    let mut fill = counts.clone();
+    let mut list = vec![0; counts[n_vertices]];
+    for (f, t) in faces.iter().enumerate() {
+        for &v in t {
+            list[fill[v]] = f;
+            fill[v] += 1;
+        }
+    }
+    (counts, list)
 }

@@ -42,6 +42,77 @@ pub struct PatternMap {
     face_panel: Vec<usize>,
 }
 
+/// Per panel `(u0, v0, pixels per metre)`: the panel's pattern bounding box, square pixels,
+/// centred in the `r × r` image with a margin of [`MARGIN`] pixels.
+fn panel_frames(
+    corner_uv: &[[[f64; 2]; 3]],
+    face_panel: &[usize],
+    panels: usize,
+    r: f64,
+) -> Vec<(f64, f64, f64)> {
+    let mut frames = Vec::with_capacity(panels);
+    for p in 0..panels {
+        let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
+        for (f, uv) in corner_uv.iter().enumerate() {
+            if face_panel[f] == p {
+                for c in uv {
+                    for a in 0..2 {
+                        lo[a] = lo[a].min(c[a]);
+                        hi[a] = hi[a].max(c[a]);
+                    }
+                }
+            }
+        }
+        let ext = (hi[0] - lo[0]).max(hi[1] - lo[1]).max(1e-9);
+        let s = (r - 2.0 * MARGIN) / ext;
+        // centre the box in the image
+        let u0 = 0.5 * (lo[0] + hi[0]) - 0.5 * r / s;
+        let v0 = 0.5 * (lo[1] + hi[1]) - 0.5 * r / s;
+        frames.push((u0, v0, s));
+    }
+    frames
+}
+
+/// The bilinear taps of every vertex over its panels (`occ`: (panel, pixel position) per
+/// vertex), each panel's share equal: the number of taps per vertex, the pixel indices into
+/// `[P, R, R]` and the weights (`n × taps` each).
+fn bilinear_taps(
+    occ: &[Vec<(usize, [f64; 2])>],
+    resolution: usize,
+) -> (usize, Vec<usize>, Vec<f64>) {
+    let (n, r) = (occ.len(), resolution as f64);
+    let most = occ.iter().map(Vec::len).max().unwrap_or(1).max(1);
+    let taps = 4 * most;
+    let mut index = vec![0; n * taps];
+    let mut weight = vec![0.0; n * taps];
+    for (v, o) in occ.iter().enumerate() {
+        let share = 1.0 / o.len().max(1) as f64;
+        for (k, &(p, px)) in o.iter().enumerate() {
+            // pixel centres at integer + 0.5
+            let fx = (px[0] - 0.5).clamp(0.0, r - 1.0);
+            let fy = (px[1] - 0.5).clamp(0.0, r - 1.0);
+            let (i0, j0) = (
+                (fx.floor() as usize).min(resolution - 2),
+                (fy.floor() as usize).min(resolution - 2),
+            );
+            let (tx, ty) = (fx - i0 as f64, fy - j0 as f64);
+            let base = p * resolution * resolution;
+            let taps4 = [
+                (i0, j0, (1.0 - tx) * (1.0 - ty)),
+                (i0 + 1, j0, tx * (1.0 - ty)),
+                (i0, j0 + 1, (1.0 - tx) * ty),
+                (i0 + 1, j0 + 1, tx * ty),
+            ];
+            for (q, (i, j, w)) in taps4.into_iter().enumerate() {
+                // row j (v), column i (u)
+                index[v * taps + 4 * k + q] = base + j * resolution + i;
+                weight[v * taps + 4 * k + q] = share * w;
+            }
+        }
+    }
+    (taps, index, weight)
+}
+
 impl PatternMap {
     /// Builds the maps from the pattern triangles: `corner_uv[f][c]` are the pattern
     /// coordinates (m) of corner `c` of face `f`, on panel `face_panel[f]`.
@@ -53,27 +124,7 @@ impl PatternMap {
         resolution: usize,
     ) -> Self {
         let panels = face_panel.iter().copied().max().map_or(0, |p| p + 1);
-        let r = resolution as f64;
-        let mut frames = Vec::with_capacity(panels);
-        for p in 0..panels {
-            let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
-            for (f, uv) in corner_uv.iter().enumerate() {
-                if face_panel[f] == p {
-                    for c in uv {
-                        for a in 0..2 {
-                            lo[a] = lo[a].min(c[a]);
-                            hi[a] = hi[a].max(c[a]);
-                        }
-                    }
-                }
-            }
-            let ext = (hi[0] - lo[0]).max(hi[1] - lo[1]).max(1e-9);
-            let s = (r - 2.0 * MARGIN) / ext;
-            // centre the box in the image
-            let u0 = 0.5 * (lo[0] + hi[0]) - 0.5 * r / s;
-            let v0 = 0.5 * (lo[1] + hi[1]) - 0.5 * r / s;
-            frames.push((u0, v0, s));
-        }
+        let frames = panel_frames(corner_uv, face_panel, panels, resolution as f64);
         let to_px = |p: usize, uv: [f64; 2]| {
             let (u0, v0, s) = frames[p];
             [(uv[0] - u0) * s, (uv[1] - v0) * s]
@@ -93,35 +144,7 @@ impl PatternMap {
                 }
             }
         }
-        let most = occ.iter().map(Vec::len).max().unwrap_or(1).max(1);
-        let taps = 4 * most;
-        let mut index = vec![0; n * taps];
-        let mut weight = vec![0.0; n * taps];
-        for (v, o) in occ.iter().enumerate() {
-            let share = 1.0 / o.len().max(1) as f64;
-            for (k, &(p, px)) in o.iter().enumerate() {
-                // pixel centres at integer + 0.5
-                let fx = (px[0] - 0.5).clamp(0.0, r - 1.0);
-                let fy = (px[1] - 0.5).clamp(0.0, r - 1.0);
-                let (i0, j0) = (
-                    (fx.floor() as usize).min(resolution - 2),
-                    (fy.floor() as usize).min(resolution - 2),
-                );
-                let (tx, ty) = (fx - i0 as f64, fy - j0 as f64);
-                let base = p * resolution * resolution;
-                let taps4 = [
-                    (i0, j0, (1.0 - tx) * (1.0 - ty)),
-                    (i0 + 1, j0, tx * (1.0 - ty)),
-                    (i0, j0 + 1, (1.0 - tx) * ty),
-                    (i0 + 1, j0 + 1, tx * ty),
-                ];
-                for (q, (i, j, w)) in taps4.into_iter().enumerate() {
-                    // row j (v), column i (u)
-                    index[v * taps + 4 * k + q] = base + j * resolution + i;
-                    weight[v * taps + 4 * k + q] = share * w;
-                }
-            }
-        }
+        let (taps, index, weight) = bilinear_taps(&occ, resolution);
         PatternMap {
             resolution,
             panels,
@@ -160,7 +183,6 @@ impl PatternMap {
     /// Paints `values` (`n × c`, vertex-major) onto `c` image stacks, returned channel-major
     /// as `c × [P, R, R]`.
     pub fn rasterize(&self, values: &[f64], c: usize) -> Vec<f64> {
-        let r = self.resolution;
         let np = self.pixels();
         let mut img = vec![0.0; c * np];
         let mut painted = vec![false; np];
@@ -169,89 +191,106 @@ impl PatternMap {
         // two pixels outside the pattern, the nearest triangle's linear extension, so that
         // bilinear lookups at boundary vertices read a consistent field
         let mut best = vec![f64::NEG_INFINITY; np];
-        let reach = 2.0;
-        for (f, t) in self.faces.iter().enumerate() {
-            let p = self.face_panel[f];
-            let [a, b, cc] = self.corner_px[f];
-            let lo = [
-                a[0].min(b[0]).min(cc[0]) - reach,
-                a[1].min(b[1]).min(cc[1]) - reach,
-            ];
-            let hi = [
-                a[0].max(b[0]).max(cc[0]) + reach,
-                a[1].max(b[1]).max(cc[1]) + reach,
-            ];
-            let det = (b[0] - a[0]) * (cc[1] - a[1]) - (cc[0] - a[0]) * (b[1] - a[1]);
-            if det.abs() < 1e-18 {
-                continue;
-            }
-            let i_lo = (lo[0] - 0.5).ceil().max(0.0) as usize;
-            let i_hi = ((hi[0] - 0.5).floor() as isize).min(r as isize - 1);
-            let j_lo = (lo[1] - 0.5).ceil().max(0.0) as usize;
-            let j_hi = ((hi[1] - 0.5).floor() as isize).min(r as isize - 1);
-            if i_hi < 0 || j_hi < 0 {
-                continue;
-            }
-            // scale of a barycentric coordinate per pixel: the triangle's size
-            let size = det.abs().sqrt().max(1e-9);
-            for j in j_lo..=j_hi as usize {
-                for i in i_lo..=i_hi as usize {
-                    let (x, y) = (i as f64 + 0.5, j as f64 + 0.5);
-                    let l1 = ((x - a[0]) * (cc[1] - a[1]) - (cc[0] - a[0]) * (y - a[1])) / det;
-                    let l2 = ((b[0] - a[0]) * (y - a[1]) - (x - a[0]) * (b[1] - a[1])) / det;
-                    let l0 = 1.0 - l1 - l2;
-                    // distance-like score: ≥ 0 inside, −(pixels outside) roughly, outside
-                    let score = l0.min(l1).min(l2) * size;
-                    let px = p * r * r + j * r + i;
-                    if score < -reach || score <= best[px] {
-                        continue;
-                    }
-                    best[px] = score;
-                    painted[px] = true;
-                    for ch in 0..c {
-                        img[ch * np + px] = l0 * values[t[0] * c + ch]
-                            + l1 * values[t[1] * c + ch]
-                            + l2 * values[t[2] * c + ch];
-                    }
-                }
-            }
+        for f in 0..self.faces.len() {
+            self.paint_face(f, (values, c), (&mut img, &mut painted, &mut best));
         }
         // dilation: unpainted pixels next to painted ones take their mean, a few rings out
         for _ in 0..(2.0 * MARGIN) as usize + 2 {
-            let before = painted.clone();
-            for p in 0..self.panels {
-                for j in 0..r {
-                    for i in 0..r {
-                        let px = p * r * r + j * r + i;
-                        if before[px] {
+            self.dilate(&mut img, &mut painted, c);
+        }
+        img
+    }
+
+    /// Paints face `f`'s linear interpolation of `values` on the pixels where it scores best.
+    fn paint_face(
+        &self,
+        f: usize,
+        (values, c): (&[f64], usize),
+        (img, painted, best): (&mut [f64], &mut [bool], &mut [f64]),
+    ) {
+        let (r, np, reach) = (self.resolution, self.pixels(), 2.0);
+        let t = self.faces[f];
+        let p = self.face_panel[f];
+        let [a, b, cc] = self.corner_px[f];
+        let lo = [
+            a[0].min(b[0]).min(cc[0]) - reach,
+            a[1].min(b[1]).min(cc[1]) - reach,
+        ];
+        let hi = [
+            a[0].max(b[0]).max(cc[0]) + reach,
+            a[1].max(b[1]).max(cc[1]) + reach,
+        ];
+        let det = (b[0] - a[0]) * (cc[1] - a[1]) - (cc[0] - a[0]) * (b[1] - a[1]);
+        if det.abs() < 1e-18 {
+            return;
+        }
+        let i_lo = (lo[0] - 0.5).ceil().max(0.0) as usize;
+        let i_hi = ((hi[0] - 0.5).floor() as isize).min(r as isize - 1);
+        let j_lo = (lo[1] - 0.5).ceil().max(0.0) as usize;
+        let j_hi = ((hi[1] - 0.5).floor() as isize).min(r as isize - 1);
+        if i_hi < 0 || j_hi < 0 {
+            return;
+        }
+        // scale of a barycentric coordinate per pixel: the triangle's size
+        let size = det.abs().sqrt().max(1e-9);
+        for j in j_lo..=j_hi as usize {
+            for i in i_lo..=i_hi as usize {
+                let (x, y) = (i as f64 + 0.5, j as f64 + 0.5);
+                let l1 = ((x - a[0]) * (cc[1] - a[1]) - (cc[0] - a[0]) * (y - a[1])) / det;
+                let l2 = ((b[0] - a[0]) * (y - a[1]) - (x - a[0]) * (b[1] - a[1])) / det;
+                let l0 = 1.0 - l1 - l2;
+                // distance-like score: ≥ 0 inside, −(pixels outside) roughly, outside
+                let score = l0.min(l1).min(l2) * size;
+                let px = p * r * r + j * r + i;
+                if score < -reach || score <= best[px] {
+                    continue;
+                }
+                best[px] = score;
+                painted[px] = true;
+                for ch in 0..c {
+                    img[ch * np + px] = l0 * values[t[0] * c + ch]
+                        + l1 * values[t[1] * c + ch]
+                        + l2 * values[t[2] * c + ch];
+                }
+            }
+        }
+    }
+
+    /// One ring of dilation: every unpainted pixel next to painted ones takes their mean.
+    fn dilate(&self, img: &mut [f64], painted: &mut [bool], c: usize) {
+        let (r, np) = (self.resolution, self.pixels());
+        let before = painted.to_vec();
+        for p in 0..self.panels {
+            for j in 0..r {
+                for i in 0..r {
+                    let px = p * r * r + j * r + i;
+                    if before[px] {
+                        continue;
+                    }
+                    let mut sum = vec![0.0; c];
+                    let mut cnt = 0;
+                    for (di, dj) in [(-1i64, 0i64), (1, 0), (0, -1), (0, 1)] {
+                        let (ii, jj) = (i as i64 + di, j as i64 + dj);
+                        if ii < 0 || jj < 0 || ii >= r as i64 || jj >= r as i64 {
                             continue;
                         }
-                        let mut sum = vec![0.0; c];
-                        let mut cnt = 0;
-                        for (di, dj) in [(-1i64, 0i64), (1, 0), (0, -1), (0, 1)] {
-                            let (ii, jj) = (i as i64 + di, j as i64 + dj);
-                            if ii < 0 || jj < 0 || ii >= r as i64 || jj >= r as i64 {
-                                continue;
-                            }
-                            let q = p * r * r + jj as usize * r + ii as usize;
-                            if before[q] {
-                                cnt += 1;
-                                for ch in 0..c {
-                                    sum[ch] += img[ch * np + q];
-                                }
+                        let q = p * r * r + jj as usize * r + ii as usize;
+                        if before[q] {
+                            cnt += 1;
+                            for ch in 0..c {
+                                sum[ch] += img[ch * np + q];
                             }
                         }
-                        if cnt > 0 {
-                            painted[px] = true;
-                            for ch in 0..c {
-                                img[ch * np + px] = sum[ch] / cnt as f64;
-                            }
+                    }
+                    if cnt > 0 {
+                        painted[px] = true;
+                        for ch in 0..c {
+                            img[ch * np + px] = sum[ch] / cnt as f64;
                         }
                     }
                 }
             }
         }
-        img
     }
 
     /// Reads `c` channel-major image stacks back at the vertices: `n × c`, vertex-major.

@@ -12,7 +12,7 @@
 use crate::{NetError, Result};
 use coerce_mesh::{RestState, Topology};
 use coerce_physics::inextensible::{InextensibilityLayer, InextensibleParams};
-use coerce_physics::quasistatic::{LinearSolver, QuasistaticParams};
+use coerce_physics::quasistatic::{LinearSolver, QuasistaticParams, QuasistaticSolution, Start};
 use coerce_physics::{Mu, QuasistaticLayer};
 use rayon::prelude::*;
 use std::path::Path;
@@ -52,20 +52,32 @@ pub fn normal_loss(faces: &[[usize; 3]], r: &[f64], t: &[f64], w: f64, g: &mut [
     loss
 }
 
-/// The quasistatic solve from `init` when given, else (or when that fails) from r̂, with the
-/// linear-solver hint `cholesky_below` of [`QuasistaticLayer::forward_hinted`]; whether the
-/// start was used.
+/// The quasistatic solve from `start.init` when given, else (or when that fails) from r̂,
+/// with the linear-solver hint of [`Start::cholesky_below`]; whether the start was used.
 fn solve_quasistatic<'a>(
     l: &'a QuasistaticLayer,
     r_hat: &[f64],
     mu: &Mu,
-    init: Option<&[f64]>,
-    cholesky_below: Option<f64>,
-) -> Result<(coerce_physics::quasistatic::QuasistaticSolution<'a>, bool)> {
-    match init.map(|x| l.forward_hinted(r_hat, mu, x, cholesky_below)) {
+    start: Start<'_>,
+) -> Result<(QuasistaticSolution<'a>, bool)> {
+    let from_r_hat = Start {
+        init: None,
+        ..start
+    };
+    match start.init.map(|_| l.forward_with(r_hat, mu, start)) {
         Some(Ok(s)) => Ok((s, true)),
-        _ => Ok((l.forward_hinted(r_hat, mu, r_hat, cholesky_below)?, false)),
+        _ => Ok((l.forward_with(r_hat, mu, from_r_hat)?, false)),
     }
+}
+
+/// What one example's loss adds, and where its quasistatic solve starts.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct ExampleOptions<'a> {
+    /// The face-normal loss of weight `w` on the same output: `(faces, w)`.
+    pub normals: Option<(&'a [[usize; 3]], f64)>,
+    /// The quasistatic solve's start (a kept solution; r̂ when that fails or is `None`) and
+    /// its linear-solver hint; the other layers ignore it.
+    pub start: Start<'a>,
 }
 
 /// Which layer sits between the network and the loss.
@@ -79,7 +91,7 @@ pub enum Prior {
 }
 
 /// Loss and gradients of one example.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, Default)]
 pub struct ExampleGrad {
     /// `mean_i ‖r_i − r_T,i‖²` (m²).
     pub loss: f64,
@@ -98,6 +110,18 @@ pub struct ExampleGrad {
     /// The quasistatic solve's `switched_at_residual`
     /// ([`coerce_physics::quasistatic::QuasistaticStats`]), the hint for its next solve.
     pub switched_at_residual: Option<f64>,
+}
+
+impl ExampleGrad {
+    /// The output `r`, its loss and `∂loss/∂r̂`; no μ gradient, no solver figures.
+    fn new(r: Vec<f64>, loss: f64, g_r_hat: Vec<f64>) -> ExampleGrad {
+        ExampleGrad {
+            loss,
+            r,
+            g_r_hat,
+            ..Default::default()
+        }
+    }
 }
 
 /// One kept solution per example (f32, empty = none), for warm-starting the quasistatic solve
@@ -278,14 +302,10 @@ impl Prior {
         Ok(Prior::Inextensible(Box::new(l)))
     }
 
-    /// The quasistatic layer with the default material, solved to a relative force residual
-    /// of 1e-8 (ample for a loss in millimetres).
-    pub fn quasistatic(topo: &Topology, rest: &RestState, masses: &[f64]) -> Result<Prior> {
-        Self::quasistatic_with(topo, rest, masses, LinearSolver::default())
-    }
-
-    /// [`Prior::quasistatic`] with the given linear solver for the Newton iterations.
-    pub fn quasistatic_with(
+    /// The quasistatic layer with the default material and the given linear solver for the
+    /// Newton iterations, solved to a relative force residual of 1e-8 (ample for a loss in
+    /// millimetres).
+    pub fn quasistatic(
         topo: &Topology,
         rest: &RestState,
         masses: &[f64],
@@ -302,40 +322,36 @@ impl Prior {
 
     /// Applies the layer to one prediction without gradients.
     pub fn apply(&self, r_hat: &[f64], mu: &Mu) -> Result<Vec<f64>> {
-        self.apply_from(r_hat, mu, None)
+        Ok(self.apply_from(r_hat, mu, Start::default())?.0)
     }
 
-    /// Loss and gradient for one example (the vertex loss only).
-    pub fn example(&self, r_hat: &[f64], r_t: &[f64], mu: &Mu) -> Result<ExampleGrad> {
-        self.example_with(r_hat, r_t, mu, None, None)
+    /// [`Prior::apply`] with the quasistatic solve starting from `start` (falling back to r̂
+    /// when that fails); also returns the solve's `switched_at_residual`, the hint for the
+    /// next solve of the same example.
+    pub fn apply_from(
+        &self,
+        r_hat: &[f64],
+        mu: &Mu,
+        start: Start<'_>,
+    ) -> Result<(Vec<f64>, Option<f64>)> {
+        Ok(match self {
+            Prior::None => (r_hat.to_vec(), None),
+            Prior::Inextensible(l) => (l.forward(r_hat)?.r_star, None),
+            Prior::Quasistatic(l) => {
+                let s = solve_quasistatic(l, r_hat, mu, start)?.0;
+                (s.r_star, s.stats.switched_at_residual)
+            }
+        })
     }
 
-    /// Loss and gradient for one example, with the face-normal loss of weight `w` on the same
-    /// output when `normals = Some((faces, w))`. The quasistatic solve starts from `init` when
-    /// given (a kept solution), and from r̂ when that fails or when `init` is `None`; the other
-    /// layers ignore `init`.
-    pub fn example_with(
+    /// Loss and gradient for one example: the vertex loss `mean_i ‖r_i − r_T,i‖²` on the
+    /// layer's output, plus the options' face-normal loss.
+    pub fn example(
         &self,
         r_hat: &[f64],
         r_t: &[f64],
         mu: &Mu,
-        normals: Option<(&[[usize; 3]], f64)>,
-        init: Option<&[f64]>,
-    ) -> Result<ExampleGrad> {
-        self.example_hinted(r_hat, r_t, mu, normals, init, None)
-    }
-
-    /// [`Prior::example_with`] with the linear-solver hint of
-    /// [`QuasistaticLayer::forward_hinted`] for the quasistatic solve (the
-    /// `switched_at_residual` of the example's previous [`ExampleGrad`]).
-    pub fn example_hinted(
-        &self,
-        r_hat: &[f64],
-        r_t: &[f64],
-        mu: &Mu,
-        normals: Option<(&[[usize; 3]], f64)>,
-        init: Option<&[f64]>,
-        cholesky_below: Option<f64>,
+        opts: &ExampleOptions<'_>,
     ) -> Result<ExampleGrad> {
         if r_hat.len() != r_t.len() {
             return Err(NetError::Input(format!(
@@ -345,82 +361,34 @@ impl Prior {
             )));
         }
         let t = std::time::Instant::now();
-        let n = r_hat.len() / 3;
-        let loss_grad = |r: &[f64]| {
-            let mut loss = 0.0;
-            let mut g: Vec<f64> = r
-                .iter()
-                .zip(r_t)
-                .map(|(a, b)| {
-                    loss += (a - b) * (a - b);
-                    2.0 * (a - b) / n as f64
-                })
-                .collect();
-            loss /= n as f64;
-            if let Some((faces, w)) = normals {
-                loss += normal_loss(faces, r, r_t, w, &mut g);
-            }
-            (loss, g)
-        };
-        let mut warm = false;
-        let mut switched_at_residual = None;
-        let (r, loss, g_r_hat, g_mu_i, iterations) = match self {
+        let loss_grad = |r: &[f64]| vertex_loss(r, r_t, opts.normals);
+        let mut out = match self {
             Prior::None => {
                 let (loss, g) = loss_grad(r_hat);
-                (r_hat.to_vec(), loss, g, Vec::new(), 0)
+                ExampleGrad::new(r_hat.to_vec(), loss, g)
             }
             Prior::Inextensible(l) => {
                 let sol = l.forward(r_hat)?;
                 let (loss, g) = loss_grad(&sol.r_star);
                 let gr = sol.vjp(&g)?;
-                let it = sol.stats.iterations;
-                (sol.r_star, loss, gr, Vec::new(), it)
+                let mut e = ExampleGrad::new(sol.r_star, loss, gr);
+                e.iterations = sol.stats.iterations;
+                e
             }
             Prior::Quasistatic(l) => {
-                let sol;
-                (sol, warm) = solve_quasistatic(l, r_hat, mu, init, cholesky_below)?;
-                switched_at_residual = sol.stats.switched_at_residual;
+                let (sol, warm) = solve_quasistatic(l, r_hat, mu, opts.start)?;
                 let (loss, g) = loss_grad(&sol.r_star);
                 let gr = sol.vjp(&g)?;
-                let it = sol.stats.newton_iterations;
-                (sol.r_star.clone(), loss, gr.r_hat, gr.mu_i, it)
+                let mut e = ExampleGrad::new(sol.r_star.clone(), loss, gr.r_hat);
+                e.g_mu_i = gr.mu_i;
+                e.iterations = sol.stats.newton_iterations;
+                e.warm = warm;
+                e.switched_at_residual = sol.stats.switched_at_residual;
+                e
             }
         };
-        Ok(ExampleGrad {
-            loss,
-            r,
-            g_r_hat,
-            g_mu_i,
-            seconds: t.elapsed().as_secs_f64(),
-            iterations,
-            warm,
-            switched_at_residual,
-        })
-    }
-
-    /// [`Prior::apply`] starting the quasistatic solve from `init` when given (falling back to
-    /// r̂ when that fails).
-    pub fn apply_from(&self, r_hat: &[f64], mu: &Mu, init: Option<&[f64]>) -> Result<Vec<f64>> {
-        Ok(self.apply_hinted(r_hat, mu, init, None)?.0)
-    }
-
-    /// [`Prior::apply_from`] with the linear-solver hint of
-    /// [`QuasistaticLayer::forward_hinted`]; also returns the solve's `switched_at_residual`.
-    pub fn apply_hinted(
-        &self,
-        r_hat: &[f64],
-        mu: &Mu,
-        init: Option<&[f64]>,
-        cholesky_below: Option<f64>,
-    ) -> Result<(Vec<f64>, Option<f64>)> {
-        Ok(match self {
-            Prior::None => (r_hat.to_vec(), None),
-            Prior::Inextensible(l) => (l.forward(r_hat)?.r_star, None),
-            Prior::Quasistatic(l) => {
-                let s = solve_quasistatic(l, r_hat, mu, init, cholesky_below)?.0;
-                (s.r_star, s.stats.switched_at_residual)
-            }
-        })
+        out.seconds = t.elapsed().as_secs_f64();
+        Ok(out)
     }
 
     /// Whether [`WarmStarts`] change anything for this layer (only the quasistatic solve takes
@@ -429,7 +397,7 @@ impl Prior {
         matches!(self, Prior::Quasistatic(_))
     }
 
-    /// [`Prior::example_with`] over a batch, in parallel; one result per example (a solver that
+    /// [`Prior::example`] over a batch, in parallel; one result per example (a solver that
     /// fails on one example does not fail the batch). With `warm = Some((starts, ids))`, example
     /// `j` starts from the kept solution of slot `ids[j]` and its result is kept there (a
     /// failure clears the slot).
@@ -449,7 +417,16 @@ impl Prior {
             .par_iter()
             .zip(r_ts.par_iter())
             .zip(inits.par_iter())
-            .map(|((a, b), (i, h))| self.example_hinted(a, b, mu, normals, i.as_deref(), *h))
+            .map(|((a, b), (i, h))| {
+                let opts = ExampleOptions {
+                    normals,
+                    start: Start {
+                        init: i.as_deref(),
+                        cholesky_below: *h,
+                    },
+                };
+                self.example(a, b, mu, &opts)
+            })
             .collect();
         if let Some((w, ids)) = warm {
             for (j, r) in out.iter().enumerate() {
@@ -461,4 +438,24 @@ impl Prior {
         }
         out
     }
+}
+
+/// The vertex loss `mean_i ‖r_i − t_i‖²` and its gradient, plus the face-normal loss of
+/// `normals = Some((faces, w))`.
+fn vertex_loss(r: &[f64], r_t: &[f64], normals: Option<(&[[usize; 3]], f64)>) -> (f64, Vec<f64>) {
+    let n = r.len() / 3;
+    let mut loss = 0.0;
+    let mut g: Vec<f64> = r
+        .iter()
+        .zip(r_t)
+        .map(|(a, b)| {
+            loss += (a - b) * (a - b);
+            2.0 * (a - b) / n as f64
+        })
+        .collect();
+    loss /= n as f64;
+    if let Some((faces, w)) = normals {
+        loss += normal_loss(faces, r, r_t, w, &mut g);
+    }
+    (loss, g)
 }

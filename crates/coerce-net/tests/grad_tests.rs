@@ -27,9 +27,10 @@ fn injected_gradient_matches_finite_differences_of_the_whole_loss() {
         };
         let t = Trainer::new(cfg, synthetic(2, 1)).unwrap();
         let idx = [0, 1];
-        let (loss, _, gp, _) = t.gradients(&idx).unwrap();
+        let grads = t.gradients(&idx).unwrap();
+        let loss = grads.loss;
         let mut dot = Dot {
-            grads: &gp,
+            grads: &grads.params,
             k: 12345,
             sum: 0.0,
         };
@@ -65,8 +66,7 @@ fn log_mu_gradient_matches_finite_differences() {
             }
         }
         let idx = [0, 1];
-        let (_, _, _, g) = t.gradients(&idx).unwrap();
-        let g = g.unwrap();
+        let g = t.gradients(&idx).unwrap().log_mu.unwrap();
         // directional derivative along a fixed direction of log μ
         let mut k = 99u64;
         let v = direction(&mut k, g.len());

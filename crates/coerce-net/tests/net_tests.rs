@@ -5,8 +5,9 @@
 mod common;
 use burn::module::{Module, ModuleVisitor, Param};
 use burn::prelude::*;
-use coerce_net::train::{Mode, MuLearning, QuasistaticSolver, TrainConfig, Trainer};
+use coerce_net::train::{Checkpoint, Mode, MuLearning, Through, TrainConfig, Trainer};
 use coerce_net::PatternMap;
+use coerce_physics::quasistatic::LinearSolver;
 use coerce_physics::Mu;
 use common::*;
 
@@ -104,7 +105,7 @@ fn resuming_from_a_checkpoint_gives_the_same_weights_as_an_uninterrupted_run() {
     .unwrap();
     b.fit(&base.join("b"), &mut |_| {}, &mut |_, _| {}).unwrap();
     let mut b2 = Trainer::new(cfg.clone(), data.clone()).unwrap();
-    b2.resume(&base.join("b"), false).unwrap();
+    b2.resume(&base.join("b"), Checkpoint::Latest).unwrap();
     assert_eq!(b2.state.epoch, 1);
     let hints = |t: &Trainer| (0..4).map(|k| t.warm_train.hint(k)).collect::<Vec<_>>();
     println!("solver hints after epoch 1: {:?}", hints(&b));
@@ -169,7 +170,11 @@ fn learned_mu_moves_toward_the_value_that_minimizes_validation_error() {
     }
     assert_eq!(data.splits[0].r_t.len(), 2 * 3 * n);
     let mut t = Trainer::new(cfg, data).unwrap();
-    let val = |t: &Trainer| t.evaluate(&t.data.splits[1], true).unwrap().0;
+    let val = |t: &Trainer| {
+        t.evaluate(&t.data.splits[1], Through::Prior, None)
+            .unwrap()
+            .0
+    };
     let e0 = val(&t);
     for _ in 0..40 {
         t.step(&[0, 1]).unwrap();
@@ -295,7 +300,7 @@ fn the_quasistatic_solver_option_changes_the_cost_not_the_result() {
     let _ = std::fs::remove_dir_all(&base);
     let data = synthetic(6, 3);
     let mut vals = Vec::new();
-    for solver in [QuasistaticSolver::Cholesky, QuasistaticSolver::Auto] {
+    for solver in [LinearSolver::Cholesky, LinearSolver::Auto] {
         let mut cfg = tiny(Mode::Quasistatic);
         cfg.epochs = 1;
         cfg.mu = 0.1;
@@ -324,7 +329,15 @@ fn the_quasistatic_solver_option_changes_the_cost_not_the_result() {
     let mut v = serde_json::to_value(tiny(Mode::Quasistatic)).unwrap();
     v.as_object_mut().unwrap().remove("quasistatic_solver");
     let old: TrainConfig = serde_json::from_value(v).unwrap();
-    assert_eq!(old.quasistatic_solver, QuasistaticSolver::Auto);
-    assert!(QuasistaticSolver::parse("lu").is_err());
+    assert_eq!(old.quasistatic_solver, LinearSolver::Auto);
+    assert!("lu".parse::<LinearSolver>().is_err());
+    // the names in config.json are the command line's
+    for (solver, name) in [
+        (LinearSolver::CholeskyReuse, "reuse"),
+        (LinearSolver::Pcg, "pcg"),
+    ] {
+        assert_eq!(serde_json::to_value(solver).unwrap(), name);
+        assert_eq!(name.parse::<LinearSolver>().unwrap(), solver);
+    }
     let _ = std::fs::remove_dir_all(&base);
 }

@@ -18,20 +18,33 @@ pub enum PhysicsError {
     #[error(transparent)]
     Mesh(#[from] coerce_mesh::MeshError),
     /// A solver stopped without meeting its tolerances.
-    #[error("{solver} did not converge after {iterations} iterations (residual {residual:.3e}): {reason}")]
+    #[error("{solver} did not converge after {iterations} iterations (residual {residual:.3e}): {status}")]
     NotConverged {
         /// Which solver.
         solver: &'static str,
+        /// Why it stopped (never a success variant).
+        status: crate::SolverStatus,
         /// Iterations done.
         iterations: usize,
         /// Final residual (solver-specific, relative).
         residual: f64,
-        /// Why it stopped.
-        reason: String,
     },
+    /// The reference solver (Clarabel) failed.
+    #[error("reference solver failed: {0}")]
+    Reference(String),
     /// A sparse factorization failed (matrix not positive definite).
     #[error("factorization failed: {0}")]
     Factorization(String),
+}
+
+impl PhysicsError {
+    /// The solver status of a [`PhysicsError::NotConverged`], `None` for other errors.
+    pub fn status(&self) -> Option<crate::SolverStatus> {
+        match self {
+            PhysicsError::NotConverged { status, .. } => Some(*status),
+            _ => None,
+        }
+    }
 }
 
 /// Result type of this crate.

@@ -47,9 +47,12 @@ pub mod inextensible;
 pub mod linalg;
 pub mod quasistatic;
 pub mod springs;
+pub mod status;
+pub mod validate;
 
 pub use error::{PhysicsError, Result};
 pub use inextensible::{
     InextensibilityLayer, InextensibleParams, InextensibleSolution, InextensibleStats,
 };
 pub use quasistatic::{Mu, QuasistaticLayer, QuasistaticParams, QuasistaticSolution};
+pub use status::SolverStatus;

@@ -6,7 +6,7 @@ mod common;
 use coerce_mesh::garment::{tshirt, TShirtPreset};
 use coerce_mesh::{RestState, Topology};
 use coerce_physics::inextensible::reference::ConicForm;
-use coerce_physics::{InextensibilityLayer, InextensibleParams, PhysicsError};
+use coerce_physics::{InextensibilityLayer, InextensibleParams, PhysicsError, SolverStatus};
 use common::*;
 
 fn layer_for(x: &[f64], f: &[[usize; 3]]) -> InextensibilityLayer {
@@ -23,10 +23,7 @@ fn every_edge_and_working_set(
             x,
             f,
             0.15,
-            InextensibleParams {
-                working_set,
-                ..Default::default()
-            },
+            InextensibleParams::default().with_working_set(working_set),
         )
         .unwrap()
     };
@@ -81,7 +78,7 @@ fn solution_satisfies_kkt_conditions() {
     let sol = layer.forward(&rh).unwrap();
     let st = &sol.stats;
     println!("{st:?}");
-    assert!(st.polished);
+    assert_eq!(st.status, SolverStatus::Polished);
     assert!(st.input_max_violation > 0.1);
     assert!(st.max_violation <= 1e-9, "violation {}", st.max_violation);
     assert!(st.active_constraints > 50);
@@ -90,7 +87,7 @@ fn solution_satisfies_kkt_conditions() {
     assert!(r < 1e-9);
 }
 
-/// Until 2026-12-17 every polish round ran its eight Newton steps although the gradient of the
+/// Every polish round used to run its eight Newton steps although the gradient of the
 /// augmented Lagrangian had stopped falling after two or three (it sits at a round-off floor
 /// of about ρ·1e-15), and every late interior-point direction was refined twice although the
 /// first solve was already at the mat-vec's round-off floor. Both cost a solve each: 60
@@ -108,7 +105,7 @@ fn regression_polish_and_refinement_spent_solves_that_changed_nothing() {
         st.polish_factorizations,
         st.polish_solves
     );
-    assert!(st.polished);
+    assert_eq!(st.status, SolverStatus::Polished);
     // one factorization and two direction solves per interior-point iteration, at most two
     // refinement solves per direction
     assert_eq!(st.factorizations, st.iterations, "{st:?}");
@@ -157,7 +154,7 @@ fn regression_polish_crept_on_a_mesh_stretched_so_far_that_most_edges_are_active
     );
     assert!(st.input_max_violation > 0.25);
     assert!(2 * st.active_constraints > topo.edges.len());
-    assert!(st.polished);
+    assert_eq!(st.status, SolverStatus::Polished);
     assert!(st.max_violation <= 1e-9, "violation {}", st.max_violation);
     let r = kkt_residual(&layer, &rh, &sol.r_star, &sol.multipliers());
     println!("relative stationarity residual {r:.3e}");
@@ -428,10 +425,7 @@ fn working_set_solve_equals_the_solve_on_every_edge() {
         &topo,
         &rest,
         &m,
-        InextensibleParams {
-            working_set: false,
-            ..Default::default()
-        },
+        InextensibleParams::default().with_working_set(false),
     )
     .unwrap();
     let ws = InextensibilityLayer::new(&topo, &rest, &m, InextensibleParams::default()).unwrap();
@@ -466,7 +460,7 @@ fn working_set_solve_equals_the_solve_on_every_edge() {
             b.stats.factorizations,
             a.stats.factorizations
         );
-        assert!(b.stats.polished);
+        assert_eq!(b.stats.status, SolverStatus::Polished);
         assert!(dx <= 1e-9 * scale, "case {c}: r* differs by {dx:e}");
         assert!(dobj <= 1e-10, "case {c}: objectives differ by {dobj:e}");
         // the backward pass's augmented-Lagrangian iteration is accurate to about 1e-7
@@ -509,7 +503,7 @@ fn regression_dual_residual_grew_until_the_iterate_was_nan_and_nan_was_returned(
         a.stats.input_max_violation
     );
     assert!(a.r_star.iter().all(|v| v.is_finite()));
-    assert!(a.stats.polished, "{:?}", a.stats);
+    assert_eq!(a.stats.status, SolverStatus::Polished, "{:?}", a.stats);
     assert!(a.stats.max_violation <= 1e-9, "{:?}", a.stats);
     assert!(a.stats.active_constraints > 1000, "{:?}", a.stats);
     let d = (a.stats.objective - b.stats.objective).abs() / b.stats.objective;
@@ -541,7 +535,7 @@ fn directional_check(
 }
 
 /// A grid sheet of `nx × (nx − 2)` vertices and the sweep's smooth displacement of it
-/// (`examples/inext_sweep.rs`: wavelength 0.55, amplitude `amp`, seed 5): rest positions,
+/// (`coerce bench inext-sweep`: wavelength 0.55, amplitude `amp`, seed 5): rest positions,
 /// faces, prediction.
 fn stretched_grid(nx: usize, amp: f64) -> (Vec<f64>, Vec<[usize; 3]>, Vec<f64>) {
     let (x, f) = grid(nx, nx - 2, 0.55 / (nx - 1) as f64);
@@ -560,8 +554,8 @@ fn against_clarabel(layer: &InextensibilityLayer, rh: &[f64], ours: f64) -> (f64
 /// stretched 25 × 23 grid from 1e-10 to 1e-7), because the Newton direction applied `W⁻²`,
 /// whose entries grow as 1/μ on active cones, to `W (λ \ d_s)`, which has O(1) components
 /// along the cone boundary that cancel. The interior point then stopped about 1e-6 above the
-/// optimum with the wrong weakly active edges, and the polish cycled and failed. Until
-/// 2026-12-18 this case ended unpolished, its derivative 0.6–0.8 % from a finite difference.
+/// optimum with the wrong weakly active edges, and the polish cycled and failed. This case
+/// used to end unpolished, its derivative 0.6–0.8 % from a finite difference.
 /// Computing `W⁻¹ (λ \ d_s)` instead keeps the dual residual near 1e-13; the case polishes.
 #[test]
 fn regression_dual_residual_grew_as_one_over_mu_and_the_polish_failed() {
@@ -571,14 +565,14 @@ fn regression_dual_residual_grew_as_one_over_mu_and_the_polish_failed() {
     let ours = sol.stats.objective;
     let (theirs, dobj) = against_clarabel(&layer, &rh, ours);
     println!(
-        "polished {}, {} + {} factorizations, interior-point dual residual {:.1e}, objective \
+        "status {}, {} + {} factorizations, interior-point dual residual {:.1e}, objective \
          {ours:.15e}, Clarabel {theirs:.15e} ({dobj:.1e} relative)",
-        sol.stats.polished,
+        sol.stats.status,
         sol.stats.factorizations,
         sol.stats.polish_factorizations,
         sol.stats.dual_residual
     );
-    assert!(sol.stats.polished, "{:?}", sol.stats);
+    assert_eq!(sol.stats.status, SolverStatus::Polished, "{:?}", sol.stats);
     assert!(sol.stats.dual_residual <= 1e-11, "{:?}", sol.stats);
     assert!(sol.stats.max_violation <= 1e-9, "{:?}", sol.stats);
     assert!(dobj <= 1e-8, "objective {dobj:e} above Clarabel's");
@@ -590,7 +584,7 @@ fn regression_dual_residual_grew_as_one_over_mu_and_the_polish_failed() {
 /// A strongly stretched 55 × 53 grid where most edges of a region end active, so that their
 /// constraints are dependent and the multipliers are not unique: the polish met its constraints
 /// (|c| 5e-13) but its augmented-Lagrangian multipliers left a stationarity of 5.3e-8, short of
-/// 1e-10, and until 2026-12-18 the answer was the interior point's. A non-negative
+/// 1e-10, and the answer used to be the interior point's. A non-negative
 /// least-squares refit of the multipliers at the polished point certifies it.
 #[test]
 fn regression_dependent_active_constraints_left_the_polish_short_of_stationarity() {
@@ -602,11 +596,11 @@ fn regression_dependent_active_constraints_left_the_polish_short_of_stationarity
     let lam = sol.multipliers();
     let lam_min = lam.iter().cloned().fold(f64::INFINITY, f64::min);
     println!(
-        "polished {}, {} polish factorizations, kkt residual {:.1e}, smallest multiplier \
+        "status {}, {} polish factorizations, kkt residual {:.1e}, smallest multiplier \
          {lam_min:.1e}, objective {ours:.15e}, Clarabel {theirs:.15e} ({dobj:.1e} relative)",
-        sol.stats.polished, sol.stats.polish_factorizations, sol.stats.kkt_residual
+        sol.stats.status, sol.stats.polish_factorizations, sol.stats.kkt_residual
     );
-    assert!(sol.stats.polished, "{:?}", sol.stats);
+    assert_eq!(sol.stats.status, SolverStatus::Polished, "{:?}", sol.stats);
     assert!(lam_min >= 0.0, "{lam_min:e}");
     assert!(sol.stats.max_violation <= 1e-9, "{:?}", sol.stats);
     assert!(dobj.abs() <= 1e-8, "objective {dobj:e} from Clarabel's");
@@ -618,7 +612,7 @@ fn regression_dependent_active_constraints_left_the_polish_short_of_stationarity
 /// A strongly stretched 55 × 53 grid whose active set on the working set is degenerate even
 /// with an accurate interior point: the polish cycles (an edge with a negative multiplier
 /// dropped, its neighbours then violated, added back…) and fails its check, so the answer is
-/// the interior point's. Until 2026-12-18 such a working-set solve was thrown away and the
+/// the interior point's. Such a working-set solve used to be thrown away and the
 /// problem solved again on every edge, where the interior point and the polish failed the
 /// same way, at 10× the time (first seen on a 25 × 23 grid, which now polishes: see the test
 /// above). Now the working set's interior point is kept (every omitted edge is strictly
@@ -638,14 +632,14 @@ fn regression_degenerate_polish_was_repeated_on_every_edge() {
     let (ga, gb) = (a.vjp(&gr).unwrap(), b.vjp(&gr).unwrap());
     let dg = max_abs_diff(&ga, &gb) / max_abs(&ga);
     println!(
-        "every edge: polished {}, {} polish factorizations, objective {:.15e}; working set: \
-         polished {}, {} rounds on {} of {} edges, {} polish factorizations, objective \
+        "every edge: status {}, {} polish factorizations, objective {:.15e}; working set: \
+         status {}, {} rounds on {} of {} edges, {} polish factorizations, objective \
          {:.15e} ({dref:.1e} from Clarabel's); |Δr*| {dx:.1e} of {scale:.2}, objective \
          {dobj:.1e}, vjp {dg:.1e} relative",
-        a.stats.polished,
+        a.stats.status,
         a.stats.polish_factorizations,
         a.stats.objective,
-        b.stats.polished,
+        b.stats.status,
         b.stats.working_set_rounds,
         b.stats.working_set_edges,
         all.edges().len(),
@@ -653,7 +647,12 @@ fn regression_degenerate_polish_was_repeated_on_every_edge() {
         b.stats.objective
     );
     // the case this is about: a polish that fails on the working set
-    assert!(!b.stats.polished, "no longer degenerate: {:?}", b.stats);
+    assert_eq!(
+        b.stats.status,
+        SolverStatus::InteriorPointOnly,
+        "no longer degenerate: {:?}",
+        b.stats
+    );
     // kept on the working set, not solved again on every edge
     assert!(b.stats.working_set_rounds >= 1, "{:?}", b.stats);
     assert!(
@@ -672,4 +671,46 @@ fn regression_degenerate_polish_was_repeated_on_every_edge() {
     assert!(dg <= 1e-2, "derivatives differ by {dg:e}");
     let rel = directional_check(&ws, &rh, &gr, &gb, 78);
     assert!(rel <= 2e-2, "{rel:e}");
+}
+
+#[test]
+fn an_interior_point_out_of_iterations_is_an_error_with_its_status() {
+    let (x, f) = grid(12, 10, 0.05);
+    let mut p = InextensibleParams::default();
+    p.ipm.max_iterations = 1;
+    let layer = InextensibilityLayer::from_rest_mesh(&x, &f, 1.0, p).unwrap();
+    let rh = smooth_displacement(&x, 0.55, 0.3, 1);
+    let e = layer
+        .forward(&rh)
+        .err()
+        .expect("one iteration is not enough");
+    assert_eq!(e.status(), Some(SolverStatus::IterationLimit), "{e}");
+    // a feasible input needs no iteration at all
+    let s = layer.forward(&x).unwrap();
+    assert_eq!(s.stats.status, SolverStatus::AlreadyFeasible);
+}
+
+#[test]
+fn every_setting_is_validated_by_name() {
+    let (x, f) = grid(4, 4, 0.1);
+    let mut cases: Vec<(InextensibleParams, &str)> = Vec::new();
+    let mut p = InextensibleParams::default();
+    p.ipm.step_fraction = 1.0;
+    cases.push((p, "ipm.step_fraction"));
+    let mut p = InextensibleParams::default();
+    p.polish.rho_max = 1.0;
+    cases.push((p, "polish.rho_max"));
+    let mut p = InextensibleParams::default();
+    p.working_set.added_slack = 0.5;
+    cases.push((p, "working_set.added_slack"));
+    let mut p = InextensibleParams::default();
+    p.polish.attempts = 0;
+    cases.push((p, "polish.attempts"));
+    for (p, name) in cases {
+        let e = InextensibilityLayer::from_rest_mesh(&x, &f, 1.0, p)
+            .err()
+            .expect("rejected");
+        assert!(matches!(e, PhysicsError::Param(_)));
+        assert!(e.to_string().contains(name), "{e}");
+    }
 }

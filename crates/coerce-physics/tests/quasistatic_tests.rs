@@ -3,8 +3,16 @@
 //! differences, robustness to what networks output, and the exact use of uniform constants.
 mod common;
 use coerce_mesh::garment::{tshirt, TShirtPreset};
-use coerce_physics::quasistatic::{LinearSolver, Material, Stiffness};
-use coerce_physics::{Mu, QuasistaticLayer, QuasistaticParams};
+use coerce_physics::quasistatic::{Curvature, LinearSolver, Material, Start, Stiffness};
+use coerce_physics::{Mu, QuasistaticLayer, QuasistaticParams, SolverStatus};
+
+/// A solve's start at `init`, with the linear-solver hint `cholesky_below`.
+fn start(init: &[f64], cholesky_below: Option<f64>) -> Start<'_> {
+    Start {
+        init: Some(init),
+        cholesky_below,
+    }
+}
 use common::*;
 
 fn shirt_layer(params: QuasistaticParams) -> (QuasistaticLayer, Vec<f64>) {
@@ -52,7 +60,7 @@ fn energy_forces_and_hessian_match_finite_differences() {
         let an = dot(&g, &v);
         let rel = (fd - an).abs() / an.abs();
         // Hessian: H v against the difference of gradients
-        let hv = layer.hessian_times(&xr, &mu, false, &v);
+        let hv = layer.hessian_times(&xr, &mu, Curvature::Exact, &v);
         let gp = layer.gradient_at(&p, &rh, &mu);
         let gm = layer.gradient_at(&m, &rh, &mu);
         let fd: Vec<f64> = gp
@@ -66,8 +74,8 @@ fn energy_forces_and_hessian_match_finite_differences() {
     }
     // the definiteness fix only ever removes stiffness: vᵀ(H − H_fix)v ≤ 0 is wrong sign; H_fix ⪰ H
     let v = random_vec(xr.len(), 99);
-    let hv = layer.hessian_times(&xr, &mu, false, &v);
-    let hfv = layer.hessian_times(&xr, &mu, true, &v);
+    let hv = layer.hessian_times(&xr, &mu, Curvature::Exact, &v);
+    let hfv = layer.hessian_times(&xr, &mu, Curvature::DefinitenessFix, &v);
     assert!(dot(&v, &hfv) >= dot(&v, &hv));
     assert!(dot(&v, &hfv) > 0.0);
 }
@@ -183,9 +191,11 @@ fn auto_solver_hint_skips_the_pcg_attempt_that_ran_out_of_budget_before() {
         .enumerate()
         .map(|(k, v)| v + 2e-5 * ((k as f64) * 0.618).sin())
         .collect();
-    let plain = layer.forward_from(&rh2, &mu, &cold.r_star).unwrap();
+    let plain = layer
+        .forward_with(&rh2, &mu, start(&cold.r_star, None))
+        .unwrap();
     let hinted = layer
-        .forward_hinted(&rh2, &mu, &cold.r_star, Some(h))
+        .forward_with(&rh2, &mu, start(&cold.r_star, Some(h)))
         .unwrap();
     println!("warm: {:?}\nwarm, hinted: {:?}", plain.stats, hinted.stats);
     assert_eq!(plain.stats.switched_to_cholesky, Some(0));
@@ -198,7 +208,7 @@ fn auto_solver_hint_skips_the_pcg_attempt_that_ran_out_of_budget_before() {
     assert!(d < 1e-9, "{d}");
     // a hint below the start's residual leaves PCG its chance
     let late = layer
-        .forward_hinted(&rh2, &mu, &cold.r_star, Some(0.0))
+        .forward_with(&rh2, &mu, start(&cold.r_star, Some(0.0)))
         .unwrap();
     assert_eq!(late.stats.cg_iterations, plain.stats.cg_iterations);
     // other solvers ignore it
@@ -207,7 +217,7 @@ fn auto_solver_hint_skips_the_pcg_attempt_that_ran_out_of_budget_before() {
         ..Default::default()
     });
     let c = chol
-        .forward_hinted(&rh2, &mu, &cold.r_star, Some(h))
+        .forward_with(&rh2, &mu, start(&cold.r_star, Some(h)))
         .unwrap();
     assert_eq!(c.stats.switched_to_cholesky, None);
 }
@@ -241,7 +251,7 @@ fn regression_adjoint_solved_with_the_last_newton_iterates_hessian() {
                 .map(|(k, v)| v / (mu * layer.masses()[k / 3]))
                 .collect();
             let mui = layer.mu_per_vertex(&Mu::Global(mu)).unwrap();
-            let h_eta = layer.hessian_times(&sol.r_star, &mui, false, &eta);
+            let h_eta = layer.hessian_times(&sol.r_star, &mui, Curvature::Exact, &eta);
             let res = max_abs_diff(&h_eta, &g) / max_abs(&g);
             println!("{solver:?}, μ = {mu}: ‖H(r*) η − g‖∞ / ‖g‖∞ = {res:.2e}");
             assert!(res <= 1e-10, "{solver:?}, μ = {mu}: {res:.2e}");
@@ -605,7 +615,7 @@ fn regression_compressed_prediction_crept_one_short_newton_step_at_a_time() {
     };
     // with the default solver it converges too
     let (_, auto) = solve_with(LinearSolver::Auto, true, 0.8, 3, 0.0).unwrap();
-    assert!(auto.converged && auto.residual <= 1e-10);
+    assert!(auto.status == SolverStatus::Solved && auto.residual <= 1e-10);
     // 20 % compression: plain Newton does not converge in 200 iterations
     let plain = solve(false, 0.8, 3, 0.0);
     let (_, ext) = solve(true, 0.8, 3, 0.0).expect("extrapolated Newton converges");
@@ -618,7 +628,7 @@ fn regression_compressed_prediction_crept_one_short_newton_step_at_a_time() {
         ext.newton_iterations,
         ext.residual
     );
-    assert!(ext.converged && ext.residual <= 1e-10);
+    assert!(ext.status == SolverStatus::Solved && ext.residual <= 1e-10);
     if let Ok((_, p)) = &plain {
         assert!(ext.newton_iterations < p.newton_iterations);
     }
@@ -663,7 +673,11 @@ fn shifted_exact_hessian_reaches_a_local_minimum_in_fewer_iterations() {
         shift.factorizations,
         shift.energy.total()
     );
-    assert!(fix.converged && shift.converged && shift.residual <= 1e-10);
+    assert!(
+        fix.status == SolverStatus::Solved
+            && shift.status == SolverStatus::Solved
+            && shift.residual <= 1e-10
+    );
     assert!(fix_min && shift_min, "ended at a saddle");
     assert!(shift.newton_iterations < fix.newton_iterations);
 }
@@ -694,11 +708,71 @@ fn regression_nan_force_was_skipped_by_the_residual_max() {
         .forward(&x, &Mu::Global(1.0))
         .map(|s| (s.r_star, s.stats))
         .unwrap();
-    let out = layer.minimize_with(&x, &Mu::Global(1.0), &r, &NanAt(7));
+    let out = layer.minimize(&x, &Mu::Global(1.0), start(&r, None), &NanAt(7));
     println!("{:?}", out.as_ref().map(|o| o.1.newton_iterations));
     assert!(
         matches!(out, Err(coerce_physics::PhysicsError::NonFinite(_))),
         "{:?}",
         out.map(|o| o.1)
     );
+}
+
+#[test]
+fn an_iteration_limit_is_an_error_with_its_status_or_the_last_iterate_when_asked() {
+    use coerce_physics::quasistatic::OnIterationLimit;
+    let limited = |on_iteration_limit| QuasistaticParams {
+        max_iterations: 2,
+        on_iteration_limit,
+        ..Default::default()
+    };
+    let (layer, x) = shirt_layer(limited(OnIterationLimit::Fail));
+    let rh = prediction(&x, 3);
+    let e = layer
+        .forward(&rh, &Mu::Global(0.1))
+        .err()
+        .expect("2 iterations are not enough");
+    assert_eq!(e.status(), Some(SolverStatus::IterationLimit), "{e}");
+    let (layer, _) = shirt_layer(limited(OnIterationLimit::ReturnLast));
+    let s = layer.forward(&rh, &Mu::Global(0.1)).unwrap();
+    assert_eq!(s.stats.status, SolverStatus::BudgetReached);
+    assert_eq!(s.stats.newton_iterations, 2);
+    assert!(!s.stats.converged());
+}
+
+#[test]
+fn every_setting_is_validated_by_name() {
+    let g = tshirt(TShirtPreset::Coarse).unwrap();
+    let topo = g.topology().unwrap();
+    let rest = g.rest_state(&topo).unwrap();
+    let m = rest.masses(&topo, &g.faces, 0.15);
+    let bad = [
+        QuasistaticParams {
+            armijo: 1.5,
+            ..Default::default()
+        },
+        QuasistaticParams {
+            shift_tries: 0,
+            ..Default::default()
+        },
+        QuasistaticParams {
+            auto_budget_range: (50, 10),
+            ..Default::default()
+        },
+        QuasistaticParams {
+            acceleration_tolerance: Some(f64::NAN),
+            ..Default::default()
+        },
+    ];
+    for (p, name) in bad.into_iter().zip([
+        "armijo",
+        "shift_tries",
+        "auto_budget_range",
+        "acceleration_tolerance",
+    ]) {
+        let e = QuasistaticLayer::new(&topo, &rest, &m, p)
+            .err()
+            .expect("rejected");
+        assert!(matches!(e, coerce_physics::PhysicsError::Param(_)));
+        assert!(e.to_string().contains(name), "{e}");
+    }
 }

@@ -47,10 +47,55 @@ fn nice_max(v: f64) -> (f64, f64) {
     (10.0 * p, 2.0 * p)
 }
 
+/// Where everything of a chart goes (pixels), and its value scale.
+struct Layout {
+    /// The top of the value axis and its tick step.
+    top: f64,
+    step: f64,
+    bar_w: f64,
+    gap: f64,
+    group_w: f64,
+    left: f64,
+    right: f64,
+    top_m: f64,
+    plot_h: f64,
+    width: f64,
+    height: f64,
+}
+
+impl Layout {
+    /// The vertical pixel of value `v`.
+    fn y(&self, v: f64) -> f64 {
+        self.top_m + self.plot_h * (1.0 - v / self.top)
+    }
+}
+
 impl BarChart {
     /// The chart as an SVG document. Every value must be finite and ≥ 0, and every group
     /// must have one value per series.
     pub fn to_svg(&self) -> Result<String, RenderError> {
+        self.validate()?;
+        let l = self.layout();
+        let mut s = String::new();
+        let _ = writeln!(
+            s,
+            r#"<svg xmlns="http://www.w3.org/2000/svg" width="{:.0}" height="{:.0}" font-family="sans-serif" font-size="12">"#,
+            l.width, l.height
+        );
+        let _ = writeln!(
+            s,
+            r#"<rect width="100%" height="100%" fill="white"/><text x="{:.1}" y="22" font-size="14" text-anchor="middle">{}</text>"#,
+            l.width / 2.0,
+            escape(&self.title)
+        );
+        self.axis(&mut s, &l);
+        self.bars(&mut s, &l);
+        self.legend(&mut s, &l);
+        s.push_str("</svg>\n");
+        Ok(s)
+    }
+
+    fn validate(&self) -> Result<(), RenderError> {
         let ns = self.series.len();
         if ns == 0 || self.groups.is_empty() {
             return Err(RenderError::Size(
@@ -70,6 +115,11 @@ impl BarChart {
                 )));
             }
         }
+        Ok(())
+    }
+
+    fn layout(&self) -> Layout {
+        let ns = self.series.len();
         let vmax = self
             .groups
             .iter()
@@ -86,50 +136,58 @@ impl BarChart {
             .max()
             .unwrap_or(0);
         let (left, right, top_m, plot_h) = (80.0, 50.0 + 7.0 * longest as f64, 40.0, 260.0);
-        let width = left + self.groups.len() as f64 * group_w + right;
-        let height = top_m + plot_h + 50.0;
-        let y = |v: f64| top_m + plot_h * (1.0 - v / top);
-        let mut s = String::new();
-        let _ = writeln!(
-            s,
-            r#"<svg xmlns="http://www.w3.org/2000/svg" width="{width:.0}" height="{height:.0}" font-family="sans-serif" font-size="12">"#
-        );
-        let _ = writeln!(
-            s,
-            r#"<rect width="100%" height="100%" fill="white"/><text x="{:.1}" y="22" font-size="14" text-anchor="middle">{}</text>"#,
-            width / 2.0,
-            escape(&self.title)
-        );
-        // ticks and grid
+        Layout {
+            top,
+            step,
+            bar_w,
+            gap,
+            group_w,
+            left,
+            right,
+            top_m,
+            plot_h,
+            width: left + self.groups.len() as f64 * group_w + right,
+            height: top_m + plot_h + 50.0,
+        }
+    }
+
+    /// The ticks, the grid and the axis label.
+    fn axis(&self, s: &mut String, l: &Layout) {
         let mut t = 0.0;
-        while t <= top * (1.0 + 1e-9) {
-            let yy = y(t);
+        while t <= l.top * (1.0 + 1e-9) {
+            let yy = l.y(t);
             let _ = writeln!(
                 s,
-                r##"<line x1="{left}" x2="{:.1}" y1="{yy:.1}" y2="{yy:.1}" stroke="#ddd"/><text x="{:.1}" y="{:.1}" text-anchor="end">{}</text>"##,
-                width - right,
-                left - 6.0,
+                r##"<line x1="{}" x2="{:.1}" y1="{yy:.1}" y2="{yy:.1}" stroke="#ddd"/><text x="{:.1}" y="{:.1}" text-anchor="end">{}</text>"##,
+                l.left,
+                l.width - l.right,
+                l.left - 6.0,
                 yy + 4.0,
                 fmt_tick(t)
             );
-            t += step;
+            t += l.step;
         }
         let _ = writeln!(
             s,
             r#"<text transform="translate(18 {:.1}) rotate(-90)" text-anchor="middle">{}</text>"#,
-            top_m + plot_h / 2.0,
+            l.top_m + l.plot_h / 2.0,
             escape(&self.y_label)
         );
+    }
+
+    /// The bars of every group with the group's name, and the base line.
+    fn bars(&self, s: &mut String, l: &Layout) {
+        let ns = self.series.len();
         for (g, (name, vals)) in self.groups.iter().enumerate() {
-            let x0 = left + gap / 2.0 + g as f64 * group_w;
+            let x0 = l.left + l.gap / 2.0 + g as f64 * l.group_w;
             for (k, &v) in vals.iter().enumerate() {
-                let x = x0 + k as f64 * bar_w;
+                let x = x0 + k as f64 * l.bar_w;
                 let _ = writeln!(
                     s,
                     r#"<rect x="{x:.1}" y="{:.1}" width="{:.1}" height="{:.1}" fill="{}"><title>{}: {v:.4e}</title></rect>"#,
-                    y(v),
-                    bar_w - 3.0,
-                    y(0.0) - y(v),
+                    l.y(v),
+                    l.bar_w - 3.0,
+                    l.y(0.0) - l.y(v),
                     COLOURS[k % COLOURS.len()],
                     escape(&self.series[k])
                 );
@@ -137,21 +195,26 @@ impl BarChart {
             let _ = writeln!(
                 s,
                 r#"<text x="{:.1}" y="{:.1}" text-anchor="middle">{}</text>"#,
-                x0 + ns as f64 * bar_w / 2.0,
-                y(0.0) + 18.0,
+                x0 + ns as f64 * l.bar_w / 2.0,
+                l.y(0.0) + 18.0,
                 escape(name)
             );
         }
         let _ = writeln!(
             s,
-            r##"<line x1="{left}" x2="{:.1}" y1="{:.1}" y2="{:.1}" stroke="#000"/>"##,
-            width - right,
-            y(0.0),
-            y(0.0)
+            r##"<line x1="{}" x2="{:.1}" y1="{:.1}" y2="{:.1}" stroke="#000"/>"##,
+            l.left,
+            l.width - l.right,
+            l.y(0.0),
+            l.y(0.0)
         );
+    }
+
+    /// The legend: a swatch and a name per series.
+    fn legend(&self, s: &mut String, l: &Layout) {
         for (k, name) in self.series.iter().enumerate() {
-            let ly = top_m + 10.0 + 20.0 * k as f64;
-            let lx = width - right + 16.0;
+            let ly = l.top_m + 10.0 + 20.0 * k as f64;
+            let lx = l.width - l.right + 16.0;
             let _ = writeln!(
                 s,
                 r#"<rect x="{lx:.1}" y="{:.1}" width="12" height="12" fill="{}"/><text x="{:.1}" y="{:.1}">{}</text>"#,
@@ -162,8 +225,6 @@ impl BarChart {
                 escape(name)
             );
         }
-        s.push_str("</svg>\n");
-        Ok(s)
     }
 }
 

@@ -2,14 +2,17 @@
 //!
 //! Headless rendering of body and cloth to PNG: a small software rasterizer with a z-buffer
 //! and two-sided Lambert shading ([`raster`]), the paper's stretch colour map and a
-//! pattern-space checkerboard ([`colormap`]), and SVG bar charts ([`chart`]).
+//! pattern-space checkerboard ([`colormap`]), views composed side by side ([`compose`]), and
+//! SVG bar charts ([`chart`]).
 
 pub mod chart;
 pub mod colormap;
+pub mod compose;
 pub mod raster;
 
 pub use chart::BarChart;
 pub use colormap::{checkerboard, stretch_color, vertex_stretch_colors};
+pub use compose::{front_and_back, strip};
 pub use raster::{Camera, Image, Layer, Paint, View};
 
 /// Errors of the renderer.

@@ -1,6 +1,6 @@
 //! # coerce-sim
 //!
-//! The simulator that generates ground truth (Issue 5, in progress): backward Euler on the
+//! The simulator that generates ground truth: backward Euler on the
 //! spring material of `coerce-physics`, written as the minimization of the incremental
 //! potential
 //!
@@ -24,7 +24,7 @@ pub mod strain;
 pub use contact::{BodyContact, Sdf, Sphere};
 pub use sample::{SampleParams, SampleStats, Scene};
 pub use selfcollision::SelfRepulsion;
-pub use step::{ClothSim, SimParams, StepStats};
+pub use step::{ClothSim, SimParams, StepStats, Stepping};
 
 /// Errors of the simulator.
 #[derive(Debug, thiserror::Error)]

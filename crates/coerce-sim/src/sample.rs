@@ -10,11 +10,12 @@
 //! Every sample starts from the same drape, so samples are independent of each other and of
 //! the order (or the machine) they are computed in.
 
-use crate::{ClothSim, Result, SimError, SimParams, StepStats};
+use crate::{ClothSim, Result, SimError, SimParams, StepStats, Stepping};
 use coerce_body::placement::{place_garment, Outfit};
 use coerce_body::{Pose, ProceduralBody};
 use coerce_mesh::garment::Garment;
 use coerce_mesh::{RestState, Topology};
+use coerce_physics::SolverStatus;
 use std::time::Instant;
 
 /// How a sample is driven and settled.
@@ -28,7 +29,7 @@ pub struct SampleParams {
     pub drive_dt: f64,
     /// Time step of the settling phase (s). The default, 0.1 s, ends as close to rest as
     /// 0.05 s did (continued settling moves the cloth 1.5 mm RMS against 1.4), where 0.2 s
-    /// ends farther from it (2.3 mm): `cargo run --release -p coerce-sim --example rest_check`.
+    /// ends farther from it (2.3 mm; docs/BENCHMARKS.md, "Simulator and data set").
     pub settle_dt: f64,
     /// Settled when the largest vertex speed is below this (m/s).
     pub settle_speed: f64,
@@ -211,7 +212,7 @@ impl Scene {
         let drive = (p.drive_seconds / p.drive_dt).ceil().max(1.0) as usize;
         let note = |s: &StepStats, st: &mut SampleStats| {
             st.newton_iterations += s.newton_iterations;
-            st.inexact_steps += (!s.converged) as usize;
+            st.inexact_steps += (s.solve_status == SolverStatus::BudgetReached) as usize;
             st.self_collisions += s.self_collisions;
             st.self_collision_steps += (s.self_collisions > 0) as usize;
         };
@@ -250,9 +251,7 @@ impl Scene {
                 },
                 &mut st.retries,
             )?;
-            if std::env::var_os("COERCE_SIM_TRACE").is_some() {
-                eprintln!("settle {}: {last:?}", st.settle_steps);
-            }
+            tracing::trace!("settle {}: {last:?}", st.settle_steps);
             note(&last, &mut st);
             st.settle_steps += 1;
             if last.max_speed < p.settle_speed {
@@ -262,7 +261,7 @@ impl Scene {
         }
         st.settle_seconds = st.settle_steps as f64 * p.settle_dt;
         st.settle_wall_seconds = t1.elapsed().as_secs_f64();
-        if std::env::var_os("COERCE_SIM_TRACE").is_some() {
+        if tracing::enabled!(tracing::Level::TRACE) {
             trace_stretch(&self.topo, &self.rest, &x, &posed);
         }
         let t2 = Instant::now();
@@ -285,11 +284,11 @@ fn trace_stretch(topo: &Topology, rest: &RestState, x: &[f64], body: &dyn crate:
     let mut idx: Vec<usize> = (0..r.len()).collect();
     idx.sort_by(|&a, &b| r[b].total_cmp(&r[a]));
     let over = r.iter().filter(|&&v| v > 1.1).count();
-    eprintln!("before the final projection: {over} edges over 1.1");
+    tracing::trace!("before the final projection: {over} edges over 1.1");
     for &e in idx.iter().take(8) {
         let [i, j] = topo.edges[e];
         let p = |k: usize| coerce_mesh::vec3(x, k);
-        eprintln!(
+        tracing::trace!(
             "  edge {e} ({i}, {j}) ratio {:.3} at {:.3?}, sdf {:.4} {:.4}",
             r[e],
             p(i),
@@ -303,15 +302,8 @@ fn body_err(e: coerce_body::BodyError) -> SimError {
     SimError::Input(e.to_string())
 }
 
-/// A time step and the velocity damping rate (1/s) it applies.
-#[derive(Clone, Copy)]
-struct Stepping {
-    dt: f64,
-    damping: f64,
-}
-
-/// One step of `dt`; a failed implicit solve is retried as two steps of `dt/2` (up to three
-/// halvings) from the same state. The stats are those of the last sub-step, with the
+/// One step of `dt`; a failed implicit solve is retried as two steps of `dt/2` (up to
+/// [`crate::SimParams::max_halvings`] halvings) from the same state. The stats are those of the last sub-step, with the
 /// iteration and correction counts summed.
 fn step_retrying(
     sim: &ClothSim,
@@ -334,8 +326,8 @@ fn step_halving(
     retries: &mut usize,
 ) -> Result<StepStats> {
     let (x0, v0) = (x.to_vec(), v.to_vec());
-    match sim.step_damped(x, v, Some(sdf), step.dt, step.damping) {
-        Err(_) if depth < 3 => {
+    match sim.step(x, v, Some(sdf), step) {
+        Err(_) if depth < sim.params.max_halvings => {
             *retries += 1;
             x.copy_from_slice(&x0);
             v.copy_from_slice(&v0);

@@ -11,6 +11,7 @@
 
 use coerce_physics::linalg::Mat3;
 use coerce_physics::quasistatic::ExternalPotential;
+use coerce_physics::springs::Curvature;
 use coerce_physics::springs::LengthSpring;
 use glam::DVec3;
 
@@ -58,7 +59,7 @@ impl ExternalPotential for StrainPenalty {
     fn add_edge_hessian(&self, x: &[f64], add: &mut dyn FnMut(usize, &Mat3)) {
         for (e, s) in self.springs.iter().enumerate() {
             if s.geometry(x).1 > s.rest {
-                add(e, &s.hessian_block(x, true));
+                add(e, &s.hessian_block(x, Curvature::DefinitenessFix));
             }
         }
     }

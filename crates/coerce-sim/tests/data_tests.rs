@@ -29,6 +29,15 @@ fn tiny() -> DataSpec {
     }
 }
 
+/// Shard `index` of `count`.
+fn shard(index: usize, count: usize) -> data::GenerateOptions {
+    data::GenerateOptions {
+        shard: index,
+        shards: count,
+        ..Default::default()
+    }
+}
+
 fn tmp(name: &str) -> PathBuf {
     let d = std::env::temp_dir().join(format!("coerce-data-{name}-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&d);
@@ -43,18 +52,18 @@ fn bytes(dir: &Path, f: &str) -> Vec<u8> {
 fn same_seed_same_data_whatever_the_sharding_or_interruptions() {
     let spec = tiny();
     let a = tmp("a");
-    let r = data::generate(&a, &spec, 0, 1, &|_, _| {}).unwrap();
+    let r = data::generate(&a, &spec, shard(0, 1), &|_, _| {}).unwrap();
     assert_eq!((r.simulated, r.skipped), (4, 0));
     data::merge(&a).unwrap();
 
     // two shards, as two machines of a batch job would run them
     let b = tmp("b");
-    let r0 = data::generate(&b, &spec, 0, 2, &|_, _| {}).unwrap();
-    let r1 = data::generate(&b, &spec, 1, 2, &|_, _| {}).unwrap();
+    let r0 = data::generate(&b, &spec, shard(0, 2), &|_, _| {}).unwrap();
+    let r1 = data::generate(&b, &spec, shard(1, 2), &|_, _| {}).unwrap();
     assert_eq!(r0.simulated + r1.simulated, 4);
     // merging before every shard is done is an error naming what is missing
     let c = tmp("c");
-    data::generate(&c, &spec, 1, 2, &|_, _| {}).unwrap();
+    data::generate(&c, &spec, shard(1, 2), &|_, _| {}).unwrap();
     let e = data::merge(&c).unwrap_err().to_string();
     assert!(e.contains("missing"), "{e}");
     data::merge(&b).unwrap();
@@ -64,7 +73,7 @@ fn same_seed_same_data_whatever_the_sharding_or_interruptions() {
     let rec = c.join("samples/test/000000.npy");
     let full = std::fs::read(&rec).unwrap();
     std::fs::write(&rec, &full[..full.len() / 2]).unwrap();
-    let r = data::generate(&c, &spec, 0, 1, &|_, _| {}).unwrap();
+    let r = data::generate(&c, &spec, shard(0, 1), &|_, _| {}).unwrap();
     println!("resume: {r:?}");
     assert_eq!(r.skipped, 1, "one intact record of shard 1 is kept");
     assert_eq!(r.simulated, 3);
@@ -88,13 +97,13 @@ fn same_seed_same_data_whatever_the_sharding_or_interruptions() {
         test: 0,
         ..tiny()
     };
-    data::generate(&d, &spec2, 0, 1, &|_, _| {}).unwrap();
+    data::generate(&d, &spec2, shard(0, 1), &|_, _| {}).unwrap();
     data::merge(&d).unwrap();
     let (_, t1) = npy::read_f64(&a.join("train/theta.npy")).unwrap();
     let (_, t2) = npy::read_f64(&d.join("train/theta.npy")).unwrap();
     assert_ne!(t1, t2, "another seed, other poses");
     // generating into a folder made with another spec is refused
-    let e = data::generate(&a, &spec2, 0, 1, &|_, _| {})
+    let e = data::generate(&a, &spec2, shard(0, 1), &|_, _| {})
         .unwrap_err()
         .to_string();
     assert!(e.contains("another --out"), "{e}");
@@ -110,7 +119,7 @@ fn same_seed_same_data_whatever_the_sharding_or_interruptions() {
         "meta.json records the simulator: {meta}"
     );
     std::fs::write(&meta_path, meta.replace(&fp, "0123456789abcdef")).unwrap();
-    let e = data::generate(&d, &spec2, 0, 1, &|_, _| {})
+    let e = data::generate(&d, &spec2, shard(0, 1), &|_, _| {})
         .unwrap_err()
         .to_string();
     assert!(e.contains("other parameters"), "{e}");
@@ -233,7 +242,7 @@ fn a_setting_where_every_sample_fails_stops_early_with_a_clear_error() {
     };
     let d = tmp("failfast");
     let simulated = std::sync::atomic::AtomicUsize::new(0);
-    let e = data::generate(&d, &spec, 0, 1, &|n, _| {
+    let e = data::generate(&d, &spec, shard(0, 1), &|n, _| {
         simulated.fetch_max(n, std::sync::atomic::Ordering::Relaxed);
     })
     .unwrap_err()
@@ -241,9 +250,10 @@ fn a_setting_where_every_sample_fails_stops_early_with_a_clear_error() {
     let n = simulated.into_inner();
     println!("{e}\n{n} of 20 samples simulated");
     assert!(e.contains("stopped") && e.contains("none succeeded"), "{e}");
-    // it stopped after FAIL_FAST failures (samples already running on other threads finish)
+    // it stopped after `fail_fast` failures (samples already running on other threads finish)
+    let fail_fast = data::GenerateOptions::default().fail_fast;
     assert!(
-        n >= data::FAIL_FAST && n <= data::FAIL_FAST + rayon::current_num_threads(),
+        n >= fail_fast && n <= fail_fast + rayon::current_num_threads(),
         "{n}"
     );
     let tried = std::fs::read_dir(d.join("samples/train"))
@@ -251,4 +261,21 @@ fn a_setting_where_every_sample_fails_stops_early_with_a_clear_error() {
         .unwrap_or(0);
     assert_eq!(tried, 0, "nothing was written");
     let _ = std::fs::remove_dir_all(d);
+}
+
+#[test]
+fn the_simulator_fingerprint_of_earlier_data_sets_is_kept() {
+    use coerce_sim::SimParams;
+    // the fingerprint the demo and paper data sets recorded before SimParams grew fields
+    assert_eq!(
+        data::simulator_fingerprint(&SimParams::default()),
+        "1053cf2a34a99d9c"
+    );
+    // a field added since changes it only where it differs from its default
+    let p = SimParams {
+        max_halvings: 5,
+        ..SimParams::default()
+    };
+    assert_ne!(data::simulator_fingerprint(&p), "1053cf2a34a99d9c");
+    assert!(format!("{p:?}").ends_with("max_halvings: 5 }"), "{p:?}");
 }

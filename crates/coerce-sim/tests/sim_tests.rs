@@ -2,7 +2,7 @@
 
 use coerce_mesh::RestState;
 use coerce_physics::bench::grid_sheet;
-use coerce_sim::{ClothSim, Sdf, SimParams, Sphere};
+use coerce_sim::{ClothSim, Sdf, SimParams, Sphere, Stepping};
 use glam::DVec3;
 
 fn square(n: usize, h: f64, lift: f64) -> (ClothSim, Vec<f64>) {
@@ -28,7 +28,9 @@ fn square_dropped_on_a_sphere_comes_to_rest_without_penetration() {
     };
     let mut last = Default::default();
     for step in 0..300 {
-        last = sim.step(&mut x, &mut v, Some(&ball)).unwrap();
+        last = sim
+            .step(&mut x, &mut v, Some(&ball), sim.params.stepping())
+            .unwrap();
         if step % 50 == 0 {
             println!("step {step}: {last:?}");
         }
@@ -87,7 +89,8 @@ fn energy_never_increases_when_nothing_drives_the_cloth() {
     let mut e = sim.energy(&x, &v);
     let e0 = e;
     for step in 0..100 {
-        sim.step(&mut x, &mut v, None).unwrap();
+        sim.step(&mut x, &mut v, None, sim.params.stepping())
+            .unwrap();
         let en = sim.energy(&x, &v);
         // round-off of the Newton solve (residual forces of 1e-6 m/s² per unit mass) allows
         // 1e-9 of e0
@@ -104,7 +107,8 @@ fn energy_never_increases_when_nothing_drives_the_cloth() {
     let mut v = vec![0.0; x.len()];
     let mut e = sim.energy(&x, &v);
     for step in 0..50 {
-        sim.step(&mut x, &mut v, None).unwrap();
+        sim.step(&mut x, &mut v, None, sim.params.stepping())
+            .unwrap();
         let en = sim.energy(&x, &v);
         assert!(
             en <= e + 1e-12 * e.abs().max(1.0),
@@ -126,7 +130,15 @@ fn steps_to_rest(damping: f64, speed: f64) -> usize {
     let mut calm = 0;
     for step in 0..400 {
         let s = sim
-            .step_damped(&mut x, &mut v, Some(&ball), sim.params.dt, damping)
+            .step(
+                &mut x,
+                &mut v,
+                Some(&ball),
+                Stepping {
+                    dt: sim.params.dt,
+                    damping,
+                },
+            )
             .unwrap();
         calm = if s.max_speed < speed { calm + 1 } else { 0 };
         if calm == 10 {
@@ -150,7 +162,17 @@ fn stronger_damping_brings_the_cloth_to_rest_in_fewer_steps() {
     // a negative rate is an error, not a growing motion
     let (sim, mut x) = square(5, 0.03, 0.2);
     let mut v = vec![0.0; x.len()];
-    assert!(sim.step_damped(&mut x, &mut v, None, 0.01, -1.0).is_err());
+    assert!(sim
+        .step(
+            &mut x,
+            &mut v,
+            None,
+            Stepping {
+                dt: 0.01,
+                damping: -1.0
+            }
+        )
+        .is_err());
 }
 
 #[test]

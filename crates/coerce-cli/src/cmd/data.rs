@@ -1,10 +1,8 @@
-//! `coerce data`: generate, merge and inspect the ground-truth data set (Issue 5).
+//! `coerce data`: generate, merge and inspect the ground-truth data set.
 
-use anyhow::{bail, Context};
-use coerce_body::{BodyModel, Pose, ProceduralBody};
-use coerce_render::{vertex_stretch_colors, Layer, Paint};
-use coerce_sim::data::{self, percentiles, DataSet, DataSpec};
-use indicatif::{ProgressBar, ProgressStyle};
+use super::Terminal;
+use coerce_experiments::Progress;
+use coerce_sim::data::{self, DataSpec, GenerateOptions};
 use std::path::PathBuf;
 
 /// `coerce data …`
@@ -78,6 +76,7 @@ pub struct StatsArgs {
     renders: usize,
 }
 
+/// Runs the command.
 pub fn run(d: Data) -> anyhow::Result<()> {
     match d {
         Data::Generate(a) => generate(a),
@@ -86,16 +85,18 @@ pub fn run(d: Data) -> anyhow::Result<()> {
             println!("merged {}", a.out.display());
             Ok(())
         }
-        Data::Stats(a) => stats(a),
+        Data::Stats(a) => {
+            let out = a.out.unwrap_or_else(|| a.data.join("stats"));
+            let md = coerce_experiments::data_stats::write(&a.data, &out, a.renders)?;
+            print!("{md}");
+            println!("wrote {}", out.join("stats.md").display());
+            Ok(())
+        }
     }
 }
 
 fn generate(a: GenArgs) -> anyhow::Result<()> {
-    let mut spec = match a.preset.as_str() {
-        "paper" => DataSpec::paper(),
-        "demo" => DataSpec::demo(),
-        p => bail!("unknown preset {p:?} (paper, demo)"),
-    };
+    let mut spec = DataSpec::preset(&a.preset)?;
     if let Some(g) = a.garment {
         spec.garment = g;
     }
@@ -120,16 +121,16 @@ fn generate(a: GenArgs) -> anyhow::Result<()> {
         a.shards,
         a.out.display()
     );
-    let bar = ProgressBar::new(0);
-    bar.set_style(
-        ProgressStyle::with_template("{bar:40} {pos}/{len} samples, {elapsed} elapsed, eta {eta}")
-            .unwrap(),
-    );
-    let rep = data::generate(&a.out, &spec, a.shard, a.shards, &|done, total| {
-        bar.set_length(total as u64);
-        bar.set_position(done as u64);
+    let opts = GenerateOptions {
+        shard: a.shard,
+        shards: a.shards,
+        ..Default::default()
+    };
+    let bars = Terminal::default();
+    let rep = data::generate(&a.out, &spec, opts, &|done, total| {
+        bars.advance("samples", done, total)
     })?;
-    bar.finish_and_clear();
+    bars.finish();
     println!(
         "simulated {} samples ({} already done, {} simulations rejected and redone) in {:.1} s",
         rep.simulated, rep.skipped, rep.rejected, rep.seconds
@@ -143,119 +144,5 @@ fn generate(a: GenArgs) -> anyhow::Result<()> {
             a.out.display()
         );
     }
-    Ok(())
-}
-
-fn stats(a: StatsArgs) -> anyhow::Result<()> {
-    let ds = DataSet::load(&a.data).with_context(|| format!("loading {}", a.data.display()))?;
-    let out = a.out.unwrap_or_else(|| a.data.join("stats"));
-    let n = ds.meta.n_vertices;
-    let all: Vec<&data::SampleRecord> = ds.splits.iter().flat_map(|s| &s.stats).collect();
-    let topo = coerce_mesh::Topology::new(n, &ds.faces)?;
-    let rest = coerce_mesh::RestState::from_positions(&topo, &ds.faces, &ds.rest_positions)?;
-    let edges = topo.edges.clone();
-    let col = |f: &dyn Fn(&data::SampleRecord) -> f64| -> [f64; 5] {
-        percentiles(&all.iter().map(|r| f(r)).collect::<Vec<_>>())
-    };
-    let rows: Vec<(&str, [f64; 5])> = vec![
-        ("penetration (mm)", col(&|r| 1e3 * r.sim.max_penetration)),
-        ("max edge stretch (%)", col(&|r| 100.0 * r.sim.max_stretch)),
-        ("settle time (s)", col(&|r| r.sim.settle_seconds)),
-        (
-            "self-collision corrections",
-            col(&|r| r.sim.self_collisions as f64),
-        ),
-        (
-            "steps with self-collisions",
-            col(&|r| r.sim.self_collision_steps as f64),
-        ),
-        (
-            "Newton iterations",
-            col(&|r| r.sim.newton_iterations as f64),
-        ),
-        ("wall time (s)", col(&|r| r.seconds)),
-        (
-            "  of it: drive, last attempt (s)",
-            col(&|r| r.sim.drive_wall_seconds),
-        ),
-        (
-            "  of it: settle, last attempt (s)",
-            col(&|r| r.sim.settle_wall_seconds),
-        ),
-        (
-            "  of it: final projection, last attempt (s)",
-            col(&|r| r.sim.finalize_wall_seconds),
-        ),
-        (
-            "inexact implicit steps",
-            col(&|r| r.sim.inexact_steps as f64),
-        ),
-        ("attempts", col(&|r| r.attempts as f64)),
-    ];
-    let settled = all.iter().filter(|r| r.sim.settled).count();
-    let mut md = format!(
-        "# Data set {}\n\n{} shirt, {} vertices; {} / {} / {} samples (train / val / test), seed {}, pose scale {}.\n\
-         {settled} of {} samples settled below the speed threshold.\n\n\
-         | quantity | min | median | p90 | p99 | max |\n|---|---|---|---|---|---|\n",
-        a.data.display(),
-        ds.meta.spec.garment,
-        n,
-        ds.splits[0].len,
-        ds.splits[1].len,
-        ds.splits[2].len,
-        ds.meta.spec.seed,
-        ds.meta.spec.pose_scale,
-        all.len()
-    );
-    for (name, p) in &rows {
-        md.push_str(&format!(
-            "| {name} | {:.3} | {:.3} | {:.3} | {:.3} | {:.3} |\n",
-            p[0], p[1], p[2], p[3], p[4]
-        ));
-    }
-    // renders of samples chosen by a seeded shuffle of the training set
-    let body = ProceduralBody::new(ds.meta.spec.body_resolution)?;
-    let dofs = ds.meta.dof_names.len();
-    let tr = &ds.splits[0];
-    let mut picks: Vec<usize> = (0..tr.len).collect();
-    let mut s = 0x2545_F491_4F6C_DD1Du64;
-    for i in (1..picks.len()).rev() {
-        s ^= s << 13;
-        s ^= s >> 7;
-        s ^= s << 17;
-        picks.swap(i, (s % (i as u64 + 1)) as usize);
-    }
-    picks.truncate(a.renders);
-    picks.sort_unstable();
-    md.push_str("\n## Samples (stretch colour map: white 1.0, red 1.25, blue 0.75)\n\n");
-    for &k in &picks {
-        let pose = Pose(tr.theta[k * dofs..(k + 1) * dofs].to_vec());
-        let bx = body.skin(&pose)?;
-        let x = &tr.r_t[3 * n * k..3 * n * (k + 1)];
-        let c = vertex_stretch_colors(x, &edges, &rest.edge_lengths);
-        let img = super::render::draw_views(
-            420,
-            Some((&bx, body.faces())),
-            &Layer {
-                positions: x,
-                faces: &ds.faces,
-                paint: Paint::Vertex(&c),
-            },
-            &bx,
-        )?;
-        let name = format!("train_{k:06}.png");
-        img.save_png(&out.join(&name))?;
-        md.push_str(&format!("![train sample {k}]({name})\n"));
-    }
-    super::write_text(&out.join("stats.md"), &md)?;
-    let js = serde_json::json!({
-        "samples": all.len(),
-        "settled": settled,
-        "percentiles": ["min", "p50", "p90", "p99", "max"],
-        "rows": rows.iter().map(|(k, p)| serde_json::json!({"quantity": k, "values": p})).collect::<Vec<_>>(),
-    });
-    super::write_text(&out.join("stats.json"), &serde_json::to_string_pretty(&js)?)?;
-    print!("{md}");
-    println!("wrote {}", out.join("stats.md").display());
     Ok(())
 }

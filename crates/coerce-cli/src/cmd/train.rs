@@ -1,12 +1,15 @@
-//! `coerce train` and `coerce predict` (Issue 6).
+//! `coerce train` and `coerce predict`.
 
+use super::Terminal;
 use anyhow::{bail, Context};
-use coerce_body::placement::Outfit;
-use coerce_body::{BodyModel, Pose, ProceduralBody};
-use coerce_net::train::{Mode, MuLearning, TrainConfig, Trainer};
-use coerce_sim::data::{npy, DataSet};
-use indicatif::{ProgressBar, ProgressStyle};
-use std::path::{Path, PathBuf};
+use coerce_experiments::runs::{
+    epoch_line, load_run, predict as predict_pose, train_into, Init, PoseSource, Postprocess,
+};
+use coerce_net::train::{Mode, MuLearning, TrainConfig};
+use coerce_physics::quasistatic::LinearSolver;
+use coerce_sim::data::DataSet;
+use std::path::PathBuf;
+use std::sync::Arc;
 
 /// Arguments of `coerce train`.
 #[derive(clap::Args)]
@@ -69,20 +72,12 @@ pub struct TrainArgs {
     /// Quasistatic prior: linear solver of the Newton iterations (auto, cholesky, pcg,
     /// reuse; see `coerce project quasistatic --solver`).
     #[arg(long, default_value = "auto")]
-    qs_solver: String,
+    qs_solver: LinearSolver,
 }
 
-pub fn mode(s: &str) -> anyhow::Result<Mode> {
-    Ok(match s {
-        "baseline" => Mode::Baseline,
-        "inextensible" => Mode::Inextensible,
-        "quasistatic" => Mode::Quasistatic,
-        m => bail!("unknown mode {m:?} (baseline, inextensible, quasistatic)"),
-    })
-}
-
+/// Runs `coerce train`.
 pub fn train(a: TrainArgs) -> anyhow::Result<()> {
-    let mode = mode(&a.mode)?;
+    let mode: Mode = a.mode.parse()?;
     if (a.learn_mu || a.learn_mu_per_vertex) && mode != Mode::Quasistatic {
         bail!("--learn-mu and --learn-mu-per-vertex need --mode quasistatic");
     }
@@ -106,69 +101,23 @@ pub fn train(a: TrainArgs) -> anyhow::Result<()> {
         seed: a.seed,
         max_train: a.max_train,
         warm_start: !a.cold_start,
-        quasistatic_solver: coerce_net::train::QuasistaticSolver::parse(&a.qs_solver)
-            .context("--qs-solver")?,
+        quasistatic_solver: a.qs_solver,
         ..TrainConfig::default()
     };
     cfg.net.resolution = a.resolution;
     let ds = DataSet::load(&a.data).with_context(|| format!("loading {}", a.data.display()))?;
-    let mut t = Trainer::new(cfg, ds)?;
-    std::fs::create_dir_all(&a.out)?;
-    super::write_text(
-        &a.out.join("data.json"),
-        &serde_json::to_string_pretty(&serde_json::json!({
-            "data": std::fs::canonicalize(&a.data)?.display().to_string()
-        }))?,
-    )?;
-    if Trainer::has_checkpoint(&a.out) {
-        t.resume(&a.out, false)?;
-        println!(
-            "resuming {} after epoch {} of {}",
-            a.out.display(),
-            t.state.epoch,
-            t.cfg.epochs
-        );
-    } else if let Some(init) = &a.init_from {
-        let saved: TrainConfig = coerce_net::train::read_json(&init.join("config.json"))?;
-        if saved.net != t.cfg.net {
-            bail!("{} has another network shape", init.display());
-        }
-        let mut donor = Trainer::new(saved, t.data.clone())?;
-        donor.resume(init, true)?;
-        t.model = donor.model;
-        println!("starting from the best weights of {}", init.display());
-    }
-    let bar = ProgressBar::new(0);
-    bar.set_style(
-        ProgressStyle::with_template("epoch {prefix} {bar:30} {pos}/{len} batches {msg}").unwrap(),
-    );
-    let epochs = t.cfg.epochs;
-    let out = a.out.clone();
-    t.fit(
-        &out,
-        &mut |log| {
-            bar.suspend(|| {
-                println!(
-                "epoch {}/{epochs}: train {:.2} mm, val SqrtMSE {:.2} mm MaxDist {:.2} mm, μ {:.4}, {:.1} ex/s ({:.0}% in physics, {:.1} solver iterations per example, {} warm-started)",
-                log.epoch,
-                log.train_sqrt_mse_mm,
-                log.val_sqrt_mse_mm,
-                log.val_max_dist_mm,
-                log.mu,
-                log.examples_per_second,
-                100.0 * log.physics_seconds / log.seconds / rayon::current_num_threads() as f64,
-                log.mean_iterations,
-                log.warm_started
-            );
-            });
-            bar.set_prefix(format!("{}", log.epoch + 1));
-        },
-        &mut |done, total| {
-            bar.set_length(total as u64);
-            bar.set_position(done as u64);
-        },
-    )?;
-    bar.finish_and_clear();
+    let init = match &a.init_from {
+        Some(run) => Init::BestOf(run),
+        None => Init::Fresh,
+    };
+    let epochs = cfg.epochs;
+    let threads = rayon::current_num_threads();
+    let bars = Terminal::default();
+    let mut on_epoch = |log: &coerce_net::train::EpochLog| {
+        coerce_experiments::Progress::note(&bars, &epoch_line(log, epochs, threads))
+    };
+    let data = (&Arc::new(ds), a.data.as_path());
+    let t = train_into(cfg, data, &a.out, init, &mut on_epoch, &bars)?;
     println!(
         "best validation SqrtMSE {:.3} mm at epoch {}; weights in {}/best",
         t.state.best_val,
@@ -198,66 +147,27 @@ pub struct PredictArgs {
     postprocess: Option<String>,
 }
 
-/// Loads a run's trainer with its best weights.
-pub fn load_run(run: &Path) -> anyhow::Result<Trainer> {
-    load_run_with(run, None)
-}
-
-/// [`load_run`] on another data folder than the run's own.
-pub fn load_run_with(run: &Path, data: Option<&Path>) -> anyhow::Result<Trainer> {
-    let cfg: TrainConfig = coerce_net::train::read_json(&run.join("config.json"))
-        .with_context(|| format!("{} is not a training run", run.display()))?;
-    let data = match data {
-        Some(d) => d.to_path_buf(),
-        None => {
-            let d: serde_json::Value = coerce_net::train::read_json(&run.join("data.json"))?;
-            PathBuf::from(d["data"].as_str().unwrap_or_default())
-        }
-    };
-    let ds = DataSet::load(&data).with_context(|| format!("loading {}", data.display()))?;
-    let mut t = Trainer::new(cfg, ds)?;
-    t.resume(run, true)?;
-    Ok(t)
-}
-
+/// Runs `coerce predict`.
 pub fn predict(a: PredictArgs) -> anyhow::Result<()> {
-    let t = load_run(&a.run)?;
-    let spec = &t.data.meta.spec;
-    let body = ProceduralBody::new(spec.body_resolution)?;
+    let t = load_run(&a.run, None)?;
     let pose = match (&a.pose, a.pose_seed) {
-        (Some(s), _) => Pose(
+        (Some(s), _) => PoseSource::Angles(
             s.split(',')
                 .map(|v| v.trim().parse::<f64>())
                 .collect::<Result<_, _>>()
                 .context("--pose: comma-separated numbers")?,
         ),
-        (None, Some(seed)) => coerce_body::sampler::sample_pose(&body, seed, spec.pose_scale)?,
-        (None, None) => Pose::neutral(body.skeleton()),
+        (None, Some(seed)) => PoseSource::Seed(seed),
+        (None, None) => PoseSource::Neutral,
     };
-    body.skeleton().check(&pose)?;
-    let d: serde_json::Value = coerce_net::train::read_json(&a.run.join("data.json"))?;
-    let data = PathBuf::from(d["data"].as_str().unwrap_or_default());
-    let (_, drape) = npy::read_f64(&data.join("mesh/drape.npy"))?;
-    let outfit = Outfit::bind(&body, drape)?;
-    let bv = body.skin(&pose)?;
-    let rt = outfit.embedding.positions(&bv, body.faces());
-    let frames =
-        coerce_body::Embedding::frames_row_major(&outfit.embedding.frames(&bv, body.faces()));
-    let r_hat = t.predict_pose(&pose.0, &rt, &frames)?;
-    let g = coerce_sim::data::garment(&spec.garment)?;
-    let topo = g.topology()?;
-    let rest = g.rest_state(&topo)?;
-    let x = match a.postprocess.as_deref() {
-        None => r_hat,
-        Some("inextensible") => {
-            coerce_net::prior::Prior::inextensible(&topo, &rest, &t.data.masses, t.cfg.eps)?
-                .apply(&r_hat, &t.mu())?
-        }
-        Some("quasistatic") => coerce_net::prior::Prior::quasistatic(&topo, &rest, &t.data.masses)?
-            .apply(&r_hat, &t.mu())?,
+    let post = match a.postprocess.as_deref() {
+        None => None,
+        Some("inextensible") => Some(Postprocess::Inextensible),
+        Some("quasistatic") => Some(Postprocess::Quasistatic),
         Some(p) => bail!("unknown postprocess {p:?} (inextensible, quasistatic)"),
     };
-    coerce_mesh::obj::write_obj(&a.out, &g.obj_data(&x))?;
+    let mesh = predict_pose(&t, &a.run, pose, post)?;
+    coerce_mesh::obj::write_obj(&a.out, &mesh)?;
     println!("wrote {}", a.out.display());
     Ok(())
 }

@@ -143,7 +143,9 @@ impl PanelOutline {
         Ok(())
     }
 
-    /// Triangulates the panel with target edge length `h` and minimum angle `min_angle_deg`.
+    /// Triangulates the panel with target edge length `h` and minimum angle `min_angle_deg`:
+    /// the outline resampled at `h` as constraints, an interior hexagonal lattice, Delaunay
+    /// refinement (spade), the inside faces renumbered boundary first.
     pub fn triangulate(&self, h: f64, min_angle_deg: f64) -> Result<PanelMesh> {
         self.check()?;
         let err = |m: String| MeshError::Pattern(format!("panel {}: {m}", self.name));
@@ -158,46 +160,9 @@ impl PanelOutline {
             seg_ranges.push((start, n));
         }
         let nb = boundary.len();
-        let mut cdt: ConstrainedDelaunayTriangulation<Point2<f64>> =
-            ConstrainedDelaunayTriangulation::new();
-        let mut handles = Vec::with_capacity(nb);
-        for p in &boundary {
-            handles.push(
-                cdt.insert(Point2::new(p.x, p.y))
-                    .map_err(|e| err(format!("{e:?}")))?,
-            );
-        }
-        for i in 0..nb {
-            let (a, b) = (handles[i], handles[(i + 1) % nb]);
-            if a == b {
-                return Err(err(format!("boundary point {i} repeats")));
-            }
-            if !cdt.can_add_constraint(a, b) {
-                return Err(err("outline crosses itself".into()));
-            }
-            cdt.add_constraint(a, b);
-        }
-        // Interior hexagonal lattice.
-        let (lo, hi) = boundary.iter().fold(
-            (DVec2::splat(f64::INFINITY), DVec2::splat(f64::NEG_INFINITY)),
-            |(lo, hi), p| (lo.min(*p), hi.max(*p)),
-        );
-        let dy = h * 3f64.sqrt() / 2.0;
-        let mut row = 0;
-        let mut y = lo.y + 0.5 * dy;
-        while y < hi.y {
-            let mut x = lo.x + if row % 2 == 1 { 0.5 * h } else { 0.0 };
-            while x < hi.x {
-                let p = DVec2::new(x, y);
-                if point_in_polygon(p, &boundary) && distance_to_polygon(p, &boundary) > 0.6 * h {
-                    cdt.insert(Point2::new(x, y))
-                        .map_err(|e| err(format!("{e:?}")))?;
-                }
-                x += h;
-            }
-            y += dy;
-            row += 1;
-        }
+        let mut cdt: Cdt = ConstrainedDelaunayTriangulation::new();
+        let handles = constrain_outline(&mut cdt, &boundary).map_err(err)?;
+        fill_lattice(&mut cdt, &boundary, h).map_err(err)?;
         let ideal_area = 3f64.sqrt() / 4.0 * h * h;
         let params = RefinementParameters::<f64>::new()
             .exclude_outer_faces(true)
@@ -207,41 +172,7 @@ impl PanelOutline {
             .with_min_required_area(0.05 * ideal_area);
         let res = cdt.refine(params);
         let excluded: std::collections::HashSet<_> = res.excluded_faces.iter().copied().collect();
-        // Collect inside faces and renumber their vertices (boundary first, in order).
-        let mut index = vec![usize::MAX; cdt.num_vertices()];
-        let mut points = Vec::with_capacity(cdt.num_vertices());
-        for (i, hnd) in handles.iter().enumerate() {
-            index[hnd.index()] = i;
-            points.push(boundary[i]);
-        }
-        let mut triangles = Vec::new();
-        for f in cdt.inner_faces() {
-            if excluded.contains(&f.fix()) {
-                continue;
-            }
-            let vs = f.vertices();
-            let ps: Vec<DVec2> = vs
-                .iter()
-                .map(|v| DVec2::new(v.position().x, v.position().y))
-                .collect();
-            let centroid = (ps[0] + ps[1] + ps[2]) / 3.0;
-            if !point_in_polygon(centroid, &boundary) {
-                continue;
-            }
-            let mut tri = [0; 3];
-            for k in 0..3 {
-                let vi = vs[k].fix().index();
-                if index[vi] == usize::MAX {
-                    index[vi] = points.len();
-                    points.push(ps[k]);
-                }
-                tri[k] = index[vi];
-            }
-            if (ps[1] - ps[0]).perp_dot(ps[2] - ps[0]) < 0.0 {
-                tri.swap(1, 2);
-            }
-            triangles.push(tri);
-        }
+        let (points, triangles) = inside_faces(&cdt, &handles, &boundary, &excluded);
         if triangles.is_empty() {
             return Err(err("triangulation is empty".into()));
         }
@@ -255,6 +186,106 @@ impl PanelOutline {
             segment_vertices,
         })
     }
+}
+
+type Cdt = ConstrainedDelaunayTriangulation<Point2<f64>>;
+type Handle = spade::handles::FixedVertexHandle;
+
+/// Inserts the closed outline `boundary` as constraint edges; its vertex handles.
+fn constrain_outline(
+    cdt: &mut Cdt,
+    boundary: &[DVec2],
+) -> std::result::Result<Vec<Handle>, String> {
+    let nb = boundary.len();
+    let mut handles = Vec::with_capacity(nb);
+    for p in boundary {
+        handles.push(
+            cdt.insert(Point2::new(p.x, p.y))
+                .map_err(|e| format!("{e:?}"))?,
+        );
+    }
+    for i in 0..nb {
+        let (a, b) = (handles[i], handles[(i + 1) % nb]);
+        if a == b {
+            return Err(format!("boundary point {i} repeats"));
+        }
+        if !cdt.can_add_constraint(a, b) {
+            return Err("outline crosses itself".into());
+        }
+        cdt.add_constraint(a, b);
+    }
+    Ok(handles)
+}
+
+/// Inserts a hexagonal lattice of spacing `h` inside the outline, at least `0.6 h` from it.
+fn fill_lattice(cdt: &mut Cdt, boundary: &[DVec2], h: f64) -> std::result::Result<(), String> {
+    let (lo, hi) = boundary.iter().fold(
+        (DVec2::splat(f64::INFINITY), DVec2::splat(f64::NEG_INFINITY)),
+        |(lo, hi), p| (lo.min(*p), hi.max(*p)),
+    );
+    let dy = h * 3f64.sqrt() / 2.0;
+    let mut row = 0;
+    let mut y = lo.y + 0.5 * dy;
+    while y < hi.y {
+        let mut x = lo.x + if row % 2 == 1 { 0.5 * h } else { 0.0 };
+        while x < hi.x {
+            let p = DVec2::new(x, y);
+            if point_in_polygon(p, boundary) && distance_to_polygon(p, boundary) > 0.6 * h {
+                cdt.insert(Point2::new(x, y))
+                    .map_err(|e| format!("{e:?}"))?;
+            }
+            x += h;
+        }
+        y += dy;
+        row += 1;
+    }
+    Ok(())
+}
+
+/// The refined triangulation's faces inside the outline (not `excluded`, centroid inside),
+/// counter-clockwise, with their vertices renumbered: the boundary first, in order, then the
+/// others as they appear.
+fn inside_faces(
+    cdt: &Cdt,
+    handles: &[Handle],
+    boundary: &[DVec2],
+    excluded: &std::collections::HashSet<spade::handles::FixedFaceHandle<spade::handles::InnerTag>>,
+) -> (Vec<DVec2>, Vec<[usize; 3]>) {
+    let mut index = vec![usize::MAX; cdt.num_vertices()];
+    let mut points = Vec::with_capacity(cdt.num_vertices());
+    for (i, hnd) in handles.iter().enumerate() {
+        index[hnd.index()] = i;
+        points.push(boundary[i]);
+    }
+    let mut triangles = Vec::new();
+    for f in cdt.inner_faces() {
+        if excluded.contains(&f.fix()) {
+            continue;
+        }
+        let vs = f.vertices();
+        let ps: Vec<DVec2> = vs
+            .iter()
+            .map(|v| DVec2::new(v.position().x, v.position().y))
+            .collect();
+        let centroid = (ps[0] + ps[1] + ps[2]) / 3.0;
+        if !point_in_polygon(centroid, boundary) {
+            continue;
+        }
+        let mut tri = [0; 3];
+        for k in 0..3 {
+            let vi = vs[k].fix().index();
+            if index[vi] == usize::MAX {
+                index[vi] = points.len();
+                points.push(ps[k]);
+            }
+            tri[k] = index[vi];
+        }
+        if (ps[1] - ps[0]).perp_dot(ps[2] - ps[0]) < 0.0 {
+            tri.swap(1, 2);
+        }
+        triangles.push(tri);
+    }
+    (points, triangles)
 }
 
 /// The smallest interior angle, in degrees, over the given 2D triangles.

@@ -153,24 +153,7 @@ pub fn sew_panels(
         .iter()
         .map(|o| o.triangulate(h, min_angle))
         .collect::<Result<_>>()?;
-    // Union–find over (panel, local vertex).
-    let offsets: Vec<usize> = meshes
-        .iter()
-        .scan(0, |acc, m| {
-            let o = *acc;
-            *acc += m.points.len();
-            Some(o)
-        })
-        .collect();
-    let total: usize = meshes.iter().map(|m| m.points.len()).sum();
-    let mut parent: Vec<usize> = (0..total).collect();
-    fn find(p: &mut [usize], mut x: usize) -> usize {
-        while p[x] != x {
-            p[x] = p[p[x]];
-            x = p[x];
-        }
-        x
-    }
+    let mut sw = Sewing::new(&meshes);
     let mut seams: HashMap<&str, Vec<(usize, usize)>> = HashMap::new();
     for (pi, o) in outlines.iter().enumerate() {
         for (si, s) in o.segments.iter().enumerate() {
@@ -182,7 +165,65 @@ pub fn sew_panels(
     let mut seam_names: Vec<&&str> = seams.keys().collect();
     seam_names.sort();
     for id in seam_names {
-        let sides = &seams[*id];
+        sw.sew(id, &seams[*id], outlines)?;
+    }
+    let (global, n) = sw.numbering();
+    let mut g = Garment {
+        name: name.to_string(),
+        n_vertices: n,
+        faces: Vec::new(),
+        face_panel: Vec::new(),
+        corner_uv: Vec::new(),
+        panels: Vec::new(),
+        vertex_panels: vec![Vec::new(); n],
+        openings: Vec::new(),
+        min_angle_deg: 180.0,
+    };
+    for (pi, (m, o)) in meshes.iter().zip(outlines).enumerate() {
+        add_panel(&mut g, pi, (m, o), |v| global[sw.offsets[pi] + v]);
+    }
+    g.openings = openings(outlines, &meshes, |pi, v| global[sw.offsets[pi] + v]);
+    Ok(g)
+}
+
+/// Union–find over (panel, local vertex): the vertices of every panel, merged along seams.
+struct Sewing<'a> {
+    meshes: &'a [PanelMesh],
+    /// Index of each panel's first vertex.
+    offsets: Vec<usize>,
+    parent: Vec<usize>,
+}
+
+impl<'a> Sewing<'a> {
+    fn new(meshes: &'a [PanelMesh]) -> Self {
+        let offsets: Vec<usize> = meshes
+            .iter()
+            .scan(0, |acc, m| {
+                let o = *acc;
+                *acc += m.points.len();
+                Some(o)
+            })
+            .collect();
+        let total: usize = meshes.iter().map(|m| m.points.len()).sum();
+        Sewing {
+            meshes,
+            offsets,
+            parent: (0..total).collect(),
+        }
+    }
+
+    fn find(&mut self, mut x: usize) -> usize {
+        let p = &mut self.parent;
+        while p[x] != x {
+            p[x] = p[p[x]];
+            x = p[x];
+        }
+        x
+    }
+
+    /// Sews seam `id` of the two `sides` (panel, segment): their points pair up in order or
+    /// reversed, whichever matches the piece lengths.
+    fn sew(&mut self, id: &str, sides: &[(usize, usize)], outlines: &[PanelOutline]) -> Result<()> {
         if sides.len() != 2 {
             return Err(MeshError::Pattern(format!(
                 "seam `{id}` appears on {} segments, expected 2",
@@ -191,6 +232,7 @@ pub fn sew_panels(
         }
         let (pa, sa) = sides[0];
         let (pb, sb) = sides[1];
+        let meshes = self.meshes;
         let va = &meshes[pa].segment_vertices[sa];
         let vb = &meshes[pb].segment_vertices[sb];
         if va.len() != vb.len() {
@@ -224,85 +266,92 @@ pub fn sew_panels(
         }
         for k in 0..va.len() {
             let kb = if rev { vb.len() - 1 - k } else { k };
-            let (x, y) = (
-                find(&mut parent, offsets[pa] + va[k]),
-                find(&mut parent, offsets[pb] + vb[kb]),
-            );
+            let x = self.find(self.offsets[pa] + va[k]);
+            let y = self.find(self.offsets[pb] + vb[kb]);
             if x != y {
-                parent[x.max(y)] = x.min(y);
+                self.parent[x.max(y)] = x.min(y);
             }
         }
+        Ok(())
     }
-    let mut global = vec![usize::MAX; total];
-    let mut n = 0;
-    for i in 0..total {
-        let r = find(&mut parent, i);
-        if global[r] == usize::MAX {
-            global[r] = n;
-            n += 1;
-        }
-        global[i] = global[r];
-    }
-    let mut faces = Vec::new();
-    let mut face_panel = Vec::new();
-    let mut corner_uv = Vec::new();
-    let mut vertex_panels: Vec<Vec<(usize, [f64; 2])>> = vec![Vec::new(); n];
-    let mut panels = Vec::new();
-    let mut min_angle_seen = 180.0f64;
-    for (pi, (m, o)) in meshes.iter().zip(outlines).enumerate() {
-        min_angle_seen = min_angle_seen.min(min_angle_deg(&m.points, &m.triangles));
-        for (li, p) in m.points.iter().enumerate() {
-            let g = global[offsets[pi] + li];
-            if !vertex_panels[g].iter().any(|(q, _)| *q == pi) {
-                vertex_panels[g].push((pi, [p.x, p.y]));
+
+    /// The garment's vertex of every (panel, local vertex), numbered in order of first
+    /// appearance, and their count.
+    fn numbering(&mut self) -> (Vec<usize>, usize) {
+        let total = self.parent.len();
+        let mut global = vec![usize::MAX; total];
+        let mut n = 0;
+        for i in 0..total {
+            let r = self.find(i);
+            if global[r] == usize::MAX {
+                global[r] = n;
+                n += 1;
             }
+            global[i] = global[r];
         }
-        for t in &m.triangles {
-            let t = if o.flip { [t[0], t[2], t[1]] } else { *t };
-            faces.push(t.map(|v| global[offsets[pi] + v]));
-            corner_uv.push(t.map(|v| [m.points[v].x, m.points[v].y]));
-            face_panel.push(pi);
-        }
-        let (lo, hi) = m.points.iter().fold(
-            (DVec2::splat(f64::INFINITY), DVec2::splat(f64::NEG_INFINITY)),
-            |(lo, hi), p| (lo.min(*p), hi.max(*p)),
-        );
-        panels.push(PanelInfo {
-            name: o.name.clone(),
-            min: lo.into(),
-            max: hi.into(),
-        });
+        (global, n)
     }
+}
+
+/// Adds panel `pi`'s triangles (flipped where the panel is), corner coordinates, vertex
+/// pattern coordinates and bounds to `g`; `global` numbers its local vertices.
+fn add_panel(
+    g: &mut Garment,
+    pi: usize,
+    (m, o): (&PanelMesh, &PanelOutline),
+    global: impl Fn(usize) -> usize,
+) {
+    g.min_angle_deg = g.min_angle_deg.min(min_angle_deg(&m.points, &m.triangles));
+    for (li, p) in m.points.iter().enumerate() {
+        let vp = &mut g.vertex_panels[global(li)];
+        if !vp.iter().any(|(q, _)| *q == pi) {
+            vp.push((pi, [p.x, p.y]));
+        }
+    }
+    for t in &m.triangles {
+        let t = if o.flip { [t[0], t[2], t[1]] } else { *t };
+        g.faces.push(t.map(&global));
+        g.corner_uv.push(t.map(|v| [m.points[v].x, m.points[v].y]));
+        g.face_panel.push(pi);
+    }
+    let (lo, hi) = m.points.iter().fold(
+        (DVec2::splat(f64::INFINITY), DVec2::splat(f64::NEG_INFINITY)),
+        |(lo, hi), p| (lo.min(*p), hi.max(*p)),
+    );
+    g.panels.push(PanelInfo {
+        name: o.name.clone(),
+        min: lo.into(),
+        max: hi.into(),
+    });
+}
+
+/// The vertices of every opening (hem, neck, sleeves), gathered over the panels.
+fn openings(
+    outlines: &[PanelOutline],
+    meshes: &[PanelMesh],
+    global: impl Fn(usize, usize) -> usize,
+) -> Vec<(Opening, Vec<usize>)> {
     let mut openings: Vec<(Opening, Vec<usize>)> = Vec::new();
     for (pi, o) in outlines.iter().enumerate() {
         for (si, s) in o.segments.iter().enumerate() {
-            if let SegmentKind::Opening(op) = s.kind {
-                let vs: Vec<usize> = meshes[pi].segment_vertices[si]
-                    .iter()
-                    .map(|&v| global[offsets[pi] + v])
-                    .collect();
-                match openings.iter_mut().find(|(q, _)| *q == op) {
-                    Some((_, list)) => {
-                        for v in vs {
-                            if !list.contains(&v) {
-                                list.push(v);
-                            }
+            let SegmentKind::Opening(op) = s.kind else {
+                continue;
+            };
+            let vs: Vec<usize> = meshes[pi].segment_vertices[si]
+                .iter()
+                .map(|&v| global(pi, v))
+                .collect();
+            match openings.iter_mut().find(|(q, _)| *q == op) {
+                Some((_, list)) => {
+                    for v in vs {
+                        if !list.contains(&v) {
+                            list.push(v);
                         }
                     }
-                    None => openings.push((op, vs)),
                 }
+                None => openings.push((op, vs)),
             }
         }
     }
-    Ok(Garment {
-        name: name.to_string(),
-        n_vertices: n,
-        faces,
-        face_panel,
-        corner_uv,
-        panels,
-        vertex_panels,
-        openings,
-        min_angle_deg: min_angle_seen,
-    })
+    openings
 }

@@ -10,7 +10,9 @@
 use super::InextensibilityLayer;
 use crate::{PhysicsError, Result};
 use clarabel::algebra::CscMatrix;
-use clarabel::solver::{DefaultSettings, DefaultSolver, IPSolver, SolverStatus, SupportedConeT};
+use clarabel::solver::{
+    DefaultSettings, DefaultSolver, IPSolver, SolverStatus as ClarabelStatus, SupportedConeT,
+};
 use std::time::Instant;
 
 /// Which conic formulation to hand to Clarabel.
@@ -49,6 +51,16 @@ fn csc_from_triplets(m: usize, n: usize, mut t: Vec<(usize, usize, f64)>) -> Csc
     CscMatrix::new_from_triplets(m, n, i, j, v)
 }
 
+/// A conic program `min ½ xᵀPx + qᵀx  s.t.  Ax + s = b, s ∈ K` as Clarabel takes it: P, q,
+/// A as triplets, b, the cones.
+type Program = (
+    CscMatrix<f64>,
+    Vec<f64>,
+    Vec<(usize, usize, f64)>,
+    Vec<f64>,
+    Vec<SupportedConeT<f64>>,
+);
+
 impl InextensibilityLayer {
     /// Solves Eq. 1 with Clarabel in the given form (tight tolerances).
     pub fn solve_clarabel(&self, r_hat: &[f64], form: ConicForm) -> Result<ReferenceSolution> {
@@ -56,7 +68,6 @@ impl InextensibilityLayer {
         let t0 = Instant::now();
         let (xh, c) = self.scale(r_hat);
         let n3 = 3 * self.n;
-        let m = self.edges.len();
         let settings = DefaultSettings::<f64> {
             verbose: false,
             tol_gap_abs: 1e-12,
@@ -66,59 +77,11 @@ impl InextensibilityLayer {
             max_iter: 200,
             ..Default::default()
         };
-        let mut a = Vec::with_capacity(6 * m + n3 + 1);
-        let mut b;
-        let cones: Vec<SupportedConeT<f64>>;
-        let (p, q, nvar);
-        match form {
-            ConicForm::Quadratic => {
-                nvar = n3;
-                p = csc_from_triplets(n3, n3, (0..n3).map(|k| (k, k, self.k[k / 3])).collect());
-                q = (0..n3).map(|k| -self.k[k / 3] * xh[k]).collect::<Vec<_>>();
-                b = vec![0.0; 4 * m];
-                for (e, &[i, j]) in self.edges.iter().enumerate() {
-                    b[4 * e] = self.lmax[e];
-                    for d in 0..3 {
-                        a.push((4 * e + 1 + d, 3 * i + d, -1.0));
-                        a.push((4 * e + 1 + d, 3 * j + d, 1.0));
-                    }
-                }
-                cones = vec![SupportedConeT::SecondOrderConeT(4); m];
-            }
-            ConicForm::Epigraph => {
-                // x = [r (3n), t, α (m)]; rows: m zero-cone rows, 3n+1 big cone, 4m edge cones
-                nvar = n3 + 1 + m;
-                p = CscMatrix::zeros((nvar, nvar));
-                let mut qv = vec![0.0; nvar];
-                qv[n3] = 1.0;
-                q = qv;
-                b = vec![0.0; m + n3 + 1 + 4 * m];
-                for e in 0..m {
-                    a.push((e, n3 + 1 + e, 1.0));
-                    b[e] = self.lmax[e];
-                }
-                a.push((m, n3, -1.0));
-                for k in 0..n3 {
-                    let sk = self.k[k / 3].sqrt();
-                    a.push((m + 1 + k, k, -sk));
-                    b[m + 1 + k] = -sk * xh[k];
-                }
-                let base = m + 1 + n3;
-                for (e, &[i, j]) in self.edges.iter().enumerate() {
-                    a.push((base + 4 * e, n3 + 1 + e, -1.0));
-                    for d in 0..3 {
-                        a.push((base + 4 * e + 1 + d, 3 * i + d, -1.0));
-                        a.push((base + 4 * e + 1 + d, 3 * j + d, 1.0));
-                    }
-                }
-                let mut cs = vec![
-                    SupportedConeT::ZeroConeT(m),
-                    SupportedConeT::SecondOrderConeT(n3 + 1),
-                ];
-                cs.extend(std::iter::repeat_n(SupportedConeT::SecondOrderConeT(4), m));
-                cones = cs;
-            }
-        }
+        let (p, q, a, b, cones) = match form {
+            ConicForm::Quadratic => self.quadratic_form(&xh),
+            ConicForm::Epigraph => self.epigraph_form(&xh),
+        };
+        let nvar = q.len();
         let rows = b.len();
         let amat = csc_from_triplets(rows, nvar, a);
         let mut solver = DefaultSolver::new(&p, &q, &amat, &b, &cones, settings)
@@ -127,14 +90,14 @@ impl InextensibilityLayer {
         let sol = &solver.solution;
         if !matches!(
             sol.status,
-            SolverStatus::Solved | SolverStatus::AlmostSolved
+            ClarabelStatus::Solved | ClarabelStatus::AlmostSolved
         ) {
-            return Err(PhysicsError::NotConverged {
-                solver: "clarabel",
-                iterations: sol.iterations as usize,
-                residual: sol.r_prim.max(sol.r_dual),
-                reason: format!("{:?}", sol.status),
-            });
+            return Err(PhysicsError::Reference(format!(
+                "clarabel: {:?} after {} iterations (residual {:.3e})",
+                sol.status,
+                sol.iterations,
+                sol.r_prim.max(sol.r_dual)
+            )));
         }
         let r_star = self.unscale(&sol.x[..n3], c);
         let objective = self.objective(&r_star, r_hat);
@@ -144,5 +107,59 @@ impl InextensibilityLayer {
             objective,
             seconds: t0.elapsed().as_secs_f64(),
         })
+    }
+
+    /// [`ConicForm::Quadratic`] of the scaled prediction `xh`: `P = diag(k)`, one `Q⁴` cone
+    /// per edge.
+    fn quadratic_form(&self, xh: &[f64]) -> Program {
+        let (n3, m) = (3 * self.n, self.edges.len());
+        let p = csc_from_triplets(n3, n3, (0..n3).map(|k| (k, k, self.k[k / 3])).collect());
+        let q = (0..n3).map(|k| -self.k[k / 3] * xh[k]).collect::<Vec<_>>();
+        let mut a = Vec::with_capacity(6 * m);
+        let mut b = vec![0.0; 4 * m];
+        for (e, &[i, j]) in self.edges.iter().enumerate() {
+            b[4 * e] = self.lmax[e];
+            for d in 0..3 {
+                a.push((4 * e + 1 + d, 3 * i + d, -1.0));
+                a.push((4 * e + 1 + d, 3 * j + d, 1.0));
+            }
+        }
+        (p, q, a, b, vec![SupportedConeT::SecondOrderConeT(4); m])
+    }
+
+    /// [`ConicForm::Epigraph`] of the scaled prediction `xh`: `x = [r (3n), t, α (m)]`; rows:
+    /// `m` zero-cone rows, the `3n+1` cone, `4m` edge cones.
+    fn epigraph_form(&self, xh: &[f64]) -> Program {
+        let (n3, m) = (3 * self.n, self.edges.len());
+        let nvar = n3 + 1 + m;
+        let p = CscMatrix::zeros((nvar, nvar));
+        let mut q = vec![0.0; nvar];
+        q[n3] = 1.0;
+        let mut a = Vec::with_capacity(7 * m + n3 + 1);
+        let mut b = vec![0.0; m + n3 + 1 + 4 * m];
+        for e in 0..m {
+            a.push((e, n3 + 1 + e, 1.0));
+            b[e] = self.lmax[e];
+        }
+        a.push((m, n3, -1.0));
+        for k in 0..n3 {
+            let sk = self.k[k / 3].sqrt();
+            a.push((m + 1 + k, k, -sk));
+            b[m + 1 + k] = -sk * xh[k];
+        }
+        let base = m + 1 + n3;
+        for (e, &[i, j]) in self.edges.iter().enumerate() {
+            a.push((base + 4 * e, n3 + 1 + e, -1.0));
+            for d in 0..3 {
+                a.push((base + 4 * e + 1 + d, 3 * i + d, -1.0));
+                a.push((base + 4 * e + 1 + d, 3 * j + d, 1.0));
+            }
+        }
+        let mut cones = vec![
+            SupportedConeT::ZeroConeT(m),
+            SupportedConeT::SecondOrderConeT(n3 + 1),
+        ];
+        cones.extend(std::iter::repeat_n(SupportedConeT::SecondOrderConeT(4), m));
+        (p, q, a, b, cones)
     }
 }

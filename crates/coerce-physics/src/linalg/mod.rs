@@ -10,6 +10,16 @@ pub use cholesky::{Llt, SymbolicLlt};
 pub use pattern::{BlockPattern, LumpedPattern, Mat3};
 pub use pcg::{pcg, pcg_with, PcgInfo};
 
+/// The vector `x_i − x_j` between vertices `i` and `j` of flat positions `x`.
+#[inline]
+pub fn edge_vector(x: &[f64], i: usize, j: usize) -> [f64; 3] {
+    [
+        x[3 * i] - x[3 * j],
+        x[3 * i + 1] - x[3 * j + 1],
+        x[3 * i + 2] - x[3 * j + 2],
+    ]
+}
+
 /// `max_k |v_k|`, NaN as soon as any entry is NaN (a fold with `f64::max` skips NaN, and a
 /// residual computed that way can call a broken iterate converged).
 pub fn max_abs<'a>(v: impl IntoIterator<Item = &'a f64>) -> f64 {

@@ -6,7 +6,8 @@
 //! definiteness fix (Teran et al. 2005) clamps `1 − l̄/l` at zero so that every spring block
 //! is positive semi-definite.
 
-use crate::linalg::Mat3;
+use super::Curvature;
+use crate::linalg::{edge_vector, Mat3};
 
 /// A spring between vertices `i` and `j`.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -25,12 +26,7 @@ impl LengthSpring {
     /// Current vector `x_i − x_j` and length.
     #[inline]
     pub fn geometry(&self, x: &[f64]) -> ([f64; 3], f64) {
-        let (i, j) = (self.i, self.j);
-        let d = [
-            x[3 * i] - x[3 * j],
-            x[3 * i + 1] - x[3 * j + 1],
-            x[3 * i + 2] - x[3 * j + 2],
-        ];
+        let d = edge_vector(x, self.i, self.j);
         (d, (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt())
     }
 
@@ -56,9 +52,9 @@ impl LengthSpring {
         }
     }
 
-    /// The 3×3 block `K` (exact, or definiteness-fixed when `fix`).
+    /// The 3×3 block `K`, exact or definiteness-fixed.
     #[inline]
-    pub fn hessian_block(&self, x: &[f64], fix: bool) -> Mat3 {
+    pub fn hessian_block(&self, x: &[f64], curvature: Curvature) -> Mat3 {
         let (d, l) = self.geometry(x);
         if l <= 1e-14 * self.rest {
             // degenerate: an isotropic stiffness keeps the Newton matrix definite
@@ -67,7 +63,7 @@ impl LengthSpring {
         }
         let n = d.map(|v| v / l);
         let mut t = 1.0 - self.rest / l;
-        if fix {
+        if curvature == Curvature::DefinitenessFix {
             t = t.max(0.0);
         }
         let mut m = [[0.0; 3]; 3];

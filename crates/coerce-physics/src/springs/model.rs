@@ -1,6 +1,6 @@
 //! The full spring model of a mesh and its assembled energy, gradient and Hessian.
 
-use super::{AxialSpring, LengthSpring};
+use super::{AxialSpring, Curvature, LengthSpring};
 use crate::linalg::BlockPattern;
 use crate::{PhysicsError, Result};
 use coerce_mesh::{RestState, Topology};
@@ -64,7 +64,7 @@ impl Stiffness {
 }
 
 /// The energy split into the terms the paper reports (Table 4, Fig. 9).
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize)]
 pub struct EnergyTerms {
     /// Edge springs longer than rest.
     pub stretching: f64,
@@ -218,14 +218,15 @@ impl SpringModel {
     }
 
     /// Adds the material Hessian (lower triangle, in [`SpringModel::pattern`]'s layout) to
-    /// `values`; with `fix`, compressed length springs drop their negative transverse term.
-    pub fn add_hessian(&self, x: &[f64], fix: bool, values: &mut [f64]) {
+    /// `values`; with [`Curvature::DefinitenessFix`], compressed length springs drop their
+    /// negative transverse term.
+    pub fn add_hessian(&self, x: &[f64], curvature: Curvature, values: &mut [f64]) {
         let p = &self.pattern;
         for (s, &pi) in self.edges.iter().zip(&self.edge_pair) {
-            p.add_edge_block(values, pi, &s.hessian_block(x, fix));
+            p.add_edge_block(values, pi, &s.hessian_block(x, curvature));
         }
         for (s, &pi) in self.bends.iter().zip(&self.bend_pair) {
-            p.add_edge_block(values, pi, &s.hessian_block(x, fix));
+            p.add_edge_block(values, pi, &s.hessian_block(x, curvature));
         }
         for (s, pairs) in self.axials.iter().zip(&self.axial_pairs) {
             for q in 0..4 {

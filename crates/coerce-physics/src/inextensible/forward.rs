@@ -1,0 +1,194 @@
+//! The forward solve: the driver over the named steps (scale, working set or every edge,
+//! interior point, polish, tighten, unscale, figures).
+
+use super::cone;
+use super::ipm::{IpmState, Work};
+use super::layer::InextensibilityLayer;
+use super::polish::Polished;
+use super::solution::{Derivative, InextensibleSolution, InextensibleStats};
+use crate::error::check_input;
+use crate::{PhysicsError, Result, SolverStatus};
+use std::sync::OnceLock;
+use std::time::Instant;
+
+/// An input whose largest relative violation is at most this is returned unchanged.
+const FEASIBLE_INPUT: f64 = 1e-12;
+
+/// The result of one solve on a layer's edges (scaled units).
+pub(crate) struct Core {
+    pub x: Vec<f64>,
+    pub deriv: Derivative,
+    pub st: IpmState,
+    /// Polish rounds and the KKT residual, when polished.
+    pub polish: Option<(usize, f64)>,
+}
+
+impl Core {
+    fn polished(p: Polished, st: IpmState, work: &Work) -> Core {
+        let kkt = p.constraint_residual.max(p.stationarity);
+        Core {
+            x: p.x.clone(),
+            deriv: Derivative::Active {
+                x: p.x,
+                active: p.active,
+                pattern: Box::new(p.pattern),
+            },
+            polish: Some((work.polish_rounds, kkt)),
+            st,
+        }
+    }
+
+    fn interior(mut st: IpmState) -> Core {
+        let nt =
+            st.s.iter()
+                .zip(&st.z)
+                .map(|(s, z)| cone::Nt::new(s, z))
+                .collect();
+        let z0 = st.z.iter().map(|z| z[0]).collect();
+        let x = std::mem::take(&mut st.x);
+        Core {
+            x,
+            deriv: Derivative::Interior(nt, z0),
+            polish: None,
+            st,
+        }
+    }
+}
+
+impl InextensibilityLayer {
+    /// Projects the prediction `r_hat` (flat, `3n`) onto the inextensible set (Eq. 1).
+    ///
+    /// An input that already satisfies every constraint (within 1e-12 relative) comes back
+    /// unchanged. A solver failure is an error value.
+    pub fn forward(&self, r_hat: &[f64]) -> Result<InextensibleSolution<'_>> {
+        check_input("r_hat", r_hat, 3 * self.n)?;
+        let t0 = Instant::now();
+        let input_violation = self.max_violation(r_hat);
+        if input_violation <= FEASIBLE_INPUT {
+            return Ok(self.identity(r_hat, input_violation, t0));
+        }
+        let (xh, c) = self.scale(r_hat);
+        let mut work = Work::default();
+        let core = match self.params.working_set.enabled {
+            true => self.solve_working_set(&xh, &mut work)?,
+            false => None,
+        };
+        let (core, working_set_edges) = match core {
+            Some(core) => (core, work.working_set_edges),
+            None => (self.solve_core(&xh, None, &mut work)?, self.edges.len()),
+        };
+        let mut stats = self.solve_stats(&core, &work, working_set_edges);
+        stats.input_max_violation = input_violation;
+        let r_star = self.unscale(&core.x, c);
+        if r_star.iter().any(|v| !v.is_finite()) {
+            return Err(PhysicsError::NotConverged {
+                solver: "coerce-ipm",
+                status: SolverStatus::NumericalError,
+                iterations: stats.iterations,
+                residual: stats.primal_residual,
+            });
+        }
+        stats.max_violation = self.max_violation(&r_star);
+        stats.active_constraints = self.count_active(&r_star);
+        stats.objective = self.objective(&r_star, r_hat);
+        stats.forward_seconds = t0.elapsed().as_secs_f64();
+        Ok(InextensibleSolution {
+            layer: self,
+            r_star,
+            stats,
+            deriv: core.deriv,
+            factor: OnceLock::new(),
+        })
+    }
+
+    /// The solution of a feasible input: r* = r̂.
+    fn identity(&self, r_hat: &[f64], violation: f64, t0: Instant) -> InextensibleSolution<'_> {
+        let stats = InextensibleStats {
+            status: SolverStatus::AlreadyFeasible,
+            input_max_violation: violation,
+            max_violation: violation,
+            active_constraints: self.count_active(r_hat),
+            forward_seconds: t0.elapsed().as_secs_f64(),
+            ..Default::default()
+        };
+        InextensibleSolution {
+            layer: self,
+            r_star: r_hat.to_vec(),
+            stats,
+            deriv: Derivative::Identity,
+            factor: OnceLock::new(),
+        }
+    }
+
+    /// The solver's figures of a solve (those of the solution are filled in by the caller).
+    fn solve_stats(&self, core: &Core, work: &Work, working_set_edges: usize) -> InextensibleStats {
+        let (status, polish_iterations, kkt_residual) = match core.polish {
+            Some((rounds, kkt)) => (SolverStatus::Polished, rounds, kkt),
+            None => (SolverStatus::InteriorPointOnly, 0, 0.0),
+        };
+        InextensibleStats {
+            status,
+            polish_iterations,
+            kkt_residual,
+            working_set_rounds: work.working_set_rounds,
+            working_set_edges,
+            iterations: core.st.iterations,
+            factorizations: work.factorizations,
+            solves: work.solves,
+            polish_factorizations: work.polish_factorizations,
+            polish_solves: work.polish_solves,
+            primal_residual: core.st.primal_residual,
+            dual_residual: core.st.dual_residual,
+            gap: core.st.gap,
+            ..Default::default()
+        }
+    }
+
+    /// Interior point to a moderate tolerance, then the active-set polish; if the polish cannot
+    /// certify the KKT conditions, the interior point resumes tighter
+    /// ([`super::IpmParams::tightening`]) and retries, down to
+    /// [`super::IpmParams::tightest_tolerance`], whose interior point is then the answer.
+    pub(crate) fn solve_core(
+        &self,
+        xh: &[f64],
+        start: Option<IpmState>,
+        work: &mut Work,
+    ) -> Result<Core> {
+        let p = &self.params.ipm;
+        let (mut tol, mut gap_tol) = (p.tolerance, p.gap_tolerance);
+        let t_ipm = Instant::now();
+        let mut st = self.ipm(xh, tol, gap_tol, start, work)?;
+        tracing::debug!(
+            "ipm on {} edges: {:.1} ms",
+            self.edges.len(),
+            t_ipm.elapsed().as_secs_f64() * 1e3
+        );
+        // the active set of the last polish that failed
+        let mut failed: Option<Vec<usize>> = None;
+        loop {
+            let active = st.active_set();
+            let edges: Vec<usize> = active.iter().map(|a| a.0).collect();
+            // A tighter interior point with the same active set gives the polish the same
+            // problem from a nearer start, and it fails the same way (seen on degenerate
+            // active sets: the same rounds, to the digit): skip it.
+            let polished = if failed.as_ref() == Some(&edges) {
+                None
+            } else {
+                let t_pol = Instant::now();
+                let p = self.polish_checked(xh, &st.x, active, work);
+                tracing::debug!("polish {:.1} ms", t_pol.elapsed().as_secs_f64() * 1e3);
+                p
+            };
+            failed = Some(edges);
+            if let Some(p) = polished {
+                return Ok(Core::polished(p, st, work));
+            }
+            if tol <= p.tightest_tolerance {
+                return Ok(Core::interior(st));
+            }
+            tol *= p.tightening;
+            gap_tol *= p.tightening;
+            st = self.ipm(xh, tol, gap_tol, Some(st), work)?;
+        }
+    }
+}

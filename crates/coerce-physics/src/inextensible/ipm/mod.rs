@@ -1,0 +1,248 @@
+//! Our primal–dual interior-point method for Eq. 1, specialized to its structure.
+//!
+//! In scaled units (lengths by the mean edge bound, masses by the mean mass, positions centred),
+//! the problem is the quadratic cone program
+//!
+//! ```text
+//! min_x ½ (x − r̂)ᵀ P (x − r̂)   s.t.  s_e = b_e − A_e x ∈ Q⁴  for every edge e,
+//! b_e = (l_e^max, 0, 0, 0),  A_e x = (0, −(x_i − x_j)),
+//! ```
+//!
+//! with `P = diag(k^z) ⊗ I₃`. Each iteration is a Mehrotra predictor–corrector step with
+//! Nesterov–Todd scaling ([`super::cone::Nt`], [`step`]). Eliminating `Δs` and `Δz` from the
+//! Newton system leaves one SPD system over the `3n` position unknowns ([`kkt`]),
+//!
+//! ```text
+//! M Δx = −r_x − Aᵀ W⁻² (r_z + W (λ \ d_s)),   M = P + Σ_e G_eᵀ (W_e⁻²)₁₁ G_e,
+//! ```
+//!
+//! (`G_e x = x_i − x_j`), the matrix `M` of the paper's Appendix A. It has the sparsity of the
+//! layer's edges in 3×3 blocks, so the symbolic Cholesky analysis is done once per layer: once
+//! per mesh for the full problem, once per working set (a layer restricted to some edges, see
+//! [`super::WorkingSetParams`]) for the default solve.
+//!
+//! The driver, [`InextensibilityLayer::ipm`], is a loop of: residuals, the best-iterate
+//! safeguard, the convergence test, one step.
+
+pub(crate) mod kkt;
+pub(crate) mod residuals;
+pub(crate) mod step;
+
+use super::cone::{self, V4};
+use super::layer::InextensibilityLayer;
+use crate::{PhysicsError, Result, SolverStatus};
+use residuals::Residuals;
+use step::Direction;
+
+/// An interior-point iterate (scaled units), and when it is returned, its residuals.
+#[derive(Clone, Debug)]
+pub(crate) struct IpmState {
+    pub x: Vec<f64>,
+    pub s: Vec<V4>,
+    pub z: Vec<V4>,
+    /// Iterations done (over all resumptions).
+    pub iterations: usize,
+    pub primal_residual: f64,
+    pub dual_residual: f64,
+    pub gap: f64,
+}
+
+impl IpmState {
+    /// An iterate to resume from (its residuals are computed again).
+    pub fn resumed(x: Vec<f64>, s: Vec<V4>, z: Vec<V4>) -> IpmState {
+        IpmState {
+            x,
+            s,
+            z,
+            iterations: 0,
+            primal_residual: f64::NAN,
+            dual_residual: f64::NAN,
+            gap: f64::NAN,
+        }
+    }
+
+    /// This iterate as the result of iteration `it`, with its residuals.
+    fn finished(mut self, it: usize, res: &Residuals) -> IpmState {
+        self.iterations = it;
+        self.primal_residual = res.pres;
+        self.dual_residual = res.dres;
+        self.gap = res.mu;
+        self
+    }
+
+    /// The edges whose dual exceeds the slack's distance to the cone boundary, with their
+    /// duals `z_e₀`: the active set the polish starts from.
+    pub fn active_set(&self) -> Vec<(usize, f64)> {
+        (0..self.s.len())
+            .filter(|&e| self.z[e][0] > cone::margin(&self.s[e]))
+            .map(|e| (e, self.z[e][0]))
+            .collect()
+    }
+
+    /// `x += α Δx`, `s += α Δs`, `z += α Δz`.
+    fn advance(&mut self, d: &Direction) {
+        let alpha = d.alpha;
+        for (xi, dx) in self.x.iter_mut().zip(&d.dx) {
+            *xi += alpha * dx;
+        }
+        for e in 0..self.s.len() {
+            for k in 0..4 {
+                self.s[e][k] += alpha * d.ds[e][k];
+                self.z[e][k] += alpha * d.dz[e][k];
+            }
+        }
+    }
+}
+
+/// Linear-algebra work of one forward solve, for [`super::InextensibleStats`].
+#[derive(Clone, Copy, Debug, Default)]
+pub(crate) struct Work {
+    /// Numeric sparse Cholesky factorizations of the mesh's pattern (interior point).
+    pub factorizations: usize,
+    /// Triangular solve pairs with those.
+    pub solves: usize,
+    /// Factorizations of the active edges' pattern (polish), far cheaper.
+    pub polish_factorizations: usize,
+    /// Solves with those.
+    pub polish_solves: usize,
+    /// Augmented-Lagrangian rounds over all polish attempts.
+    pub polish_rounds: usize,
+    /// Rounds of constraint generation.
+    pub working_set_rounds: usize,
+    /// Edges in the latest working set.
+    pub working_set_edges: usize,
+}
+
+/// Where the interior point stops: primal residual and mean complementarity.
+pub(crate) struct Tolerances {
+    pub primal: f64,
+    pub gap: f64,
+}
+
+/// The iterate with the smallest merit `max(pres, dres, μ)`: on a breakdown it is good enough
+/// for the polish if that merit is at most the floor ([`super::IpmParams::floor_merit`]).
+struct Best {
+    floor: f64,
+    growth: f64,
+    kept: Option<(f64, IpmState)>,
+}
+
+impl Best {
+    /// Records iterate `cur` (iteration `it`) if it is the best so far; returns the best one
+    /// when the merit has grown [`super::IpmParams::merit_growth`] times past a good iterate
+    /// (the dual residual can grow again while the gap shrinks: seen on a network prediction,
+    /// 4e-8 → 0.5 over nine iterations, then NaN).
+    fn observe(&mut self, cur: &IpmState, res: &Residuals, it: usize) -> Option<IpmState> {
+        let merit = res.merit();
+        let best = self.kept.as_ref().map_or(f64::INFINITY, |b| b.0);
+        if best <= self.floor && merit > self.growth * best {
+            tracing::trace!(
+                "it {it:2} merit {merit:.2e} > {} × best {best:.2e}: stopping at the best iterate",
+                self.growth
+            );
+            return self.kept.take().map(|b| b.1);
+        }
+        if merit < best {
+            self.kept = Some((merit, cur.clone().finished(it, res)));
+        }
+        None
+    }
+
+    /// The best iterate if it is good enough, else `err`.
+    fn or(self, err: PhysicsError) -> Result<IpmState> {
+        match self.kept {
+            Some((m, st)) if m <= self.floor => Ok(st),
+            _ => Err(err),
+        }
+    }
+}
+
+fn failure(status: SolverStatus, iterations: usize, residual: f64) -> PhysicsError {
+    PhysicsError::NotConverged {
+        solver: "coerce-ipm",
+        status,
+        iterations,
+        residual,
+    }
+}
+
+impl InextensibilityLayer {
+    /// The standard starting point at the scaled prediction `xh` ([`Self::cold_cone`]).
+    fn cold_start(&self, xh: &[f64]) -> IpmState {
+        let (s, z) = (0..self.edges.len()).map(|e| self.cold_cone(xh, e)).unzip();
+        IpmState::resumed(xh.to_vec(), s, z)
+    }
+
+    /// Runs the interior-point method from the scaled prediction `xh` until the primal
+    /// residual is below `tol` and the mean complementarity below `gap_tol`, either from the
+    /// standard starting point or resuming from `start`.
+    pub(crate) fn ipm(
+        &self,
+        xh: &[f64],
+        tol: f64,
+        gap_tol: f64,
+        start: Option<IpmState>,
+        work: &mut Work,
+    ) -> Result<IpmState> {
+        let p = &self.params.ipm;
+        let tol = Tolerances {
+            primal: tol,
+            gap: gap_tol,
+        };
+        let mut cur = start.unwrap_or_else(|| self.cold_start(xh));
+        let mut best = Best {
+            floor: p.floor_merit,
+            growth: p.merit_growth,
+            kept: None,
+        };
+        let mut last = (f64::NAN, f64::NAN, f64::NAN);
+        for it in cur.iterations..p.max_iterations {
+            let res = self.residuals(xh, &cur.x, &cur.s, &cur.z);
+            last = (res.pres, res.dres, res.mu);
+            if !res.is_finite() {
+                // a breakdown (f64::max would ignore the NaN and call this the best iterate)
+                return best.or(failure(SolverStatus::NumericalError, it, f64::NAN));
+            }
+            if let Some(st) = best.observe(&cur, &res, it) {
+                return Ok(st);
+            }
+            if res.converged(&tol, p.dual_tolerance_ratio) {
+                return Ok(cur.finished(it, &res));
+            }
+            trace_iteration(it, &res, &cur);
+            let dir = match self.mehrotra_step(&cur.s, &cur.z, &res, work) {
+                Ok(d) => d,
+                Err(e) => return best.or(e),
+            };
+            if !(dir.alpha > p.min_step) {
+                let residual = res.pres.max(res.dres);
+                return best.or(failure(SolverStatus::StepTooShort, it, residual));
+            }
+            cur.advance(&dir);
+        }
+        let residual = last.0.max(last.1);
+        best.or(failure(
+            SolverStatus::IterationLimit,
+            p.max_iterations,
+            residual,
+        ))
+    }
+}
+
+/// Logs one iteration's residuals and its smallest cone margin at trace level.
+fn trace_iteration(it: usize, res: &Residuals, cur: &IpmState) {
+    if tracing::enabled!(tracing::Level::TRACE) {
+        let minm = cur
+            .s
+            .iter()
+            .chain(&cur.z)
+            .map(cone::margin)
+            .fold(f64::INFINITY, f64::min);
+        tracing::trace!(
+            "it {it:2} pres {:.2e} dres {:.2e} mu {:.2e} min-margin {minm:.2e}",
+            res.pres,
+            res.dres,
+            res.mu
+        );
+    }
+}

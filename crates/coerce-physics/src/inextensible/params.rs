@@ -1,0 +1,311 @@
+//! Every tunable of the inextensibility layer, with its documented default
+//! ([`InextensibleParams::default`]) and [`InextensibleParams::validate`].
+//!
+//! The figures quoted with the defaults were measured with `coerce bench inextensible` and
+//! `coerce bench inext-sweep`; docs/BENCHMARKS.md holds the tables.
+
+use crate::validate::{at_least_one, nonnegative, positive, unit_open};
+use crate::{PhysicsError, Result};
+
+/// Parameters of the inextensibility projection (Eq. 1).
+#[derive(Clone, Debug, PartialEq)]
+pub struct InextensibleParams {
+    /// Allowed stretch ε: edges may reach `(1 + ε)` times their rest length. Default 0.1.
+    pub eps: f64,
+    /// The interior-point phase.
+    pub ipm: IpmParams,
+    /// The active-set polish and the exact derivative.
+    pub polish: PolishParams,
+    /// Constraint generation: the solve on a working set of the edges near their bound.
+    pub working_set: WorkingSetParams,
+}
+
+/// The interior-point method ([`super::ipm`]). Tolerances are in scaled units (lengths by
+/// the mean edge bound).
+#[derive(Clone, Debug, PartialEq)]
+pub struct IpmParams {
+    /// Primal residual tolerance (the dual residual is allowed
+    /// [`IpmParams::dual_tolerance_ratio`] times more). The polish then takes the solution to
+    /// machine precision; where it cannot certify the KKT conditions, the interior point
+    /// resumes [`IpmParams::tightening`] times tighter, down to
+    /// [`IpmParams::tightest_tolerance`]. Default 1e-8: at 1e-6 the active set is identified
+    /// less reliably (more failed polishes on the coarse shirt and on network outputs).
+    pub tolerance: f64,
+    /// Tolerance on the mean complementarity `sᵀz / m`. Default 1e-8.
+    pub gap_tolerance: f64,
+    /// Iteration limit over all resumptions. Default 80.
+    pub max_iterations: usize,
+    /// The tightest tolerance the interior point resumes to when polishes fail; its answer
+    /// is then the interior point's ([`crate::SolverStatus::InteriorPointOnly`]). Default
+    /// 1e-12: with the cancellation-free Newton direction the dual residual stays below about
+    /// 1e-11 down to a gap of 1e-11, and on strong stretches of the `paper` shirt 40 of 40
+    /// then polish, against 39 stopping at 1e-10.
+    pub tightest_tolerance: f64,
+    /// Factor applied to both tolerances at each resumption. Default 1e-2.
+    pub tightening: f64,
+    /// The dual residual may be this many times the primal tolerance at convergence (the
+    /// polish restores stationarity exactly). Default 1e3.
+    pub dual_tolerance_ratio: f64,
+    /// An iterate whose merit `max(primal, dual, gap)` is at most this is good enough for the
+    /// polish: it is returned when the iterations break down later. Default 1e-5.
+    pub floor_merit: f64,
+    /// Once the merit has grown this many times past a good iterate's (the dual residual can
+    /// grow again while the gap shrinks), that iterate is returned. Default 100.
+    pub merit_growth: f64,
+    /// Fraction of the step to the cone boundary taken. Default 0.99.
+    pub step_fraction: f64,
+    /// A step length below this ends the iterations ([`crate::SolverStatus::StepTooShort`]).
+    /// Default 1e-12.
+    pub min_step: f64,
+    /// Below this gap the solves with `M` check their residual and refine. Default 1e-6.
+    pub refine_below_gap: f64,
+    /// Iterative-refinement steps at most per solve. Default 2.
+    pub refinement_steps: usize,
+}
+
+/// The active-set polish and the backward pass ([`super::polish`]), in scaled units
+/// (`k̄ = 1`, mean edge bound 1).
+#[derive(Clone, Debug, PartialEq)]
+pub struct PolishParams {
+    /// Penalty of the augmented Lagrangian at the start of a polish. Default 1e4.
+    pub rho: f64,
+    /// The largest penalty a polish raises `ρ` to when its multipliers converge slowly
+    /// (tenfold after each round that did not shrink `max |c_e|` tenfold). Default 1e7.
+    pub rho_max: f64,
+    /// Penalty of the backward pass's augmented-Lagrangian iteration: the linear system has
+    /// no round-off floor in its constraint values, so a large penalty converges in two or
+    /// three solves while `H + ρCᵀC` stays well conditioned. Default 1e7.
+    pub rho_tangent: f64,
+    /// A polish passes when `max |c_e|` is at most this… Default 1e-12.
+    pub constraint_tolerance: f64,
+    /// …and its stationarity at most this. Default 1e-10.
+    pub stationarity_tolerance: f64,
+    /// Augmented-Lagrangian rounds per polish. Default 30.
+    pub max_rounds: usize,
+    /// Newton steps per round (each minimizing the augmented Lagrangian). Default 8.
+    pub newton_steps: usize,
+    /// Halvings of a Newton step's line search. Default 30.
+    pub line_search_halvings: usize,
+    /// Once `max |c_e|` has reached the tolerance, this many rounds without a better merit
+    /// end the polish (a degenerate active set whose multipliers wander). Default 3.
+    pub stall_rounds: usize,
+    /// Polish attempts on an adjusted active set (negative multipliers dropped, violated
+    /// edges added) after a converged polish fails the KKT check. Default 4.
+    pub attempts: usize,
+    /// The multiplier refit is tried only where the stationarity is at most this (an
+    /// augmented Lagrangian that ends far from stationary has not found the point). Default
+    /// 1e-5.
+    pub refit_below: f64,
+    /// Passes of the non-negative multiplier refit (each fixes the negative multipliers at
+    /// zero and fits the others again). Default 6.
+    pub refit_passes: usize,
+    /// CGLS iterations at most per refit pass: the case that needed the refit converged in
+    /// 150; fits that cannot succeed stall within about 130. Default 500.
+    pub cgls_max_iterations: usize,
+    /// CGLS stops after this many iterations without taking a tenth off its best residual.
+    /// Default 100.
+    pub cgls_stall: usize,
+    /// Solves at most of the backward pass's augmented-Lagrangian iteration. Default 30.
+    pub tangent_max_solves: usize,
+    /// Supernodal factorization of the active pattern from this many flops per nonzero of L
+    /// on (large active sets factor 1.6× faster; small ones stay simplicial). Default 0.25
+    /// (in units of 40 flops per nonzero, see [`crate::linalg::SymbolicLlt`]).
+    pub supernodal_threshold: f64,
+}
+
+/// Constraint generation ([`super::working_set`]): the interior point and the polish see only
+/// the edges near their bound; every other edge is checked at the solution, and any found
+/// beyond its bound joins the set for another round. Exact: the optimum of the reduced
+/// problem that satisfies every omitted constraint satisfies the KKT conditions of the full
+/// problem with zero multipliers for those.
+#[derive(Clone, Debug, PartialEq)]
+pub struct WorkingSetParams {
+    /// Solve on a working set (default). `false` solves on every edge from the start.
+    pub enabled: bool,
+    /// Edges whose length at r̂ is within this fraction of their bound join the first set.
+    /// Default 0.02.
+    pub input_margin: f64,
+    /// Edges within this fraction of their bound after the strain-limiting sweeps, or at the
+    /// solution of a round, join the set. Default 0.05.
+    pub margin: f64,
+    /// Gauss–Seidel strain-limiting sweeps that guess the first set. Default 100.
+    pub sweeps: usize,
+    /// How far the previous round's cones are moved off the boundary (along `e₀`, scaled
+    /// units) when the interior point resumes on a larger set. Default 0.1.
+    pub warm_shift: f64,
+    /// Tolerance (primal residual and gap) at which the first round's interior point pauses
+    /// to check the omitted edges at its iterate. Default 1e-3.
+    pub probe_tolerance: f64,
+    /// The slack of an edge added mid-solve starts at this multiple of `max(l, l^max)` along
+    /// `e₀`, just inside the cone: 15 % fewer interior-point iterations over 14 network
+    /// outputs than the cold start's `l + l^max`. Default 1.02.
+    pub added_slack: f64,
+    /// A set larger than this fraction of the edges is not worth it: the problem is solved on
+    /// every edge instead. Default 0.6.
+    pub max_fraction: f64,
+    /// Rounds at most before solving on every edge. Default 4.
+    pub max_rounds: usize,
+}
+
+impl Default for InextensibleParams {
+    fn default() -> Self {
+        InextensibleParams {
+            eps: 0.1,
+            ipm: IpmParams::default(),
+            polish: PolishParams::default(),
+            working_set: WorkingSetParams::default(),
+        }
+    }
+}
+
+impl Default for IpmParams {
+    fn default() -> Self {
+        IpmParams {
+            tolerance: 1e-8,
+            gap_tolerance: 1e-8,
+            max_iterations: 80,
+            tightest_tolerance: 1e-12,
+            tightening: 1e-2,
+            dual_tolerance_ratio: 1e3,
+            floor_merit: 1e-5,
+            merit_growth: 100.0,
+            step_fraction: 0.99,
+            min_step: 1e-12,
+            refine_below_gap: 1e-6,
+            refinement_steps: 2,
+        }
+    }
+}
+
+impl Default for PolishParams {
+    fn default() -> Self {
+        PolishParams {
+            rho: 1e4,
+            rho_max: 1e7,
+            rho_tangent: 1e7,
+            constraint_tolerance: 1e-12,
+            stationarity_tolerance: 1e-10,
+            max_rounds: 30,
+            newton_steps: 8,
+            line_search_halvings: 30,
+            stall_rounds: 3,
+            attempts: 4,
+            refit_below: 1e-5,
+            refit_passes: 6,
+            cgls_max_iterations: 500,
+            cgls_stall: 100,
+            tangent_max_solves: 30,
+            supernodal_threshold: 0.25,
+        }
+    }
+}
+
+impl Default for WorkingSetParams {
+    fn default() -> Self {
+        WorkingSetParams {
+            enabled: true,
+            input_margin: 0.02,
+            margin: 0.05,
+            sweeps: 100,
+            warm_shift: 0.1,
+            probe_tolerance: 1e-3,
+            added_slack: 1.02,
+            max_fraction: 0.6,
+            max_rounds: 4,
+        }
+    }
+}
+
+impl InextensibleParams {
+    /// The defaults with the working set switched on or off.
+    pub fn with_working_set(mut self, enabled: bool) -> Self {
+        self.working_set.enabled = enabled;
+        self
+    }
+
+    /// Checks every field's domain; the layer's constructor calls it.
+    pub fn validate(&self) -> Result<()> {
+        nonnegative("eps", self.eps)?;
+        self.ipm.validate()?;
+        self.polish.validate()?;
+        self.working_set.validate()
+    }
+}
+
+impl IpmParams {
+    fn validate(&self) -> Result<()> {
+        for (name, v) in [
+            ("ipm.tolerance", self.tolerance),
+            ("ipm.gap_tolerance", self.gap_tolerance),
+            ("ipm.tightest_tolerance", self.tightest_tolerance),
+            ("ipm.tightening", self.tightening),
+            ("ipm.step_fraction", self.step_fraction),
+        ] {
+            unit_open(name, v)?;
+        }
+        for (name, v) in [
+            ("ipm.dual_tolerance_ratio", self.dual_tolerance_ratio),
+            ("ipm.floor_merit", self.floor_merit),
+            ("ipm.merit_growth", self.merit_growth),
+            ("ipm.min_step", self.min_step),
+            ("ipm.refine_below_gap", self.refine_below_gap),
+        ] {
+            positive(name, v)?;
+        }
+        at_least_one("ipm.max_iterations", self.max_iterations)
+    }
+}
+
+impl PolishParams {
+    fn validate(&self) -> Result<()> {
+        for (name, v) in [
+            ("polish.rho", self.rho),
+            ("polish.rho_max", self.rho_max),
+            ("polish.rho_tangent", self.rho_tangent),
+            ("polish.constraint_tolerance", self.constraint_tolerance),
+            ("polish.stationarity_tolerance", self.stationarity_tolerance),
+            ("polish.refit_below", self.refit_below),
+        ] {
+            positive(name, v)?;
+        }
+        nonnegative("polish.supernodal_threshold", self.supernodal_threshold)?;
+        if self.rho_max < self.rho {
+            return Err(PhysicsError::Param(format!(
+                "polish.rho_max = {} must be ≥ polish.rho = {}",
+                self.rho_max, self.rho
+            )));
+        }
+        for (name, v) in [
+            ("polish.max_rounds", self.max_rounds),
+            ("polish.newton_steps", self.newton_steps),
+            ("polish.line_search_halvings", self.line_search_halvings),
+            ("polish.stall_rounds", self.stall_rounds),
+            ("polish.attempts", self.attempts),
+            ("polish.tangent_max_solves", self.tangent_max_solves),
+        ] {
+            at_least_one(name, v)?;
+        }
+        Ok(())
+    }
+}
+
+impl WorkingSetParams {
+    fn validate(&self) -> Result<()> {
+        for (name, v) in [
+            ("working_set.input_margin", self.input_margin),
+            ("working_set.margin", self.margin),
+            ("working_set.probe_tolerance", self.probe_tolerance),
+            ("working_set.max_fraction", self.max_fraction),
+        ] {
+            unit_open(name, v)?;
+        }
+        nonnegative("working_set.warm_shift", self.warm_shift)?;
+        if !(self.added_slack >= 1.0 && self.added_slack.is_finite()) {
+            return Err(PhysicsError::Param(format!(
+                "working_set.added_slack = {} must be finite and ≥ 1",
+                self.added_slack
+            )));
+        }
+        at_least_one("working_set.max_rounds", self.max_rounds)
+    }
+}

@@ -1,0 +1,86 @@
+//! The KKT check of a polish against the full problem (Eq. 2), and the adjustments of the
+//! active set after a converged polish that fails it.
+
+use super::super::ipm::Work;
+use super::super::layer::InextensibilityLayer;
+use super::Polished;
+use std::collections::HashSet;
+
+/// An inactive edge longer than this times its bound violates the check (round-off of the
+/// polished lengths).
+const VIOLATION_SLACK: f64 = 1.0 + 1e-13;
+/// A multiplier below minus this fails the check.
+const NEGATIVE_MULTIPLIER: f64 = 1e-12;
+
+impl InextensibilityLayer {
+    /// Polishes and checks the KKT conditions of the full problem, adjusting the active set
+    /// after a converged polish that fails (dropping negative multipliers, adding violated
+    /// edges), up to [`super::super::PolishParams::attempts`] polishes in all. `None` when the
+    /// check does not pass, or when a polish does not converge.
+    pub(crate) fn polish_checked(
+        &self,
+        xh: &[f64],
+        x0: &[f64],
+        mut active: Vec<(usize, f64)>,
+        work: &mut Work,
+    ) -> Option<Polished> {
+        let p = &self.params.polish;
+        // each adjustment restarts from the previous polish, which is nearer than x0
+        let mut start = x0.to_vec();
+        for _ in 0..p.attempts {
+            let mut pol = self.polish(xh, &start, active.clone(), work).ok()?;
+            self.refit_if_short(xh, &mut pol);
+            let lam_min = pol.active.iter().map(|a| a.1).fold(f64::INFINITY, f64::min);
+            let violated = self.inactive_violated(&pol);
+            // (NaN compares false: a non-finite polish never passes)
+            let converged = pol.constraint_residual <= p.constraint_tolerance
+                && pol.stationarity <= p.stationarity_tolerance
+                && pol.x.iter().all(|v| v.is_finite());
+            tracing::debug!(
+                "polish check: converged {converged} ({:.1e}, {:.1e}), {} violated, min λ {lam_min:.2e}",
+                pol.constraint_residual,
+                pol.stationarity,
+                violated.len()
+            );
+            if converged && violated.is_empty() && !(lam_min < -NEGATIVE_MULTIPLIER) {
+                return Some(pol);
+            }
+            // An unconverged polish's multipliers and constraint values say little about
+            // which edges to drop or add: on 136 strongly stretched instances no adjustment
+            // after one ever led to a polish that passed, and each cost up to 30 rounds.
+            if !converged {
+                return None;
+            }
+            active = pol.active.iter().copied().filter(|a| a.1 >= 0.0).collect();
+            active.extend(violated.into_iter().map(|e| (e, 0.0)));
+            start = pol.x;
+        }
+        None
+    }
+
+    /// Constraints that hold with multipliers that do not (yet) make the point stationary:
+    /// where the active edges are dependent the multipliers are not unique and the augmented
+    /// Lagrangian converges to them slowly; a non-negative least-squares fit can certify the
+    /// point (on a strongly stretched 55 × 53 grid, stationarity 5.3e-8 → 5.1e-13 with every
+    /// multiplier positive). Tried only below [`super::super::PolishParams::refit_below`].
+    fn refit_if_short(&self, xh: &[f64], pol: &mut Polished) {
+        let p = &self.params.polish;
+        if pol.constraint_residual <= p.constraint_tolerance
+            && pol.stationarity > p.stationarity_tolerance
+            && pol.stationarity <= p.refit_below
+        {
+            let before = pol.stationarity;
+            let after = self.refit_multipliers(xh, pol);
+            tracing::debug!("refit multipliers: stationarity {before:.1e} -> {after:.1e}");
+        }
+    }
+
+    /// The edges outside the polish's active set that are beyond their bound at its point.
+    fn inactive_violated(&self, pol: &Polished) -> Vec<usize> {
+        let in_set: HashSet<usize> = pol.active.iter().map(|a| a.0).collect();
+        (0..self.edges.len())
+            .filter(|e| !in_set.contains(e))
+            .filter(|&e| self.edge_vector(&pol.x, e).1 > self.lmax[e] * VIOLATION_SLACK)
+            .collect()
+    }
+}

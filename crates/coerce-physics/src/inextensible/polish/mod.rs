@@ -1,0 +1,197 @@
+//! Polishing the interior-point solution on its active set, and the exact derivative there.
+//!
+//! The interior-point method stops once it has identified the active set (edges whose dual
+//! `z_e₀` exceeds their slack margin), at a gap of about 1e-9: its last iterations would each
+//! cost a factorization of the mesh's matrix and still leave the optimum to about the gap.
+//! Polishing then solves the equality-constrained problem
+//!
+//! ```text
+//! min ½ (x − x̂)ᵀ P (x − x̂)   s.t.  c_e(x) = ‖x_i − x_j‖ − l_e^max = 0,  e ∈ A,
+//! ```
+//!
+//! by an augmented Lagrangian (`λ_e ← λ_e + ρ c_e`, [`lagrangian`], [`minimize`]) whose inner
+//! Newton matrix `H_ρ = P + Σ_A (λ_e + ρ c_e) ∇²c_e + ρ ∇c_e ∇c_eᵀ` couples only the vertices
+//! of active edges. It is factored on the 3×3 block pattern of the active edges alone
+//! ([`ActivePattern`], one symbolic analysis per polish), which fills far less than the
+//! mesh's: on the `paper` shirt with 1047 of 8791 edges active, L has 28 k nonzeros instead of
+//! 914 k and a factorization takes 0.5 ms instead of 13. The result is checked against the
+//! KKT conditions of the full problem (Eq. 2, [`check`]): every inactive edge feasible, every
+//! multiplier non-negative; a non-negative refit of the multipliers ([`refit`]) certifies
+//! points whose dependent active edges leave the augmented Lagrangian short of stationarity.
+//!
+//! At the polished point the derivative of Eq. 1 is the derivative of the equality-constrained
+//! problem: `dx = Z (Zᵀ H Z)⁻¹ Zᵀ P dr̂` with `H = P + Σ_A λ_e ∇²c_e` and `Z` a basis of the null
+//! space of `C = [∇c_eᵀ]`. It is computed, without forming `Z`, by the same augmented-Lagrangian
+//! iteration on `[H Cᵀ; C 0] [y; ν] = [g; 0]`, with one factorization of `H + ρ CᵀC`
+//! ([`tangent`]). When the active constraints are degenerate (Fig. 11, `C` rank deficient),
+//! `ν` is not unique but `y` is, and the iteration still converges to it.
+
+pub(crate) mod check;
+pub(crate) mod lagrangian;
+pub(crate) mod minimize;
+pub(crate) mod refit;
+pub(crate) mod tangent;
+
+use super::ipm::Work;
+use super::layer::InextensibilityLayer;
+use super::params::PolishParams;
+use crate::linalg::{max_abs, BlockPattern, SymbolicLlt};
+use crate::Result;
+use minimize::AlState;
+
+/// A round that brings `max |c_e|` to this and the stationarity to [`DONE_STATIONARITY`]
+/// ends the polish.
+const DONE_CONSTRAINT: f64 = 1e-13;
+/// See [`DONE_CONSTRAINT`].
+const DONE_STATIONARITY: f64 = 1e-10;
+/// `ρ` is raised tenfold after a round that did not shrink `max |c_e|` by this factor.
+const PENALTY_PROGRESS: f64 = 0.1;
+
+/// The sparsity of `P + Σ_A (…)`: the diagonal blocks and the blocks of the active edges, in
+/// the order of the active list it was built from, with its symbolic factorization.
+pub(crate) struct ActivePattern {
+    pub pattern: BlockPattern,
+    pub symbolic: SymbolicLlt,
+}
+
+/// The polished solution.
+pub(crate) struct Polished {
+    pub x: Vec<f64>,
+    /// Active edges and their multipliers λ_e ≥ 0.
+    pub active: Vec<(usize, f64)>,
+    /// Their pattern, for the backward pass.
+    pub pattern: ActivePattern,
+    /// max |c_e| over active edges (scaled).
+    pub constraint_residual: f64,
+    /// ‖P (x − x̂) + Σ λ_e ∇c_e‖∞ / (1 + ‖P(x − x̂)‖∞).
+    pub stationarity: f64,
+}
+
+/// When a polish stops early: the best round so far by its merit (1 where both of the
+/// check's tests are just met), and how many rounds since it. A degenerate active set
+/// (nearly dependent edges, or one that should not be active) can leave the multipliers
+/// wandering once the constraints hold: on a strongly stretched shirt |c| reached 1e-12 in
+/// 10 rounds and the merit its best, 20, in 12, and then it rose for the remaining 18 rounds.
+/// Once |c| has reached the tolerance, [`PolishParams::stall_rounds`] rounds without a new
+/// best end the polish. Before that the merit is not monotone: it rises while ρ is raised.
+struct Stall {
+    best_merit: f64,
+    since_best: usize,
+    armed: bool,
+}
+
+impl Stall {
+    /// Records a round; whether the polish should stop.
+    fn stalled(&mut self, cres: f64, stat: f64, p: &PolishParams) -> bool {
+        let mr = (cres / p.constraint_tolerance).max(stat / p.stationarity_tolerance);
+        let mut stop = false;
+        if mr < self.best_merit {
+            (self.best_merit, self.since_best) = (mr, 0);
+        } else if self.armed {
+            self.since_best += 1;
+            stop = self.since_best >= p.stall_rounds;
+        }
+        self.armed |= cres <= p.constraint_tolerance;
+        stop
+    }
+}
+
+impl InextensibilityLayer {
+    /// Polishes `x0` on the active set `active` (edge, initial multiplier).
+    ///
+    /// Each round minimizes `Φ` for the current multipliers ([`Self::minimize_al`]), then
+    /// updates `λ_e ← λ_e + ρ c_e`. The multipliers converge linearly, at a rate of about
+    /// `1 / (1 + ρ σ)` with `σ` the smallest eigenvalue of `C H⁻¹ Cᵀ` on the constraints'
+    /// range. Where the active edges are nearly dependent (strongly stretched regions in
+    /// which almost every edge is active, Fig. 11 at scale), `σ` is tiny and `ρ = 1e4` gains
+    /// less than a factor of two per round; so `ρ` is raised tenfold, up to
+    /// [`PolishParams::rho_max`], after every round that did not shrink `max |c_e|` tenfold
+    /// ([`Self::next_penalty`]).
+    pub(crate) fn polish(
+        &self,
+        xh: &[f64],
+        x0: &[f64],
+        active: Vec<(usize, f64)>,
+        work: &mut Work,
+    ) -> Result<Polished> {
+        let p = &self.params.polish;
+        let ap = self.active_pattern(&active)?;
+        let llt = self.factor_active(x0, &active, p.rho, &ap)?;
+        work.polish_factorizations += 1;
+        let mut st = AlState {
+            x: x0.to_vec(),
+            active,
+            rho: p.rho,
+            llt,
+            fresh: true,
+        };
+        let (mut prev_cres, mut finishing, mut rounds) = (f64::INFINITY, false, 0);
+        let mut best = (f64::INFINITY, f64::INFINITY);
+        let mut stall = Stall {
+            best_merit: f64::INFINITY,
+            since_best: 0,
+            armed: false,
+        };
+        for round in 0..p.max_rounds {
+            rounds = round + 1;
+            self.minimize_al(xh, &mut st, &ap, work)?;
+            let (cres, stat) = self.update_multipliers(xh, &mut st);
+            best = (cres, stat);
+            tracing::trace!(
+                "polish {round}: |c| {cres:.2e} stationarity {stat:.2e} active {}",
+                st.active.len()
+            );
+            if !(cres.is_finite() && stat.is_finite()) || stall.stalled(cres, stat, p) {
+                break;
+            }
+            let done = cres <= DONE_CONSTRAINT && stat <= DONE_STATIONARITY;
+            // the finish at the base penalty only has to meet the check's test
+            let finished =
+                finishing && cres <= p.constraint_tolerance && stat <= p.stationarity_tolerance;
+            if done || finished {
+                break;
+            }
+            let new_rho = self.next_penalty(&mut finishing, st.rho, cres, prev_cres);
+            if new_rho != st.rho {
+                st.rho = new_rho;
+                self.refactor_al(&mut st, &ap, work)?;
+            }
+            prev_cres = cres;
+        }
+        work.polish_rounds += rounds;
+        Ok(Polished {
+            x: st.x,
+            active: st.active,
+            pattern: ap,
+            constraint_residual: best.0,
+            stationarity: best.1,
+        })
+    }
+
+    /// `λ_e ← λ_e + ρ c_e`; returns `max |c_e|` and the plain Lagrangian's stationarity with
+    /// the updated multipliers.
+    fn update_multipliers(&self, xh: &[f64], st: &mut AlState) -> (f64, f64) {
+        let cs = self.al_gradient(xh, &st.x, &st.active, st.rho).c;
+        for ((_, lam), c) in st.active.iter_mut().zip(&cs) {
+            *lam += st.rho * c;
+        }
+        (max_abs(&cs), self.stationarity(xh, &st.x, &st.active))
+    }
+
+    /// The penalty of the next round. A large ρ leaves round-off of about ρ·1e-16 in the
+    /// multipliers, which the stationarity test sees: once the constraints hold, the polish
+    /// finishes at the base penalty (`finishing`, kept from then on).
+    fn next_penalty(&self, finishing: &mut bool, rho: f64, cres: f64, prev_cres: f64) -> f64 {
+        let p = &self.params.polish;
+        if *finishing {
+            rho
+        } else if cres <= DONE_CONSTRAINT && rho > p.rho {
+            *finishing = true;
+            p.rho
+        } else if cres > PENALTY_PROGRESS * prev_cres && rho < p.rho_max {
+            (10.0 * rho).min(p.rho_max)
+        } else {
+            rho
+        }
+    }
+}

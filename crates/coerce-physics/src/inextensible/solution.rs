@@ -1,0 +1,187 @@
+//! The result of a forward solve, its figures, and the exact derivative (Eq. 7–11): the
+//! vector–Jacobian and Jacobian–vector products.
+
+use super::cone::Nt;
+use super::layer::InextensibilityLayer;
+use super::polish::ActivePattern;
+use crate::error::check_input;
+use crate::linalg::Llt;
+use crate::{PhysicsError, Result, SolverStatus};
+use serde::Serialize;
+use std::sync::OnceLock;
+
+/// Figures of one forward (and backward) solve.
+#[derive(Clone, Debug, Default, Serialize)]
+pub struct InextensibleStats {
+    /// How the solve ended: [`SolverStatus::Polished`] (the usual case),
+    /// [`SolverStatus::InteriorPointOnly`] (the polish could not certify the KKT conditions;
+    /// the interior-point solution is returned) or [`SolverStatus::AlreadyFeasible`].
+    pub status: SolverStatus,
+    /// Interior-point iterations (over all rounds of the working set).
+    pub iterations: usize,
+    /// Numeric sparse Cholesky factorizations of the reduced matrix `M` (one per
+    /// interior-point iteration): the forward pass's main cost. `M` is over the working set's
+    /// edges ([`super::WorkingSetParams`]), or over all mesh edges.
+    pub factorizations: usize,
+    /// Triangular solve pairs with those (two per iteration, more where refined).
+    pub solves: usize,
+    /// Factorizations in the polish, on the pattern of the active edges only (on the `paper`
+    /// shirt about 25× cheaper than one of `M`); the backward pass adds one more.
+    pub polish_factorizations: usize,
+    /// Solves with those.
+    pub polish_solves: usize,
+    /// Final primal residual (scaled, relative to the mean edge bound).
+    pub primal_residual: f64,
+    /// Final dual residual (relative).
+    pub dual_residual: f64,
+    /// Final mean complementarity of the interior-point phase.
+    pub gap: f64,
+    /// Augmented-Lagrangian rounds of the polish, over all its attempts (an attempt whose
+    /// result fails the KKT check is followed by one on an adjusted active set).
+    pub polish_iterations: usize,
+    /// Largest KKT residual after the polish: constraint violation on the active set and
+    /// relative stationarity, scaled units.
+    pub kkt_residual: f64,
+    /// Edges whose constraint is tight at the solution (within 1e-7 relative).
+    pub active_constraints: usize,
+    /// `max_e (‖r*_i − r*_j‖ / l_e^max − 1)`, positive when a constraint is violated.
+    pub max_violation: f64,
+    /// Largest relative stretch violation of the input, `max_e (‖r̂_i − r̂_j‖ / l_e^max − 1)`.
+    pub input_max_violation: f64,
+    /// `Σ ½ k_i ‖r*_i − r̂_i‖²` in input units.
+    pub objective: f64,
+    /// Wall time of the forward solve, seconds.
+    pub forward_seconds: f64,
+    /// Rounds of constraint generation; 0 when the problem was solved on every edge from the
+    /// start.
+    pub working_set_rounds: usize,
+    /// Edges in the last problem solved (all of them without a working set).
+    pub working_set_edges: usize,
+}
+
+impl InextensibleStats {
+    /// Whether the active-set polish certified the solution ([`SolverStatus::Polished`]).
+    pub fn polished(&self) -> bool {
+        self.status == SolverStatus::Polished
+    }
+}
+
+/// What the backward pass differentiates.
+pub(crate) enum Derivative {
+    /// Input already feasible: r* = r̂, the Jacobian is the identity.
+    Identity,
+    /// Polished solution: exact derivative on the active set (scaled x and multipliers).
+    Active {
+        x: Vec<f64>,
+        active: Vec<(usize, f64)>,
+        pattern: Box<ActivePattern>,
+    },
+    /// Interior-point solution only: the reduced Newton matrix at the final iterate, and the
+    /// duals `z_e₀` (scaled multipliers).
+    Interior(Vec<Nt>, Vec<f64>),
+}
+
+/// The result of [`InextensibilityLayer::forward`]; keeps what the backward pass needs.
+pub struct InextensibleSolution<'a> {
+    pub(crate) layer: &'a InextensibilityLayer,
+    /// The projected positions r* (flat, input units).
+    pub r_star: Vec<f64>,
+    /// Solver figures.
+    pub stats: InextensibleStats,
+    pub(crate) deriv: Derivative,
+    pub(crate) factor: OnceLock<Result<Llt>>,
+}
+
+impl InextensibleSolution<'_> {
+    fn factor(&self) -> Result<&Llt> {
+        let l = self.layer;
+        let f = self.factor.get_or_init(|| match &self.deriv {
+            Derivative::Identity => unreachable!("identity needs no factorization"),
+            Derivative::Active { x, active, pattern } => {
+                l.factor_active(x, active, l.params.polish.rho_tangent, pattern)
+            }
+            Derivative::Interior(nt, _) => l.factor_reduced(nt),
+        });
+        f.as_ref()
+            .map_err(|e| PhysicsError::Factorization(e.to_string()))
+    }
+
+    /// `K v` with `K = dx/d(P x̂)` in scaled units: the tangent-space inverse on the active set,
+    /// or `M⁻¹` of the interior-point matrix.
+    fn apply_k(&self, v: &[f64]) -> Result<Vec<f64>> {
+        let l = self.layer;
+        match &self.deriv {
+            Derivative::Identity => unreachable!(),
+            Derivative::Active { x, active, pattern } => {
+                Ok(l.tangent_solve(x, active, pattern, self.factor()?, v))
+            }
+            Derivative::Interior(..) => {
+                let mut y = v.to_vec();
+                l.symbolic.solve_in_place(self.factor()?, &mut y);
+                Ok(y)
+            }
+        }
+    }
+
+    /// The Lagrange multipliers λ_e of Eq. 2 (input units: force), one per edge; zero for
+    /// inactive edges.
+    pub fn multipliers(&self) -> Vec<f64> {
+        let l = self.layer;
+        let mut lam = vec![0.0; l.edges.len()];
+        match &self.deriv {
+            Derivative::Identity => {}
+            Derivative::Active { active, .. } => {
+                for &(e, v) in active {
+                    lam[e] = v * l.kbar * l.length_scale;
+                }
+            }
+            Derivative::Interior(_, z0) => {
+                for (e, v) in z0.iter().enumerate() {
+                    lam[e] = v * l.kbar * l.length_scale;
+                }
+            }
+        }
+        lam
+    }
+
+    /// Whether r* = r̂ (input already feasible).
+    pub fn is_identity(&self) -> bool {
+        matches!(self.deriv, Derivative::Identity)
+    }
+
+    /// Vector–Jacobian product: given `g = ∂E/∂r*`, returns `∂E/∂r̂ = P K g` (Eq. 11).
+    ///
+    /// `K` is the derivative of the solution with respect to `P r̂`. At a polished solution it
+    /// is the exact `Z (Zᵀ H Z)⁻¹ Zᵀ` of the active set (see [`super::polish`]); this is the
+    /// limit of the Schur complement `M⁻¹ = (P + Aᵀ S⁻¹Z A)⁻¹` of the symmetrized KKT system of
+    /// Eq. 8 as the interior-point iterates reach the optimum, without its conditioning. The
+    /// factorization is made on the first call and reused. The null space of Appendix A lives
+    /// in the multipliers only: the answer for r̂ is unique and never NaN.
+    pub fn vjp(&self, g: &[f64]) -> Result<Vec<f64>> {
+        let l = self.layer;
+        check_input("dE/dr*", g, 3 * l.n)?;
+        if self.is_identity() {
+            return Ok(g.to_vec());
+        }
+        let mut y = self.apply_k(g)?;
+        for (k, v) in y.iter_mut().enumerate() {
+            *v *= l.k[k / 3];
+        }
+        Ok(y)
+    }
+
+    /// Jacobian–vector product: `dr* = K P dr̂`.
+    pub fn jvp(&self, dr_hat: &[f64]) -> Result<Vec<f64>> {
+        let l = self.layer;
+        check_input("dr_hat", dr_hat, 3 * l.n)?;
+        if self.is_identity() {
+            return Ok(dr_hat.to_vec());
+        }
+        let y: Vec<f64> = dr_hat
+            .iter()
+            .enumerate()
+            .map(|(k, v)| v * l.k[k / 3])
+            .collect();
+        self.apply_k(&y)
+    }
+}

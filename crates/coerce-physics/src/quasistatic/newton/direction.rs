@@ -1,0 +1,199 @@
+//! The Newton direction `d = −H⁻¹ g` of one iteration, by the linear solver the parameters
+//! name: block-Jacobi PCG, a fresh sparse Cholesky factorization (exact Hessian when tried
+//! and positive definite, a shifted exact Hessian, or the definiteness fix), or CG
+//! preconditioned with a kept factorization.
+
+use super::super::params::{LinearSolver, NewtonMatrix};
+use super::super::QuasistaticLayer;
+use super::{Iterate, Problem};
+use crate::linalg::{pcg, pcg_with, Llt};
+use crate::springs::Curvature;
+use crate::Result;
+
+/// The inexact-Newton CG tolerance is `min(CG_FORCING_MAX, √res)`, at least `CG_FORCING_MIN`.
+const CG_FORCING_MAX: f64 = 0.5;
+/// See [`CG_FORCING_MAX`].
+const CG_FORCING_MIN: f64 = 1e-12;
+
+/// A search direction, and whether it was solved with the exact Hessian.
+pub(crate) struct Step {
+    pub d: Vec<f64>,
+    pub exact: bool,
+}
+
+/// Whether this iteration tries the exact Hessian: in a step by CG (truncated at negative
+/// curvature: always a descent direction), and in a step that factors (Cholesky, or the CG of
+/// `CholeskyReuse` that falls back to a factorization), where an indefinite matrix costs a
+/// whole factorization.
+#[derive(Clone, Copy)]
+struct Tries {
+    exact_cg: bool,
+    exact_factor: bool,
+}
+
+impl QuasistaticLayer {
+    /// The direction of iteration `it` at residual `res` (see the module documentation).
+    pub(crate) fn direction(
+        &self,
+        pb: &Problem,
+        s: &mut Iterate,
+        g: &[f64],
+        res: f64,
+        it: usize,
+    ) -> Result<Step> {
+        let p = &self.params;
+        let tries = Tries {
+            exact_cg: it >= s.exact_after && res < p.exact_cg_below,
+            exact_factor: it >= s.exact_after && res < p.exact_factor_below,
+        };
+        let rhs: Vec<f64> = g.iter().map(|v| -v).collect();
+        let cg_tol = CG_FORCING_MAX.min(res.sqrt()).max(CG_FORCING_MIN);
+        if let Some(d) = self.pcg_direction(pb, s, &rhs, cg_tol, (res, it), tries.exact_cg) {
+            s.last_exact = None;
+            return Ok(Step {
+                d,
+                exact: tries.exact_cg,
+            });
+        }
+        match p.solver {
+            LinearSolver::CholeskyReuse => self.reuse_direction(pb, s, rhs, cg_tol, it, tries),
+            // Cholesky, or Auto once it has switched (Pcg always has a step)
+            _ => {
+                let (f, exact) = self.fresh_factor(pb, s, it, tries)?;
+                let mut d = rhs;
+                self.newton_solve(&f, &mut d);
+                let keep = exact && res <= p.keep_factor_below && self.lumped.is_none();
+                s.last_exact = keep.then_some(f);
+                Ok(Step { d, exact })
+            }
+        }
+    }
+
+    /// PCG: [`LinearSolver::Pcg`] with up to its iteration limit; [`LinearSolver::Auto`]
+    /// within its budget, and when that is not enough, Cholesky for good (`None`).
+    fn pcg_direction(
+        &self,
+        pb: &Problem,
+        s: &mut Iterate,
+        rhs: &[f64],
+        cg_tol: f64,
+        (res, it): (f64, usize),
+        exact: bool,
+    ) -> Option<Vec<f64>> {
+        let p = &self.params;
+        let cap = match p.solver {
+            LinearSolver::Pcg => p.pcg_max_iterations,
+            LinearSolver::Auto if s.auto_pcg => self.auto_cg_budget,
+            _ => return None,
+        };
+        let vals = self.hessian_values(&s.x, pb.mu, Curvature::exact_if(exact), pb.ext);
+        let (sol, info) = pcg(&self.model.pattern, &vals, rhs, cg_tol, cap);
+        s.stats.cg_iterations += info.iterations;
+        if p.solver == LinearSolver::Pcg || info.breakdown || info.residual <= cg_tol {
+            return Some(sol);
+        }
+        s.auto_pcg = false;
+        s.stats.switched_to_cholesky = Some(it);
+        s.stats.switched_at_residual = Some(res);
+        None
+    }
+
+    /// [`LinearSolver::CholeskyReuse`]: CG preconditioned with the kept factorization, a fresh
+    /// one (kept from then on) when CG does not converge within its budget.
+    fn reuse_direction(
+        &self,
+        pb: &Problem,
+        s: &mut Iterate,
+        rhs: Vec<f64>,
+        cg_tol: f64,
+        it: usize,
+        tries: Tries,
+    ) -> Result<Step> {
+        let mut found = None;
+        if let Some(f) = &s.reused {
+            let curvature = Curvature::exact_if(tries.exact_factor);
+            let vals = self.hessian_values(&s.x, pb.mu, curvature, pb.ext);
+            let (sol, info) = pcg_with(
+                &self.model.pattern,
+                &vals,
+                &rhs,
+                cg_tol,
+                self.params.reuse_cg_iterations,
+                |r, z| {
+                    z.copy_from_slice(r);
+                    self.newton_solve(f, z);
+                },
+            );
+            s.stats.cg_iterations += info.iterations;
+            if !info.breakdown && info.residual <= cg_tol {
+                found = Some(Step {
+                    d: sol,
+                    exact: tries.exact_factor,
+                });
+            }
+        }
+        s.last_exact = None;
+        if let Some(step) = found {
+            return Ok(step);
+        }
+        let (f, exact) = self.fresh_factor(pb, s, it, tries)?;
+        let mut d = rhs;
+        self.newton_solve(&f, &mut d);
+        s.reused = Some(f);
+        Ok(Step { d, exact })
+    }
+
+    /// A fresh factorization: the exact Hessian when it is tried and positive definite, a
+    /// shifted exact Hessian ([`NewtonMatrix::ShiftedExact`]) far from the solution, the
+    /// definiteness-fixed one otherwise. Whether it is the exact Hessian.
+    fn fresh_factor(
+        &self,
+        pb: &Problem,
+        s: &mut Iterate,
+        it: usize,
+        tries: Tries,
+    ) -> Result<(Llt, bool)> {
+        let p = &self.params;
+        let shifted = p.newton_matrix == NewtonMatrix::ShiftedExact && self.lumped.is_none();
+        if shifted && !tries.exact_factor {
+            if let Some(f) = self.shifted_factor(pb, s) {
+                return Ok((f, false));
+            }
+            // no SPD shift found: the definiteness fix below
+        }
+        if tries.exact_factor {
+            s.stats.factorizations += 1;
+            if let Ok(f) = self.newton_factor(&s.x, pb.mu, Curvature::Exact, pb.ext) {
+                return Ok((f, true));
+            }
+            s.exact_after = it + p.exact_retry_after;
+        }
+        s.stats.factorizations += 1;
+        self.newton_factor(&s.x, pb.mu, Curvature::DefinitenessFix, pb.ext)
+            .map(|f| (f, false))
+    }
+
+    /// The exact Hessian plus the smallest shift `τ·diag(k_i)` found SPD, `τ` adapted across
+    /// iterations (÷3 after a success, ×10 after a failure), up to
+    /// [`super::super::QuasistaticParams::shift_tries`] tries.
+    fn shifted_factor(&self, pb: &Problem, s: &mut Iterate) -> Option<Llt> {
+        let p = &self.params;
+        let base = self.hessian_values(&s.x, pb.mu, Curvature::Exact, pb.ext);
+        for _ in 0..p.shift_tries {
+            let mut v = base.clone();
+            let t = s.tau;
+            for i in 0..self.model.n {
+                self.model
+                    .pattern
+                    .add_diag_scalar(&mut v, i, t * self.vertex_stiffness[i]);
+            }
+            s.stats.factorizations += 1;
+            if let Ok(f) = self.symbolic.factor(&v) {
+                s.tau = (t / 3.0).max(p.shift_min);
+                return Some(f);
+            }
+            s.tau = t * 10.0;
+        }
+        None
+    }
+}

@@ -1,0 +1,266 @@
+//! Every tunable of the quasistatic layer, with its documented default
+//! ([`QuasistaticParams::default`]) and [`QuasistaticParams::validate`].
+//!
+//! The figures quoted with the defaults were measured with `coerce bench quasistatic` and
+//! `coerce bench qs-sweep`; docs/BENCHMARKS.md holds the tables.
+
+use crate::springs::Material;
+use crate::validate::{at_least_one, positive, unit_open};
+use crate::{PhysicsError, Result};
+use serde::{Deserialize, Serialize};
+
+/// Which linear solver the Newton iterations use ([`LinearSolver::Auto`] by default). On the
+/// command line and in configuration files: `auto`, `cholesky`, `pcg`, `reuse`.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum LinearSolver {
+    /// Sparse Cholesky (faer), symbolic analysis once per mesh.
+    Cholesky,
+    /// Block-Jacobi preconditioned conjugate gradients with inexact Newton tolerances.
+    Pcg,
+    /// Sparse Cholesky whose factor is kept across Newton iterations as the preconditioner of
+    /// conjugate gradients on the current Hessian (inexact Newton tolerances), and replaced by
+    /// a fresh factorization only when CG does not converge within
+    /// [`QuasistaticParams::reuse_cg_iterations`].
+    #[serde(rename = "reuse")]
+    CholeskyReuse,
+    /// Block-Jacobi PCG while it is cheap, Cholesky from the first Newton step where it is
+    /// not: each PCG solve (truncated at negative curvature, as with [`LinearSolver::Pcg`])
+    /// may take at most [`super::QuasistaticLayer::auto_cg_budget`] CG iterations (about 1.3
+    /// factorizations' worth on the `paper` shirt); a solve that needs more is redone by
+    /// Cholesky, and the remaining Newton steps use Cholesky too. Deterministic: the switch
+    /// depends on iteration counts, never on timings. PCG wins where the zero-length springs
+    /// dominate the Newton matrix (large μ) and in the loose-tolerance early steps; Cholesky
+    /// where CG needs hundreds of iterations (small μ, the tight final steps), and its last
+    /// exact-Hessian factor then serves the backward pass.
+    #[default]
+    Auto,
+}
+
+impl LinearSolver {
+    /// Every solver, in the order the benchmark lists them.
+    pub const ALL: [LinearSolver; 4] = [
+        LinearSolver::Cholesky,
+        LinearSolver::CholeskyReuse,
+        LinearSolver::Pcg,
+        LinearSolver::Auto,
+    ];
+
+    /// The name used on the command line and in files.
+    pub fn name(self) -> &'static str {
+        match self {
+            LinearSolver::Cholesky => "cholesky",
+            LinearSolver::Pcg => "pcg",
+            LinearSolver::CholeskyReuse => "reuse",
+            LinearSolver::Auto => "auto",
+        }
+    }
+}
+
+impl std::str::FromStr for LinearSolver {
+    type Err = PhysicsError;
+    fn from_str(s: &str) -> Result<Self> {
+        LinearSolver::ALL
+            .into_iter()
+            .find(|l| l.name() == s)
+            .ok_or_else(|| {
+                PhysicsError::Param(format!(
+                    "unknown linear solver {s:?} (auto, cholesky, pcg, reuse)"
+                ))
+            })
+    }
+}
+
+/// The SPD matrix of a Newton step where the exact Hessian may be indefinite.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum NewtonMatrix {
+    /// The per-spring definiteness fix of Teran et al. 2005 ([`crate::springs::Curvature`]).
+    /// Always SPD (the zero-length springs), but where a compressed region still has to buckle
+    /// it overestimates the curvature, and Newton creeps.
+    #[default]
+    DefinitenessFix,
+    /// The exact Hessian plus `τ · diag(k_i)` (`k_i` the summed spring stiffness at vertex
+    /// `i`), with the smallest `τ` that factors, adapted across iterations (÷3 after a
+    /// success, ×10 after a failure; after [`QuasistaticParams::shift_tries`] failures the
+    /// definiteness fix is used). Keeps the negative curvature that drives buckling; only with
+    /// the Cholesky solvers (PCG falls back to the definiteness fix), at the price of a failed
+    /// factorization now and then. About half the iterations of the fix on network outputs,
+    /// but it may end in another local minimum than the fix would, and neighbouring inputs may
+    /// end in different ones (a finite-difference check of dE/dμ failed at 3e-5): not the
+    /// default.
+    ShiftedExact,
+}
+
+/// What a solve that reaches [`QuasistaticParams::max_iterations`] returns.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum OnIterationLimit {
+    /// An error with [`crate::SolverStatus::IterationLimit`] (the physics layers).
+    #[default]
+    Fail,
+    /// The last iterate, with [`crate::SolverStatus::BudgetReached`]: for time integrators
+    /// that give each step a fixed Newton budget (the simulator).
+    ReturnLast,
+}
+
+/// Parameters of the quasistatic solve.
+#[derive(Clone, Debug)]
+pub struct QuasistaticParams {
+    /// Spring stiffnesses.
+    pub material: Material,
+    /// Convergence: `‖∇E‖∞ ≤ tolerance · F`, with `F` the force scale (largest per-vertex
+    /// stiffness × mean rest edge length). r* is then accurate to about `tolerance` times the
+    /// Hessian's condition number (relative): enough for training, but finite differences of
+    /// r* at h = 1e-6 m see it (relative errors up to 3e-4 on the coarse shirt at μ ≈ 0.1);
+    /// such checks, and one-off results, should ask for 1e-12 or below (`coerce project
+    /// quasistatic` does). Default 1e-10.
+    pub tolerance: f64,
+    /// Converge instead when every vertex's residual force over its mass,
+    /// `max_a |∂E/∂x_ia| / m_i`, is at most this (an acceleration: m/s² for SI inputs). For
+    /// the simulator, whose forces that matter (gravity) are tiny against the stiffness-based
+    /// force scale of `tolerance`. Default `None`.
+    pub acceleration_tolerance: Option<f64>,
+    /// Newton iteration limit. Default 200.
+    pub max_iterations: usize,
+    /// What reaching the limit returns. Default [`OnIterationLimit::Fail`].
+    pub on_iteration_limit: OnIterationLimit,
+    /// Linear solver ([`LinearSolver::Auto`] by default).
+    pub solver: LinearSolver,
+    /// Newton matrices without the bending pairs' couplings: their off-diagonal blocks are
+    /// lumped onto the diagonal (a majorizer of the Hessian, see
+    /// [`crate::linalg::LumpedPattern`]), so each factorization has the mesh-edge pattern
+    /// only, about three times cheaper on the shirt, at the price of linear convergence in the
+    /// weak bending terms. For the simulator, whose steps carry a large mass term; the adjoint
+    /// always uses the full Hessian. Default `false`.
+    pub lump_bending: bool,
+    /// Extend an accepted full Newton step taken with the definiteness-fixed Hessian by
+    /// doubling it (up to [`QuasistaticParams::max_extrapolations`] times) while the energy
+    /// keeps decreasing. Network outputs are full of compressed, still-buckling regions where
+    /// the fixed Hessian overestimates the curvature and plain Newton creeps (150+ iterations
+    /// on a `paper` prediction at μ = 1). Default `true`.
+    pub extrapolate: bool,
+    /// Doublings of an accepted full step tried by [`QuasistaticParams::extrapolate`].
+    /// Default 4.
+    pub max_extrapolations: usize,
+    /// The Newton matrix far from the solution (close to it the exact Hessian is always tried
+    /// first). Default [`NewtonMatrix::DefinitenessFix`].
+    pub newton_matrix: NewtonMatrix,
+    /// The relative force residual below which a Newton step solved by CG
+    /// ([`LinearSolver::Pcg`], [`LinearSolver::Auto`] while on PCG) uses the exact Hessian,
+    /// with CG truncated at negative curvature. Default 1e-2: on five trained-network outputs
+    /// of the `paper` shirt, Auto did 9 % less work than with 1e-3 (CG iterations plus 150 per
+    /// factorization) and 4.5 % more on 24 synthetic distortions (docs/BENCHMARKS.md, "When to
+    /// try the exact Hessian"). The simulator keeps 1e-3, so that its data sets stay
+    /// reproducible.
+    pub exact_cg_below: f64,
+    /// The relative force residual below which a Newton step solved by factorization tries
+    /// the exact Hessian first. A failed attempt costs a factorization; on a 20 %-compressed
+    /// coarse shirt with Cholesky steps, 3e-3 took 84 Newton iterations against 62. Default
+    /// 1e-3.
+    pub exact_factor_below: f64,
+    /// After the exact Hessian failed (not positive definite, or no descent), it is tried
+    /// again only this many iterations later. Default 3.
+    pub exact_retry_after: usize,
+    /// The last Newton step's exact-Hessian factor is kept for the adjoint (as the
+    /// preconditioner of CG on `H(r*)`) when that step's residual was at most this. Default
+    /// 1e-6.
+    pub keep_factor_below: f64,
+    /// First relative shift τ of [`NewtonMatrix::ShiftedExact`]. Default 1e-2.
+    pub shift_initial: f64,
+    /// Smallest relative shift τ. Default 1e-8.
+    pub shift_min: f64,
+    /// Shifts tried per iteration before falling back to the definiteness fix. Default 6.
+    pub shift_tries: usize,
+    /// CG iterations allowed with a kept factorization ([`LinearSolver::CholeskyReuse`])
+    /// before it is replaced by a fresh one. Default 12.
+    pub reuse_cg_iterations: usize,
+    /// CG iteration limit of [`LinearSolver::Pcg`]. Default 2000.
+    pub pcg_max_iterations: usize,
+    /// Scale κ of [`LinearSolver::Auto`]'s CG budget, `κ · flops(L) / nnz(A)` (see
+    /// [`super::QuasistaticLayer::auto_cg_budget`]). Default 0.12: on the `paper` shirt a
+    /// budget of 191 CG iterations per solve, about 1.3 factorizations' worth; it makes a
+    /// network output at μ = 0.1 1.9× faster than 0.08 (it then stays on PCG) for 4 % more
+    /// at μ = 0.01, and the same at μ = 1.
+    pub auto_flop_ratio: f64,
+    /// Bounds of that budget. Default (10, 2000).
+    pub auto_budget_range: (usize, usize),
+    /// Halvings of the Armijo line search. Default 40.
+    pub line_search_halvings: usize,
+    /// Sufficient decrease of the Armijo test, `E(x + αd) ≤ E(x) + c α gᵀd`. Default 1e-4.
+    pub armijo: f64,
+    /// Relative residual of the adjoint solve `H(r*) η = g` when it is done by CG
+    /// preconditioned with the last Newton iterate's factorization. Default 1e-13.
+    pub adjoint_tolerance: f64,
+    /// CG iterations allowed for it before a fresh factorization at r* is used instead.
+    /// Default 20.
+    pub adjoint_cg_iterations: usize,
+}
+
+impl Default for QuasistaticParams {
+    fn default() -> Self {
+        QuasistaticParams {
+            material: Material::default(),
+            tolerance: 1e-10,
+            acceleration_tolerance: None,
+            max_iterations: 200,
+            on_iteration_limit: OnIterationLimit::Fail,
+            solver: LinearSolver::Auto,
+            lump_bending: false,
+            extrapolate: true,
+            max_extrapolations: 4,
+            newton_matrix: NewtonMatrix::DefinitenessFix,
+            exact_cg_below: 1e-2,
+            exact_factor_below: 1e-3,
+            exact_retry_after: 3,
+            keep_factor_below: 1e-6,
+            shift_initial: 1e-2,
+            shift_min: 1e-8,
+            shift_tries: 6,
+            reuse_cg_iterations: 12,
+            pcg_max_iterations: 2000,
+            auto_flop_ratio: 0.12,
+            auto_budget_range: (10, 2000),
+            line_search_halvings: 40,
+            armijo: 1e-4,
+            adjoint_tolerance: 1e-13,
+            adjoint_cg_iterations: 20,
+        }
+    }
+}
+
+impl QuasistaticParams {
+    /// Checks every field's domain; the layer's constructor calls it.
+    pub fn validate(&self) -> Result<()> {
+        // a relative force tolerance of 1 or more would accept any starting point
+        unit_open("tolerance", self.tolerance)?;
+        if let Some(a) = self.acceleration_tolerance {
+            positive("acceleration_tolerance", a)?;
+        }
+        for (name, v) in [
+            ("exact_cg_below", self.exact_cg_below),
+            ("exact_factor_below", self.exact_factor_below),
+            ("keep_factor_below", self.keep_factor_below),
+            ("shift_initial", self.shift_initial),
+            ("shift_min", self.shift_min),
+            ("auto_flop_ratio", self.auto_flop_ratio),
+        ] {
+            positive(name, v)?;
+        }
+        unit_open("armijo", self.armijo)?;
+        unit_open("adjoint_tolerance", self.adjoint_tolerance)?;
+        for (name, v) in [
+            ("max_iterations", self.max_iterations),
+            ("shift_tries", self.shift_tries),
+            ("pcg_max_iterations", self.pcg_max_iterations),
+            ("line_search_halvings", self.line_search_halvings),
+        ] {
+            at_least_one(name, v)?;
+        }
+        let (lo, hi) = self.auto_budget_range;
+        if lo == 0 || hi < lo {
+            return Err(PhysicsError::Param(format!(
+                "auto_budget_range = ({lo}, {hi}) must satisfy 1 ≤ low ≤ high"
+            )));
+        }
+        Ok(())
+    }
+}

@@ -1,0 +1,178 @@
+//! The result of a quasistatic solve, its figures, and the adjoint (Eq. 12–16).
+
+use super::layer::QuasistaticLayer;
+use crate::error::check_input;
+use crate::linalg::{pcg_with, Llt};
+use crate::springs::{Curvature, EnergyTerms};
+use crate::{PhysicsError, Result, SolverStatus};
+use serde::Serialize;
+use std::sync::OnceLock;
+
+/// Figures of one solve.
+#[derive(Clone, Debug, Default, Serialize)]
+pub struct QuasistaticStats {
+    /// [`SolverStatus::Solved`], or [`SolverStatus::BudgetReached`] (only with
+    /// [`super::OnIterationLimit::ReturnLast`]).
+    pub status: SolverStatus,
+    /// Newton iterations.
+    pub newton_iterations: usize,
+    /// Of which with the definiteness-fixed Hessian.
+    pub fixed_hessian_iterations: usize,
+    /// Numeric factorizations done.
+    pub factorizations: usize,
+    /// Total CG iterations (the PCG solvers).
+    pub cg_iterations: usize,
+    /// With [`super::LinearSolver::Auto`]: the Newton iteration at which PCG was given up for
+    /// Cholesky (`None`: PCG throughout, or another solver).
+    pub switched_to_cholesky: Option<usize>,
+    /// With [`super::LinearSolver::Auto`]: the relative force residual at which PCG was given
+    /// up (where a solve within the budget failed, or the `cholesky_below` hint of
+    /// [`super::Start`] that made it skip PCG). A later solve of a nearby problem can pass it
+    /// as that hint.
+    pub switched_at_residual: Option<f64>,
+    /// Final relative force residual `‖∇E‖∞ / F`.
+    pub residual: f64,
+    /// Energy terms at the solution (the zero-length term included; serialized as the
+    /// stats' own fields `stretching`, `compression`, `bending`, `axial`, `zero_length`).
+    #[serde(flatten)]
+    pub energy: EnergyTerms,
+    /// Wall time, seconds.
+    pub forward_seconds: f64,
+}
+
+impl QuasistaticStats {
+    /// Whether the tolerance was reached (every status but
+    /// [`SolverStatus::BudgetReached`]).
+    pub fn converged(&self) -> bool {
+        self.status.is_converged()
+    }
+}
+
+/// Gradients returned by [`QuasistaticSolution::vjp`].
+#[derive(Clone, Debug)]
+pub struct QuasistaticGrad {
+    /// `∂E/∂r̂` (flat).
+    pub r_hat: Vec<f64>,
+    /// `∂E/∂μ` for a global μ (the sum of the per-vertex terms).
+    pub mu: f64,
+    /// `∂E/∂μ_i` per vertex.
+    pub mu_i: Vec<f64>,
+    /// True when the exact Hessian at r* was used (exact gradients).
+    pub exact_hessian: bool,
+}
+
+/// The result of [`QuasistaticLayer::forward`]; keeps what the adjoint needs.
+pub struct QuasistaticSolution<'a> {
+    pub(crate) layer: &'a QuasistaticLayer,
+    /// The equilibrium r* (flat).
+    pub r_star: Vec<f64>,
+    /// Solver figures.
+    pub stats: QuasistaticStats,
+    pub(crate) r_hat: Vec<f64>,
+    pub(crate) mu: Vec<f64>,
+    /// Exact-Hessian factorization from the last Newton step, when it was taken close enough
+    /// to r* to precondition the adjoint solve.
+    pub(crate) last_exact: Option<Llt>,
+    /// The exact Hessian at r* (values), for the preconditioned adjoint solve.
+    pub(crate) hessian_at_solution: OnceLock<Vec<f64>>,
+    /// A fresh factorization at r* (exact, or definiteness-fixed when the exact one is not
+    /// positive definite).
+    pub(crate) factor: OnceLock<Result<(Llt, bool)>>,
+}
+
+impl QuasistaticSolution<'_> {
+    /// The μ_i used.
+    pub fn mu(&self) -> &[f64] {
+        &self.mu
+    }
+
+    fn hessian_factor(&self) -> Result<&(Llt, bool)> {
+        let l = self.layer;
+        let f = self.factor.get_or_init(|| {
+            let (x, mu) = (&self.r_star, &self.mu);
+            match l.factor_hessian(x, mu, Curvature::Exact, None) {
+                Ok(f) => Ok((f, true)),
+                Err(_) => Ok((
+                    l.factor_hessian(x, mu, Curvature::DefinitenessFix, None)?,
+                    false,
+                )),
+            }
+        });
+        f.as_ref()
+            .map_err(|e| PhysicsError::Factorization(e.to_string()))
+    }
+
+    /// Solves `H(r*) x = b`; returns `x` and whether H was the exact Hessian. With the last
+    /// Newton iterate's exact-Hessian factorization at hand (a matrix close to, but not equal
+    /// to, H(r*): using it directly left gradient errors of order 1e-5), CG on the exact
+    /// H(r*) preconditioned with it converges in a few iterations; otherwise, or if CG does
+    /// not get there, a fresh factorization at r* is used.
+    fn hessian_solve(&self, b: &[f64]) -> Result<(Vec<f64>, bool)> {
+        let l = self.layer;
+        let p = &l.params;
+        if let Some(f) = &self.last_exact {
+            let vals = self
+                .hessian_at_solution
+                .get_or_init(|| l.hessian_values(&self.r_star, &self.mu, Curvature::Exact, None));
+            let (x, info) = pcg_with(
+                &l.model.pattern,
+                vals,
+                b,
+                p.adjoint_tolerance,
+                p.adjoint_cg_iterations,
+                |r, z| {
+                    z.copy_from_slice(r);
+                    l.symbolic.solve_in_place(f, z);
+                },
+            );
+            if !info.breakdown && info.residual <= p.adjoint_tolerance {
+                return Ok((x, true));
+            }
+        }
+        let (f, exact) = self.hessian_factor()?;
+        let mut x = b.to_vec();
+        l.symbolic.solve_in_place(f, &mut x);
+        Ok((x, *exact))
+    }
+
+    /// The adjoint (Eq. 14–16): one solve `H η = g` with the Hessian at r*, then the
+    /// gradients for r̂, the global μ and every μ_i.
+    pub fn vjp(&self, g: &[f64]) -> Result<QuasistaticGrad> {
+        let l = self.layer;
+        check_input("dE/dr*", g, 3 * l.model.n)?;
+        let (eta, exact) = self.hessian_solve(g)?;
+        let mut r_hat = vec![0.0; eta.len()];
+        let mut mu_i = vec![0.0; l.model.n];
+        for i in 0..l.model.n {
+            let m = l.masses[i];
+            let mut d = 0.0;
+            for a in 0..3 {
+                let k = 3 * i + a;
+                r_hat[k] = self.mu[i] * m * eta[k];
+                d += (self.r_star[k] - self.r_hat[k]) * eta[k];
+            }
+            mu_i[i] = -m * d;
+        }
+        Ok(QuasistaticGrad {
+            mu: mu_i.iter().sum(),
+            r_hat,
+            mu_i,
+            exact_hessian: exact,
+        })
+    }
+
+    /// Jacobian–vector product: `dr* = H⁻¹ (diag(μ m) dr̂ − diag(m (r* − r̂)) dμ)` for
+    /// perturbations `dr_hat` (flat) and `dmu` (per vertex).
+    pub fn jvp(&self, dr_hat: &[f64], dmu: &[f64]) -> Result<Vec<f64>> {
+        let l = self.layer;
+        check_input("dr_hat", dr_hat, 3 * l.model.n)?;
+        check_input("dmu", dmu, l.model.n)?;
+        let y: Vec<f64> = (0..dr_hat.len())
+            .map(|k| {
+                let i = k / 3;
+                l.masses[i] * (self.mu[i] * dr_hat[k] - dmu[i] * (self.r_star[k] - self.r_hat[k]))
+            })
+            .collect();
+        Ok(self.hessian_solve(&y)?.0)
+    }
+}
