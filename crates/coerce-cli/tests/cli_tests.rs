@@ -183,21 +183,31 @@ fn project_inextensible_contract() {
     check_grad_through_cli(&dir, &pred, &target, &g, 0, |i, o| {
         run_ok(&mut project(i, o));
     });
-    // --no-working-set: the same projection, solved on every edge from the start
-    assert!(s["working_set_rounds"].as_u64().unwrap() >= 1, "{s}");
-    let (out2, stats2) = (dir.join("out_all_edges.obj"), dir.join("stats2.json"));
-    run_ok(
-        project(&pred, &out2)
-            .args(["--no-working-set", "--stats-json"])
-            .arg(&stats2),
-    );
-    let s2: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(&stats2).unwrap()).unwrap();
-    assert_eq!(s2["working_set_rounds"].as_u64(), Some(0), "{s2}");
-    let o2 = read_obj(&out2).unwrap();
-    let d = max_abs_diff(&o.positions, &o2.positions);
-    println!("working set against every edge: max |Δr*| {d:.1e}");
-    assert!(d <= 1e-9, "{d}");
+    // the default answered by the active-set Newton method, no interior-point iteration
+    assert!(s["active_set_iterations"].as_u64().unwrap() >= 1, "{s}");
+    assert_eq!(s["iterations"].as_u64(), Some(0), "{s}");
+    // the same projection by the interior point on a working set (--no-active-set) and on
+    // every edge from the start (--no-working-set as well)
+    let other = |name: &str, flags: &[&str]| {
+        let (o2, s2) = (
+            dir.join(format!("{name}.obj")),
+            dir.join(format!("{name}.json")),
+        );
+        run_ok(project(&pred, &o2).args(flags).arg("--stats-json").arg(&s2));
+        let st: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(&s2).unwrap()).unwrap();
+        (read_obj(&o2).unwrap(), st)
+    };
+    let (o_ws, s_ws) = other("working_set", &["--no-active-set"]);
+    assert!(s_ws["working_set_rounds"].as_u64().unwrap() >= 1, "{s_ws}");
+    assert_eq!(s_ws["active_set_iterations"].as_u64(), Some(0), "{s_ws}");
+    let (o_all, s_all) = other("all_edges", &["--no-active-set", "--no-working-set"]);
+    assert_eq!(s_all["working_set_rounds"].as_u64(), Some(0), "{s_all}");
+    for (name, o2) in [("working set", &o_ws), ("every edge", &o_all)] {
+        let d = max_abs_diff(&o.positions, &o2.positions);
+        println!("active-set Newton against the interior point on {name}: max |Δr*| {d:.1e}");
+        assert!(d <= 1e-9, "{d}");
+    }
 }
 
 #[test]

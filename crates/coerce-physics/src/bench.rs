@@ -66,6 +66,24 @@ pub fn smooth_displacement(x: &[f64], size: f64, amp: f64, seed: u64) -> Vec<f64
     out
 }
 
+/// A uniform stretch of `x` (flat, `3n`) by `factor` about its centroid plus a smooth wave of
+/// strain amplitude `wave` ([`smooth_displacement`] over a domain of size `size`): with
+/// `factor − 1` above the allowed stretch, nearly every edge ends at its bound. Deterministic
+/// by `seed`.
+pub fn uniform_stretch(x: &[f64], factor: f64, wave: f64, size: f64, seed: u64) -> Vec<f64> {
+    let n = x.len() / 3;
+    let mut c = [0.0; 3];
+    for i in 0..n {
+        for a in 0..3 {
+            c[a] += x[3 * i + a] / n as f64;
+        }
+    }
+    let waved = smooth_displacement(x, size, wave, seed);
+    (0..x.len())
+        .map(|k| c[k % 3] + factor * (waved[k] - c[k % 3]))
+        .collect()
+}
+
 /// Edge length ratios `l / l_rest` (re-exported from `coerce-mesh`).
 pub use coerce_mesh::edge_ratios as stretch_ratios;
 

@@ -31,11 +31,16 @@ fn every_edge_and_working_set(
 }
 
 fn shirt_case(seed: u64) -> (InextensibilityLayer, Vec<f64>) {
+    shirt_case_with(seed, InextensibleParams::default())
+}
+
+/// The coarse shirt with a smooth 25 % displacement, the layer with `params`.
+fn shirt_case_with(seed: u64, params: InextensibleParams) -> (InextensibilityLayer, Vec<f64>) {
     let g = tshirt(TShirtPreset::Coarse).unwrap();
     let topo = g.topology().unwrap();
     let rest = g.rest_state(&topo).unwrap();
     let m = rest.masses(&topo, &g.faces, 0.15);
-    let layer = InextensibilityLayer::new(&topo, &rest, &m, InextensibleParams::default()).unwrap();
+    let layer = InextensibilityLayer::new(&topo, &rest, &m, params).unwrap();
     let x = g.pressed_flat_positions();
     (layer, smooth_displacement(&x, 0.6, 0.25, seed))
 }
@@ -94,7 +99,7 @@ fn solution_satisfies_kkt_conditions() {
 /// solves for 12 factorizations on the bench grid, against 33 now, for the same solution.
 #[test]
 fn regression_polish_and_refinement_spent_solves_that_changed_nothing() {
-    let (layer, rh) = shirt_case(3);
+    let (layer, rh) = shirt_case_with(3, InextensibleParams::default().with_active_set(false));
     let st = layer.forward(&rh).unwrap().stats;
     println!(
         "{} iterations: {} factorizations, {} solves; {} polish rounds: {} factorizations, {} solves",
@@ -425,10 +430,13 @@ fn working_set_solve_equals_the_solve_on_every_edge() {
         &topo,
         &rest,
         &m,
-        InextensibleParams::default().with_working_set(false),
+        InextensibleParams::default()
+            .with_working_set(false)
+            .with_active_set(false),
     )
     .unwrap();
-    let ws = InextensibilityLayer::new(&topo, &rest, &m, InextensibleParams::default()).unwrap();
+    let ws_params = InextensibleParams::default().with_active_set(false);
+    let ws = InextensibilityLayer::new(&topo, &rest, &m, ws_params).unwrap();
     let x = g.pressed_flat_positions();
     let mut rounds_seen = Vec::new();
     // (amplitude, wavelength, seed) of the smooth displacement: mild to strong stretches
@@ -676,7 +684,7 @@ fn regression_degenerate_polish_was_repeated_on_every_edge() {
 #[test]
 fn an_interior_point_out_of_iterations_is_an_error_with_its_status() {
     let (x, f) = grid(12, 10, 0.05);
-    let mut p = InextensibleParams::default();
+    let mut p = InextensibleParams::default().with_active_set(false);
     p.ipm.max_iterations = 1;
     let layer = InextensibilityLayer::from_rest_mesh(&x, &f, 1.0, p).unwrap();
     let rh = smooth_displacement(&x, 0.55, 0.3, 1);

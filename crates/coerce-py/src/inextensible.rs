@@ -26,33 +26,42 @@ self_cell::self_cell!(
 /// mass-weighted, so that no edge is longer than `(1 + eps)` its rest length.
 ///
 /// `InextensibilityLayer(rest, faces, *, eps=0.1, density=1.0, tolerance=1e-8,
-/// working_set=True, max_iterations=80)`: `rest` (n, 3) rest positions (they define the
+/// working_set=True, active_set=True, max_iterations=80)`: `rest` (n, 3) rest positions (they define the
 /// rest lengths and the lumped masses, density × one third of the adjacent rest areas),
 /// `faces` (f, 3) vertex indices. `tolerance` is the interior point's (the active-set polish
-/// then takes the solution to machine precision).
+/// then takes the solution to machine precision); `active_set` tries the active-set Newton
+/// method first (the default), `working_set` solves the interior point on the edges near their
+/// bound.
 #[pyclass(frozen, module = "coerce_cloth._native")]
 pub struct InextensibilityLayer {
     inner: Arc<phys::InextensibilityLayer>,
 }
 
-fn build(
-    py: Python<'_>,
-    (x, f): (Vec<f64>, Vec<[usize; 3]>),
+/// The keyword arguments of the constructors.
+struct Options {
     eps: f64,
     density: f64,
     tolerance: f64,
     working_set: bool,
+    active_set: bool,
     max_iterations: usize,
+}
+
+fn build(
+    py: Python<'_>,
+    (x, f): (Vec<f64>, Vec<[usize; 3]>),
+    o: Options,
 ) -> PyResult<InextensibilityLayer> {
     let mut params = phys::InextensibleParams {
-        eps,
+        eps: o.eps,
         ..Default::default()
     }
-    .with_working_set(working_set);
-    params.ipm.tolerance = tolerance;
-    params.ipm.gap_tolerance = tolerance;
-    params.ipm.max_iterations = max_iterations;
-    let layer = phys::InextensibilityLayer::from_rest_mesh(&x, &f, density, params)
+    .with_working_set(o.working_set)
+    .with_active_set(o.active_set);
+    params.ipm.tolerance = o.tolerance;
+    params.ipm.gap_tolerance = o.tolerance;
+    params.ipm.max_iterations = o.max_iterations;
+    let layer = phys::InextensibilityLayer::from_rest_mesh(&x, &f, o.density, params)
         .map_err(|e| to_py(py, e, None))?;
     Ok(InextensibilityLayer {
         inner: Arc::new(layer),
@@ -62,7 +71,7 @@ fn build(
 #[pymethods]
 impl InextensibilityLayer {
     #[new]
-    #[pyo3(signature = (rest, faces, *, eps=0.1, density=1.0, tolerance=1e-8, working_set=true, max_iterations=80))]
+    #[pyo3(signature = (rest, faces, *, eps=0.1, density=1.0, tolerance=1e-8, working_set=true, active_set=true, max_iterations=80))]
     #[allow(clippy::too_many_arguments)]
     fn new(
         py: Python<'_>,
@@ -72,15 +81,25 @@ impl InextensibilityLayer {
         density: f64,
         tolerance: f64,
         working_set: bool,
+        active_set: bool,
         max_iterations: usize,
     ) -> PyResult<Self> {
         let m = mesh(&rest, &faces)?;
-        build(py, m, eps, density, tolerance, working_set, max_iterations)
+        let o = Options {
+            eps,
+            density,
+            tolerance,
+            working_set,
+            active_set,
+            max_iterations,
+        };
+        build(py, m, o)
     }
 
     /// The layer of the mesh in an OBJ file (its positions are the rest state).
     #[staticmethod]
-    #[pyo3(signature = (path, *, eps=0.1, density=1.0, tolerance=1e-8, working_set=true, max_iterations=80))]
+    #[pyo3(signature = (path, *, eps=0.1, density=1.0, tolerance=1e-8, working_set=true, active_set=true, max_iterations=80))]
+    #[allow(clippy::too_many_arguments)]
     fn from_obj(
         py: Python<'_>,
         path: &str,
@@ -88,17 +107,18 @@ impl InextensibilityLayer {
         density: f64,
         tolerance: f64,
         working_set: bool,
+        active_set: bool,
         max_iterations: usize,
     ) -> PyResult<Self> {
-        build(
-            py,
-            obj_mesh(path)?,
+        let o = Options {
             eps,
             density,
             tolerance,
             working_set,
+            active_set,
             max_iterations,
-        )
+        };
+        build(py, obj_mesh(path)?, o)
     }
 
     /// Number of vertices.

@@ -31,6 +31,16 @@ def test_inextensible_projection_is_feasible_and_batches_equal_single_calls(mesh
     assert np.all(lengths <= layer.edge_bounds * (1 + 1e-9))
 
 
+def test_the_solver_paths_give_the_same_projection(mesh):
+    # the active-set Newton method first (default), or the interior point from the start
+    x, f = mesh
+    r = stretched(x, 2)
+    a, sa = cc.InextensibilityLayer(x, f, density=0.15).forward(r)
+    b, sb = cc.InextensibilityLayer(x, f, density=0.15, active_set=False).forward(r)
+    assert sb["active_set_iterations"] == 0 and sb["iterations"] > 0
+    assert np.max(np.abs(a - b)) <= 1e-10 * np.max(np.abs(r))
+
+
 def test_float32_input_gives_the_float64_solve(mesh):
     x, f = mesh
     layer = cc.InextensibilityLayer(x, f)
@@ -143,7 +153,7 @@ def test_bad_input_raises_value_errors_and_failed_solves_solver_errors(mesh):
         q.forward(x, np.ones(3))
     with pytest.raises(ValueError):
         q.forward(x, -1.0)
-    short = cc.InextensibilityLayer(x, f, max_iterations=1)
+    short = cc.InextensibilityLayer(x, f, max_iterations=1, active_set=False)
     with pytest.raises(cc.SolverError) as e:
         short.forward(np.stack([x, stretched(x, 1)]))
     assert e.value.status == "iteration_limit" and e.value.example == 1 and e.value.iterations == 1

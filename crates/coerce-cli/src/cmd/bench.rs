@@ -10,17 +10,36 @@ use std::path::PathBuf;
 /// The benchmarks.
 #[derive(clap::Subcommand)]
 pub enum Bench {
-    /// Inextensibility projection: ours vs Clarabel, forward and backward.
+    /// Inextensibility projection: ours vs Clarabel, forward and backward, on six families of
+    /// inputs (network outputs, smooth, strong and uniform stretches, a foreign garment, size).
     Inextensible {
         /// Repetitions per instance (the median is reported).
         #[arg(long, default_value_t = 3)]
         repeat: usize,
-        /// Skip the 4× larger grid.
+        /// Skip the `size` family (the 4× and 16× grids).
         #[arg(long)]
         small: bool,
         /// Our solver on every edge from the start, without the working set.
         #[arg(long)]
         no_working_set: bool,
+        /// Without the active-set Newton method (the interior point from the start).
+        #[arg(long)]
+        no_active_set: bool,
+        /// Trained-network outputs of the `paper` shirt (OBJ, repeatable; default
+        /// docs/bench_inputs/paper_baseline_prediction.obj where it exists).
+        #[arg(long)]
+        network: Vec<PathBuf>,
+        /// A garment mesh that is not ours (OBJ; its positions are its rest state), for the
+        /// `foreign` family: e.g. the SNUG T-shirt (see docs/BENCHMARKS.md).
+        #[arg(long)]
+        foreign: Option<PathBuf>,
+        /// Only these families (repeatable: network, smooth, strong, uniform, foreign, size).
+        #[arg(long)]
+        family: Vec<bench::inextensible::Family>,
+        /// Also time the interior point first (the solver without the active-set Newton
+        /// method) on every instance, in the same run.
+        #[arg(long)]
+        compare_interior_point: bool,
         /// Write the figures as JSON.
         #[arg(long)]
         json: Option<PathBuf>,
@@ -120,14 +139,28 @@ pub fn run(b: Bench) -> anyhow::Result<()> {
             repeat,
             small,
             no_working_set,
+            no_active_set,
+            mut network,
+            foreign,
+            family,
+            compare_interior_point,
             json,
         } => {
+            let default_network = PathBuf::from("docs/bench_inputs/paper_baseline_prediction.obj");
+            if network.is_empty() && default_network.exists() {
+                network.push(default_network);
+            }
             let o = bench::inextensible::Options {
                 repeat,
                 small,
                 working_set: !no_working_set,
+                active_set: !no_active_set,
+                network,
+                foreign,
+                families: family,
+                compare_interior_point,
             };
-            let rows = bench::inextensible::run(o, &p)?;
+            let rows = bench::inextensible::run(&o, &p)?;
             save(json, &rows)
         }
         Bench::Quasistatic {

@@ -20,6 +20,10 @@ pub enum Project {
         /// their bound (same optimum; the working set is usually faster).
         #[arg(long)]
         no_working_set: bool,
+        /// Start with the interior point instead of the active-set Newton method (same
+        /// optimum; the active-set method is faster where it certifies the answer).
+        #[arg(long)]
+        no_active_set: bool,
     },
     /// The quasistatic postprocess (Sec. 5): springs plus zero-length springs μ m_i to the input.
     Quasistatic {
@@ -105,12 +109,14 @@ pub fn run(p: Project) -> anyhow::Result<()> {
             io,
             eps,
             no_working_set,
+            no_active_set,
         } => {
             let params = InextensibleParams {
                 eps,
                 ..Default::default()
             }
-            .with_working_set(!no_working_set);
+            .with_working_set(!no_working_set)
+            .with_active_set(!no_active_set);
             project::inextensible(&io.files(), params)?
         }
         Project::Quasistatic {

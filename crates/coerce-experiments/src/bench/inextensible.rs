@@ -1,28 +1,100 @@
-//! `coerce bench inextensible`: our projection against Clarabel (quadratic conic form,
-//! tight tolerances) on the `paper` shirt and grid sheets, forward and backward.
+//! `coerce bench inextensible`: our projection against Clarabel on six families of inputs,
+//! forward and backward, the peer measured in the same run on the same input.
+//!
+//! | family | inputs |
+//! |---|---|
+//! | network | trained-network outputs of the `paper` shirt (OBJ files, `--network`) |
+//! | smooth | smooth random displacements of 10–30 % (the shirt, a 55 × 54 grid) |
+//! | strong | strong stretches, 40–70 %: half or more of the edges end active |
+//! | uniform | a uniform stretch of 15 % plus a wave: nearly every edge ends active |
+//! | foreign | a garment mesh that is not ours (`--foreign`), strong and uniform |
+//! | size | the grid at 4× and 16× the vertices, smooth and strong |
+//!
+//! Clarabel runs at its default tolerances (what its users run) for the time, and at tight
+//! ones for the optimum our objective is compared with.
 
 use super::{grid, median, paper_shirt, Instance};
-use crate::{Progress, Result};
-use coerce_physics::bench::{random_vec, smooth_displacement, stretch_ratios};
-use coerce_physics::inextensible::reference::ConicForm;
+use crate::{ExperimentError, Progress, Result};
+use coerce_mesh::obj::read_obj;
+use coerce_mesh::RestState;
+use coerce_physics::bench::{random_vec, smooth_displacement, stretch_ratios, uniform_stretch};
+use coerce_physics::inextensible::reference::{ClarabelAccuracy, ConicForm};
 use coerce_physics::{InextensibilityLayer, InextensibleParams, InextensibleStats};
 use serde::Serialize;
+use std::path::PathBuf;
 use std::time::Instant;
 
 /// What to run.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Debug)]
 pub struct Options {
     /// Repetitions per instance (the median is reported).
     pub repeat: usize,
-    /// Skip the 4× larger grid.
+    /// Skip the `size` family (the 4× and 16× grids).
     pub small: bool,
     /// Our solver on every edge from the start, without the working set.
     pub working_set: bool,
+    /// The active-set Newton method first (the default solver).
+    pub active_set: bool,
+    /// Trained-network outputs of the `paper` shirt (its vertex order).
+    pub network: Vec<PathBuf>,
+    /// A garment mesh that is not ours (OBJ; its positions are its rest state).
+    pub foreign: Option<PathBuf>,
+    /// Only these families (all when empty).
+    pub families: Vec<Family>,
+    /// Also time the interior point first (without the active-set Newton method), in the same
+    /// run: the solver before it.
+    pub compare_interior_point: bool,
+}
+
+/// A family of inputs.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Family {
+    /// Trained-network outputs of the `paper` shirt.
+    Network,
+    /// Smooth random displacements of 10–30 %.
+    Smooth,
+    /// Strong stretches of 40–70 %.
+    Strong,
+    /// A uniform stretch plus a wave.
+    Uniform,
+    /// A garment mesh that is not ours, strong and uniform.
+    Foreign,
+    /// The grid at 4× and 16× the vertices.
+    Size,
+}
+
+impl Family {
+    /// Every family, in table order.
+    pub const ALL: [Family; 6] = [
+        Family::Network,
+        Family::Smooth,
+        Family::Strong,
+        Family::Uniform,
+        Family::Foreign,
+        Family::Size,
+    ];
+}
+
+impl std::str::FromStr for Family {
+    type Err = ExperimentError;
+    fn from_str(s: &str) -> Result<Self> {
+        Family::ALL
+            .into_iter()
+            .find(|f| format!("{f:?}").to_lowercase() == s)
+            .ok_or_else(|| {
+                ExperimentError::Input(format!(
+                    "unknown family {s:?} (network, smooth, strong, uniform, foreign, size)"
+                ))
+            })
+    }
 }
 
 /// One instance's figures.
 #[derive(Clone, Debug, Serialize)]
 pub struct Row {
+    /// Its family.
+    pub family: Family,
     /// The instance.
     pub instance: String,
     /// Its vertices.
@@ -36,96 +108,335 @@ pub struct Row {
     /// Our solver's figures (the last repetition's; its `forward_seconds` is the median).
     #[serde(flatten)]
     pub stats: InextensibleStats,
-    /// Median backward time (s).
+    /// Median backward time (s), one VJP (its factorization included).
     pub backward_seconds: f64,
-    /// Clarabel's iterations.
+    /// Relative error of a JVP against central differences of the forward pass.
+    pub jvp_error: f64,
+    /// Clarabel's iterations at its default tolerances.
     pub clarabel_iterations: u32,
-    /// Clarabel's time (s).
+    /// Clarabel's time at its default tolerances (s).
     pub clarabel_seconds: f64,
+    /// `(ours − Clarabel's) / Clarabel's` objective, Clarabel at tight tolerances.
+    pub objective_vs_clarabel: f64,
+    /// With the interior point first: median forward time (s), and its factorizations
+    /// (interior point + active pattern), when compared.
+    pub interior_point_first: Option<(f64, usize, usize)>,
 }
 
-const HEADER: &str = "| instance | vertices | edges | edges > 1+ε (max stretch) | ours: working set rounds (edges) | ours: iterations | ours: factorizations + solves (polish) | ours: forward ms | ours: backward ms | Clarabel: iterations | Clarabel: ms | speed-up |\n|---|---|---|---|---|---|---|---|---|---|---|---|";
+impl Row {
+    /// Edges active at our solution, as a fraction.
+    pub fn active_fraction(&self) -> f64 {
+        self.stats.active_constraints as f64 / self.edges as f64
+    }
+    /// Clarabel's time over ours.
+    pub fn speedup(&self) -> f64 {
+        self.clarabel_seconds / self.stats.forward_seconds
+    }
+}
 
-/// Runs the benchmark; notes the table and the growth between the two grids.
-pub fn run(o: Options, progress: &dyn Progress) -> Result<Vec<Row>> {
+/// A mesh and one prediction of it.
+struct Case {
+    family: Family,
+    name: String,
+    mesh: Instance,
+    r_hat: Vec<f64>,
+}
+
+const HEADER: &str = "| family | instance | vertices | edges > 1+ε (max stretch) | active at r* | ours: status | ours: interior-point iterations, active-set Newton steps | ours: factorizations (interior point + active pattern) | ours: forward ms | ours: backward ms | JVP vs differences | Clarabel: iterations | Clarabel: ms | speed-up | objective − Clarabel's (rel.) | interior point first: forward ms (factorizations), speed-up |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|";
+
+/// Runs the benchmark; notes the table, then each family's worst speed-up and backward.
+pub fn run(o: &Options, progress: &dyn Progress) -> Result<Vec<Row>> {
+    let wanted = |f| o.families.is_empty() || o.families.contains(&f);
     progress.note(HEADER);
-    let mut instances = vec![paper_shirt()?, grid(55, 54)?];
-    if !o.small {
-        instances.push(grid(110, 108)?);
+    let mut rows: Vec<Row> = Vec::new();
+    for family in Family::ALL.into_iter().filter(|&f| wanted(f)) {
+        for case in cases(family, o)? {
+            let row = one(&case, o)?;
+            progress.note(&line(&row));
+            rows.push(row);
+        }
     }
-    let mut rows = Vec::new();
-    for inst in instances {
-        let row = one(&inst, o)?;
-        progress.note(&line(&row));
-        rows.push(row);
-    }
-    if rows.len() >= 3 {
-        let (a, b) = (&rows[1], &rows[2]);
-        let ratio = b.vertices as f64 / a.vertices as f64;
-        let e = (b.stats.forward_seconds / a.stats.forward_seconds).ln() / ratio.ln();
-        progress.note(&format!(
-            "\nforward cost grows as size^{e:.2} between the two grids"
-        ));
-    }
+    progress.note(&summary(&rows));
     Ok(rows)
 }
 
-/// One instance: ours `repeat` times (medians), Clarabel once.
-fn one(inst: &Instance, o: Options) -> Result<Row> {
-    let params = InextensibleParams::default().with_working_set(o.working_set);
+/// The instances of a family.
+fn cases(family: Family, o: &Options) -> Result<Vec<Case>> {
+    let case = |name: String, mesh: Instance, r_hat: Vec<f64>| Case {
+        family,
+        name,
+        mesh,
+        r_hat,
+    };
+    let smooth = |m: &Instance, amp: f64| smooth_displacement(&m.x, m.size, amp, 7);
+    let uniform = |m: &Instance| uniform_stretch(&m.x, 1.15, 0.05, m.size, 7);
+    Ok(match family {
+        Family::Network => {
+            let mut out = Vec::new();
+            for path in &o.network {
+                let shirt = paper_shirt()?;
+                let r_hat = read_obj(path)?.positions;
+                if r_hat.len() != shirt.x.len() {
+                    return Err(ExperimentError::Input(format!(
+                        "{}: {} vertices, the paper shirt has {}",
+                        path.display(),
+                        r_hat.len() / 3,
+                        shirt.x.len() / 3
+                    )));
+                }
+                let name = path.file_stem().map(|s| s.to_string_lossy().into_owned());
+                out.push(case(name.unwrap_or_default(), shirt, r_hat));
+            }
+            out
+        }
+        Family::Smooth => {
+            let (shirt, g) = (paper_shirt()?, grid(55, 54)?);
+            vec![
+                case(
+                    "paper shirt, 15 %".into(),
+                    paper_shirt()?,
+                    smooth(&shirt, 0.15),
+                ),
+                case(
+                    "paper shirt, 25 %".into(),
+                    paper_shirt()?,
+                    smooth(&shirt, 0.25),
+                ),
+                case(format!("{}, 30 %", g.name), grid(55, 54)?, smooth(&g, 0.3)),
+            ]
+        }
+        Family::Strong => {
+            let (shirt, g) = (paper_shirt()?, grid(55, 54)?);
+            vec![
+                case(
+                    "paper shirt, 50 %".into(),
+                    paper_shirt()?,
+                    smooth(&shirt, 0.5),
+                ),
+                case(
+                    "paper shirt, 70 %".into(),
+                    paper_shirt()?,
+                    smooth(&shirt, 0.7),
+                ),
+                case(format!("{}, 60 %", g.name), grid(55, 54)?, smooth(&g, 0.6)),
+            ]
+        }
+        Family::Uniform => {
+            let (shirt, g) = (paper_shirt()?, grid(55, 54)?);
+            vec![
+                case(
+                    "paper shirt, ×1.15 + wave".into(),
+                    paper_shirt()?,
+                    uniform(&shirt),
+                ),
+                case(
+                    format!("{}, ×1.15 + wave", g.name),
+                    grid(55, 54)?,
+                    uniform(&g),
+                ),
+            ]
+        }
+        Family::Foreign => match &o.foreign {
+            None => Vec::new(),
+            Some(path) => {
+                let name = path.file_stem().map(|s| s.to_string_lossy().into_owned());
+                let name = name.unwrap_or_default();
+                let m = foreign(path)?;
+                vec![
+                    case(format!("{name}, 50 %"), foreign(path)?, smooth(&m, 0.5)),
+                    case(format!("{name}, ×1.15 + wave"), foreign(path)?, uniform(&m)),
+                ]
+            }
+        },
+        Family::Size if o.small => Vec::new(),
+        Family::Size => {
+            let (g4, g16) = (grid(110, 108)?, grid(220, 216)?);
+            vec![
+                case(
+                    format!("{}, 30 %", g4.name),
+                    grid(110, 108)?,
+                    smooth(&g4, 0.3),
+                ),
+                case(
+                    format!("{}, 60 %", g4.name),
+                    grid(110, 108)?,
+                    smooth(&g4, 0.6),
+                ),
+                case(
+                    format!("{}, 60 %", g16.name),
+                    grid(220, 216)?,
+                    smooth(&g16, 0.6),
+                ),
+            ]
+        }
+    })
+}
+
+/// A garment mesh from an OBJ file, its positions as the rest state (density 0.15 kg/m²),
+/// its displacements scaled to its largest extent.
+fn foreign(path: &std::path::Path) -> Result<Instance> {
+    let obj = read_obj(path)?;
+    let mesh = obj.mesh()?;
+    let (topo, rest, masses) = RestState::from_mesh(&mesh.positions, &mesh.faces, 0.15)?;
+    let size = (0..3)
+        .map(|a| {
+            let c = mesh.positions.iter().skip(a).step_by(3);
+            let (lo, hi) = c.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &v| {
+                (lo.min(v), hi.max(v))
+            });
+            hi - lo
+        })
+        .fold(0.0, f64::max);
+    Ok(Instance {
+        name: path.display().to_string(),
+        topo,
+        rest,
+        masses,
+        x: mesh.positions,
+        size,
+        amp: 0.5,
+    })
+}
+
+/// One instance: ours `repeat` times (medians), a JVP against central differences, Clarabel
+/// once at each accuracy.
+fn one(case: &Case, o: &Options) -> Result<Row> {
+    let inst = &case.mesh;
+    let params = InextensibleParams::default()
+        .with_working_set(o.working_set)
+        .with_active_set(o.active_set);
     let layer = InextensibilityLayer::new(&inst.topo, &inst.rest, &inst.masses, params)?;
-    let rh = smooth_displacement(&inst.x, inst.size, inst.amp, 7);
-    let st = stretch_ratios(&rh, &inst.topo.edges, &inst.rest.edge_lengths);
+    let rh = &case.r_hat;
+    let st = stretch_ratios(rh, &inst.topo.edges, &inst.rest.edge_lengths);
     let g: Vec<f64> = random_vec(rh.len(), 3);
     let (mut f, mut bw) = (vec![], vec![]);
     let mut stats = InextensibleStats::default();
-    for _ in 0..o.repeat {
+    for _ in 0..o.repeat.max(1) {
         let t = Instant::now();
-        let sol = layer.forward(&rh)?;
+        let sol = layer.forward(rh)?;
         f.push(t.elapsed().as_secs_f64());
         let t = Instant::now();
         sol.vjp(&g)?;
         bw.push(t.elapsed().as_secs_f64());
         stats = sol.stats;
     }
-    let t = Instant::now();
-    let c = layer.solve_clarabel(&rh, ConicForm::Quadratic)?;
-    let clarabel_seconds = t.elapsed().as_secs_f64();
     stats.forward_seconds = median(f);
+    let jvp_error = jvp_error(&layer, rh)?;
+    let interior_point_first = match o.compare_interior_point {
+        true => Some(interior_point_first(inst, rh, o)?),
+        false => None,
+    };
+    let t = Instant::now();
+    let c = layer.solve_clarabel_with(rh, ConicForm::Quadratic, ClarabelAccuracy::Default)?;
+    let clarabel_seconds = t.elapsed().as_secs_f64();
+    let tight = layer.solve_clarabel(rh, ConicForm::Quadratic)?;
     Ok(Row {
-        instance: inst.name.clone(),
+        family: case.family,
+        instance: case.name.clone(),
         vertices: inst.topo.n_vertices,
         edges: inst.topo.edges.len(),
         stretched_edges: st.iter().filter(|&&s| s > 1.1).count(),
         max_stretch: st.iter().cloned().fold(0.0, f64::max),
+        objective_vs_clarabel: (stats.objective - tight.objective) / tight.objective,
         stats,
         backward_seconds: median(bw),
+        jvp_error,
         clarabel_iterations: c.iterations,
         clarabel_seconds,
+        interior_point_first,
     })
+}
+
+/// The forward pass with the interior point first: median time, factorizations.
+fn interior_point_first(inst: &Instance, rh: &[f64], o: &Options) -> Result<(f64, usize, usize)> {
+    let params = InextensibleParams::default()
+        .with_working_set(o.working_set)
+        .with_active_set(false);
+    let layer = InextensibilityLayer::new(&inst.topo, &inst.rest, &inst.masses, params)?;
+    let mut times = Vec::new();
+    let mut st = InextensibleStats::default();
+    for _ in 0..o.repeat.max(1) {
+        let t = Instant::now();
+        st = layer.forward(rh)?.stats;
+        times.push(t.elapsed().as_secs_f64());
+    }
+    Ok((median(times), st.factorizations, st.polish_factorizations))
+}
+
+/// `‖J v − (r*(r̂ + h v) − r*(r̂ − h v)) / 2h‖ / ‖J v‖` along a random direction, `h` a
+/// millionth of the mean edge bound.
+fn jvp_error(layer: &InextensibilityLayer, rh: &[f64]) -> Result<f64> {
+    let v = random_vec(rh.len(), 11);
+    let b = layer.edge_bounds();
+    let h = 1e-6 * b.iter().sum::<f64>() / b.len() as f64;
+    let jv = layer.forward(rh)?.jvp(&v)?;
+    let shifted = |s: f64| -> Vec<f64> { rh.iter().zip(&v).map(|(a, d)| a + s * h * d).collect() };
+    let (p, m) = (
+        layer.forward(&shifted(1.0))?,
+        layer.forward(&shifted(-1.0))?,
+    );
+    let (mut num, mut den) = (0.0f64, 0.0f64);
+    for k in 0..rh.len() {
+        let fd = (p.r_star[k] - m.r_star[k]) / (2.0 * h);
+        num += (jv[k] - fd).powi(2);
+        den += jv[k].powi(2);
+    }
+    Ok((num / den.max(1e-300)).sqrt())
 }
 
 /// The table line of a row.
 fn line(r: &Row) -> String {
     let s = &r.stats;
     format!(
-        "| {} | {} | {} | {} ({:.2}) | {} ({}) | {} | {} + {} ({} + {}) | {:.1} | {:.1} | {} | {:.0} | {:.1}× |",
+        "| {:?} | {} | {} | {} ({:.2}) | {:.0} % | {:?} | {}, {} | {} + {} | {:.1} | {:.2} | {:.1e} | {} | {:.0} | {:.1}× | {:.1e} | {} |",
+        r.family,
         r.instance,
         r.vertices,
-        r.edges,
         r.stretched_edges,
         r.max_stretch,
-        s.working_set_rounds,
-        s.working_set_edges,
+        100.0 * r.active_fraction(),
+        s.status,
         s.iterations,
+        s.active_set_iterations,
         s.factorizations,
-        s.solves,
         s.polish_factorizations,
-        s.polish_solves,
         s.forward_seconds * 1e3,
         r.backward_seconds * 1e3,
+        r.jvp_error,
         r.clarabel_iterations,
         r.clarabel_seconds * 1e3,
-        r.clarabel_seconds / s.forward_seconds
+        r.speedup(),
+        r.objective_vs_clarabel,
+        match r.interior_point_first {
+            Some((t, f, pf)) => format!(
+                "{:.1} ({f} + {pf}), {:.1}×",
+                t * 1e3,
+                r.clarabel_seconds / t
+            ),
+            None => "–".into(),
+        },
     )
+}
+
+/// Each family's worst speed-up and slowest backward up to 4500 vertices.
+fn summary(rows: &[Row]) -> String {
+    let mut out = String::from("\n| family | worst speed-up (instance) | slowest backward ≤ 4500 vertices |\n|---|---|---|");
+    for family in Family::ALL {
+        let of: Vec<&Row> = rows.iter().filter(|r| r.family == family).collect();
+        let Some(worst) = of.iter().min_by(|a, b| a.speedup().total_cmp(&b.speedup())) else {
+            continue;
+        };
+        let slowest = of
+            .iter()
+            .filter(|r| r.vertices <= 4500)
+            .map(|r| r.backward_seconds)
+            .fold(f64::NAN, f64::max);
+        out += &format!(
+            "\n| {family:?} | {:.1}× ({}) | {:.2} ms |",
+            worst.speedup(),
+            worst.instance,
+            slowest * 1e3
+        );
+    }
+    out
 }

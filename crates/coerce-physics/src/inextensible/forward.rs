@@ -31,7 +31,7 @@ impl Core {
             deriv: Derivative::Active {
                 x: p.x,
                 active: p.active,
-                pattern: Box::new(p.pattern),
+                pattern: p.pattern,
             },
             polish: Some((work.polish_rounds, kkt)),
             st,
@@ -69,13 +69,13 @@ impl InextensibilityLayer {
         }
         let (xh, c) = self.scale(r_hat);
         let mut work = Work::default();
-        let core = match self.params.working_set.enabled {
-            true => self.solve_working_set(&xh, &mut work)?,
+        let core = match self.params.active_set.enabled {
+            true => self.solve_active_set(&xh, &mut work)?,
             false => None,
         };
         let (core, working_set_edges) = match core {
-            Some(core) => (core, work.working_set_edges),
-            None => (self.solve_core(&xh, None, &mut work)?, self.edges.len()),
+            Some(core) => (core, 0),
+            None => self.solve_interior(&xh, &mut work)?,
         };
         let mut stats = self.solve_stats(&core, &work, working_set_edges);
         stats.input_max_violation = input_violation;
@@ -98,6 +98,19 @@ impl InextensibilityLayer {
             stats,
             deriv: core.deriv,
             factor: OnceLock::new(),
+        })
+    }
+
+    /// The interior point and its polish, on a working set or every edge; the edges of the
+    /// last problem solved.
+    fn solve_interior(&self, xh: &[f64], work: &mut Work) -> Result<(Core, usize)> {
+        let core = match self.params.working_set.enabled {
+            true => self.solve_working_set(xh, work)?,
+            false => None,
+        };
+        Ok(match core {
+            Some(core) => (core, work.working_set_edges),
+            None => (self.solve_core(xh, None, work)?, self.edges.len()),
         })
     }
 
@@ -137,6 +150,7 @@ impl InextensibilityLayer {
             solves: work.solves,
             polish_factorizations: work.polish_factorizations,
             polish_solves: work.polish_solves,
+            active_set_iterations: work.active_set_iterations,
             primal_residual: core.st.primal_residual,
             dual_residual: core.st.dual_residual,
             gap: core.st.gap,

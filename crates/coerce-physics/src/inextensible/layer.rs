@@ -2,12 +2,14 @@
 //! scaled units, and the symbolic analysis of `M`'s pattern.
 
 use super::params::InextensibleParams;
+use super::polish::ActivePattern;
 use super::solution::InextensibleSolution;
 use crate::error::check_input;
 use crate::linalg::{edge_vector, BlockPattern, SymbolicLlt};
 use crate::{PhysicsError, Result};
 use coerce_mesh::{edge_ratios, RestState, Topology};
 use rayon::prelude::*;
+use std::sync::OnceLock;
 
 /// Edges within this fraction of their bound at the solution count as active in
 /// [`super::InextensibleStats::active_constraints`].
@@ -30,6 +32,8 @@ pub struct InextensibilityLayer {
     pub(crate) symbolic: SymbolicLlt,
     pub(crate) params: InextensibleParams,
     pub(crate) lmax_input: Vec<f64>,
+    /// The pattern of every edge for the active-set Newton method, analysed on first use.
+    pub(crate) full_pattern: OnceLock<ActivePattern>,
 }
 
 impl InextensibilityLayer {
@@ -78,6 +82,7 @@ impl InextensibilityLayer {
             symbolic,
             params,
             lmax_input,
+            full_pattern: OnceLock::new(),
         })
     }
 
@@ -110,6 +115,7 @@ impl InextensibilityLayer {
             pattern,
             symbolic,
             params: self.params.clone(),
+            full_pattern: OnceLock::new(),
         })
     }
 

@@ -18,6 +18,57 @@ pub struct InextensibleParams {
     pub polish: PolishParams,
     /// Constraint generation: the solve on a working set of the edges near their bound.
     pub working_set: WorkingSetParams,
+    /// The active-set Newton method tried before the interior point.
+    pub active_set: ActiveSetParams,
+}
+
+/// The active-set Newton method ([`super::active_set`]): Newton steps on the KKT conditions of
+/// Eq. 2 restricted to a guessed active set, the set corrected after each step (negative
+/// multipliers dropped, violated edges added), from a strain-limited start. When it does not
+/// certify the KKT conditions within its iterations, the interior point solves the problem
+/// from the start. Scaled units.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ActiveSetParams {
+    /// Try it first (default). `false` starts with the interior point.
+    pub enabled: bool,
+    /// Sweeps of dual coordinate ascent (strain limiting that keeps and releases each edge's
+    /// multiplier) of the start; the edges with a positive multiplier after them are the first
+    /// active set. Default 50.
+    pub sweeps: usize,
+    /// Edges within this fraction of their bound after the sweeps (or at r̂) join the pattern
+    /// the Newton matrix is factored on, so that edges joining the active set later rarely
+    /// need a new symbolic analysis. Default 0.05.
+    pub pattern_margin: f64,
+    /// A pattern holding more than this fraction of the edges is replaced by every edge.
+    /// Default 0.6.
+    pub full_pattern_fraction: f64,
+    /// Newton steps at most from the dual-ascent start; a harder problem goes to the
+    /// interior point. Default 12.
+    pub max_iterations: usize,
+    /// Steps from the dual-ascent start in which the set is corrected after every step (the
+    /// primal–dual active-set rule); afterwards it is kept until the point is certified on
+    /// it, then corrected. Default 5.
+    pub correcting_steps: usize,
+    /// Penalty `ρ` of the inner iteration that solves each step's KKT system with one
+    /// factorization of `H + ρ CᵀC` (as the backward pass does). Default 1e7.
+    pub rho: f64,
+    /// Solves at most of that inner iteration per step. Default 12.
+    pub inner_solves: usize,
+    /// The inner iteration stops once the linearized constraints hold to this fraction of the
+    /// step's starting KKT residual (small enough to keep Newton's quadratic convergence).
+    /// Default 1e-6.
+    pub inner_tolerance: f64,
+    /// A KKT residual above this after the correcting steps gives up (to the interior point):
+    /// the set is still far from right, as on strong stretches with most edges active, where
+    /// the corrections cycle among dependent edges. Default 1e-3.
+    pub give_up_above: f64,
+    /// Below this KKT residual the active set is kept until the point is certified on it
+    /// (then negative multipliers are refitted before their edges leave); above it every step
+    /// corrects the set. Default 1e-6.
+    pub freeze_below: f64,
+    /// A step that raises the KKT residual this many times gives up (to the interior point).
+    /// Default 1e4.
+    pub divergence: f64,
 }
 
 /// The interior-point method ([`super::ipm`]). Tolerances are in scaled units (lengths by
@@ -154,6 +205,26 @@ impl Default for InextensibleParams {
             ipm: IpmParams::default(),
             polish: PolishParams::default(),
             working_set: WorkingSetParams::default(),
+            active_set: ActiveSetParams::default(),
+        }
+    }
+}
+
+impl Default for ActiveSetParams {
+    fn default() -> Self {
+        ActiveSetParams {
+            enabled: true,
+            sweeps: 50,
+            pattern_margin: 0.05,
+            full_pattern_fraction: 0.6,
+            max_iterations: 12,
+            correcting_steps: 5,
+            rho: 1e7,
+            inner_solves: 12,
+            inner_tolerance: 1e-6,
+            give_up_above: 1e-3,
+            freeze_below: 1e-6,
+            divergence: 1e4,
         }
     }
 }
@@ -217,6 +288,12 @@ impl Default for WorkingSetParams {
 }
 
 impl InextensibleParams {
+    /// The defaults with the active-set Newton method switched on or off.
+    pub fn with_active_set(mut self, enabled: bool) -> Self {
+        self.active_set.enabled = enabled;
+        self
+    }
+
     /// The defaults with the working set switched on or off.
     pub fn with_working_set(mut self, enabled: bool) -> Self {
         self.working_set.enabled = enabled;
@@ -228,7 +305,8 @@ impl InextensibleParams {
         nonnegative("eps", self.eps)?;
         self.ipm.validate()?;
         self.polish.validate()?;
-        self.working_set.validate()
+        self.working_set.validate()?;
+        self.active_set.validate()
     }
 }
 
@@ -286,6 +364,27 @@ impl PolishParams {
             at_least_one(name, v)?;
         }
         Ok(())
+    }
+}
+
+impl ActiveSetParams {
+    fn validate(&self) -> Result<()> {
+        for (name, v) in [
+            ("active_set.pattern_margin", self.pattern_margin),
+            (
+                "active_set.full_pattern_fraction",
+                self.full_pattern_fraction,
+            ),
+            ("active_set.inner_tolerance", self.inner_tolerance),
+        ] {
+            unit_open(name, v)?;
+        }
+        positive("active_set.rho", self.rho)?;
+        positive("active_set.divergence", self.divergence)?;
+        positive("active_set.freeze_below", self.freeze_below)?;
+        positive("active_set.give_up_above", self.give_up_above)?;
+        at_least_one("active_set.max_iterations", self.max_iterations)?;
+        at_least_one("active_set.inner_solves", self.inner_solves)
     }
 }
 

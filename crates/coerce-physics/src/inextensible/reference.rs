@@ -24,6 +24,16 @@ pub enum ConicForm {
     Epigraph,
 }
 
+/// Clarabel's stopping tolerances.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ClarabelAccuracy {
+    /// Gap and feasibility 1e-12, KKT ratio 1e-10: the reference optimum of the tests.
+    Tight,
+    /// Clarabel's own defaults (gap and feasibility 1e-8): what a user of Clarabel runs, the
+    /// peer of the speed benchmarks.
+    Default,
+}
+
 /// What the reference solver returns.
 #[derive(Clone, Debug)]
 pub struct ReferenceSolution {
@@ -64,18 +74,34 @@ type Program = (
 impl InextensibilityLayer {
     /// Solves Eq. 1 with Clarabel in the given form (tight tolerances).
     pub fn solve_clarabel(&self, r_hat: &[f64], form: ConicForm) -> Result<ReferenceSolution> {
+        self.solve_clarabel_with(r_hat, form, ClarabelAccuracy::Tight)
+    }
+
+    /// Solves Eq. 1 with Clarabel in the given form and to the given accuracy.
+    pub fn solve_clarabel_with(
+        &self,
+        r_hat: &[f64],
+        form: ConicForm,
+        accuracy: ClarabelAccuracy,
+    ) -> Result<ReferenceSolution> {
         crate::error::check_input("r_hat", r_hat, 3 * self.n)?;
         let t0 = Instant::now();
         let (xh, c) = self.scale(r_hat);
         let n3 = 3 * self.n;
-        let settings = DefaultSettings::<f64> {
-            verbose: false,
-            tol_gap_abs: 1e-12,
-            tol_gap_rel: 1e-12,
-            tol_feas: 1e-12,
-            tol_ktratio: 1e-10,
-            max_iter: 200,
-            ..Default::default()
+        let settings = match accuracy {
+            ClarabelAccuracy::Tight => DefaultSettings::<f64> {
+                verbose: false,
+                tol_gap_abs: 1e-12,
+                tol_gap_rel: 1e-12,
+                tol_feas: 1e-12,
+                tol_ktratio: 1e-10,
+                max_iter: 200,
+                ..Default::default()
+            },
+            ClarabelAccuracy::Default => DefaultSettings::<f64> {
+                verbose: false,
+                ..Default::default()
+            },
         };
         let (p, q, a, b, cones) = match form {
             ConicForm::Quadratic => self.quadratic_form(&xh),

@@ -25,11 +25,17 @@ pub struct InextensibleStats {
     pub factorizations: usize,
     /// Triangular solve pairs with those (two per iteration, more where refined).
     pub solves: usize,
-    /// Factorizations in the polish, on the pattern of the active edges only (on the `paper`
-    /// shirt about 25× cheaper than one of `M`); the backward pass adds one more.
+    /// Factorizations on the pattern of the active edges (or of the edges near their bound):
+    /// the polish's (on the `paper` shirt about 25× cheaper than one of `M`) and the
+    /// active-set Newton method's; the backward pass adds one more.
     pub polish_factorizations: usize,
     /// Solves with those.
     pub polish_solves: usize,
+    /// Steps of the active-set Newton method ([`super::ActiveSetParams`]), each one
+    /// factorization on the pattern of the edges near their bound (counted in
+    /// [`InextensibleStats::polish_factorizations`]); when it certifies the solution, no
+    /// interior-point iteration is made.
+    pub active_set_iterations: usize,
     /// Final primal residual (scaled, relative to the mean edge bound).
     pub primal_residual: f64,
     /// Final dual residual (relative).
@@ -55,7 +61,8 @@ pub struct InextensibleStats {
     /// Rounds of constraint generation; 0 when the problem was solved on every edge from the
     /// start.
     pub working_set_rounds: usize,
-    /// Edges in the last problem solved (all of them without a working set).
+    /// Edges in the last interior-point problem solved (all of them without a working set; 0
+    /// when the active-set Newton method answered).
     pub working_set_edges: usize,
 }
 
@@ -74,7 +81,7 @@ pub(crate) enum Derivative {
     Active {
         x: Vec<f64>,
         active: Vec<(usize, f64)>,
-        pattern: Box<ActivePattern>,
+        pattern: ActivePattern,
     },
     /// Interior-point solution only: the reduced Newton matrix at the final iterate, and the
     /// duals `z_e₀` (scaled multipliers).

@@ -162,7 +162,7 @@ impl InextensibilityLayer {
             } => Derivative::Active {
                 x: xa,
                 active: active.into_iter().map(|(e, l)| (ws[e], l)).collect(),
-                pattern,
+                pattern: pattern.renumbered(ws, self.edges.len()),
             },
             // The polish did not pass its check (a degenerate active set, on which it can
             // cycle), so the working set's interior point, at its tightest tolerance, is the
@@ -236,7 +236,13 @@ impl InextensibilityLayer {
     /// Adds to the working set the `violated` edges, the edges between vertices of their
     /// one-ring (what pulls an edge past its bound usually pulls its neighbours next), and
     /// every edge within `margin` of its bound at `x`.
-    fn grow_working_set(&self, in_set: &mut [bool], x: &[f64], violated: &[usize], margin: f64) {
+    pub(crate) fn grow_working_set(
+        &self,
+        in_set: &mut [bool],
+        x: &[f64],
+        violated: &[usize],
+        margin: f64,
+    ) {
         let mut near = vec![false; self.n];
         for &e in violated {
             let [i, j] = self.edges[e];

@@ -73,7 +73,8 @@ class InextensibilityLayer:
     ``density`` × one third of the adjacent rest triangle areas); ``faces``: (f, 3) vertex
     indices. ``eps``: the allowed stretch; ``tolerance``: the interior point's (an active-set
     polish then takes the solution to machine precision); ``working_set``: solve on the edges
-    near their bound (the same optimum, usually faster).
+    near their bound (the same optimum, usually faster); ``active_set``: try the active-set
+    Newton method first (the same optimum; most inputs then need no interior point).
     """
 
     def __init__(
@@ -85,6 +86,7 @@ class InextensibilityLayer:
         density: float = 1.0,
         tolerance: float = 1e-8,
         working_set: bool = True,
+        active_set: bool = True,
         max_iterations: int = 80,
     ):
         self._native = _native.InextensibilityLayer(
@@ -94,6 +96,7 @@ class InextensibilityLayer:
             density=density,
             tolerance=tolerance,
             working_set=working_set,
+            active_set=active_set,
             max_iterations=max_iterations,
         )
 

@@ -36,6 +36,7 @@ class InextensibilityLayer:
         density: float = 1.0,
         tolerance: float = 1e-8,
         working_set: bool = True,
+        active_set: bool = True,
         max_iterations: int = 80,
     ) -> None: ...
     @staticmethod
@@ -46,6 +47,7 @@ class InextensibilityLayer:
         density: float = 1.0,
         tolerance: float = 1e-8,
         working_set: bool = True,
+        active_set: bool = True,
         max_iterations: int = 80,
     ) -> "InextensibilityLayer": ...
     @property

@@ -62,6 +62,7 @@ class InextensibleProjection(torch.nn.Module):
         density: float = 1.0,
         tolerance: float = 1e-8,
         working_set: bool = True,
+        active_set: bool = True,
         max_iterations: int = 80,
     ):
         super().__init__()
@@ -72,6 +73,7 @@ class InextensibleProjection(torch.nn.Module):
             density=density,
             tolerance=tolerance,
             working_set=working_set,
+            active_set=active_set,
             max_iterations=max_iterations,
         )
         self.last_stats = None

@@ -111,6 +111,8 @@ pub(crate) struct Work {
     pub working_set_rounds: usize,
     /// Edges in the latest working set.
     pub working_set_edges: usize,
+    /// Steps of the active-set Newton method.
+    pub active_set_iterations: usize,
 }
 
 /// Where the interior point stops: primal residual and mean complementarity.

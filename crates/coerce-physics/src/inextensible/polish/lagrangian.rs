@@ -3,7 +3,7 @@
 
 use super::super::layer::InextensibilityLayer;
 use super::ActivePattern;
-use crate::linalg::{max_abs, BlockPattern, Llt, Mat3, SymbolicLlt};
+use crate::linalg::{max_abs, Llt, Mat3};
 use crate::Result;
 
 /// The gradient of the augmented Lagrangian at a point.
@@ -17,18 +17,17 @@ pub(crate) struct AlGradient {
 }
 
 impl InextensibilityLayer {
-    /// The pattern of the active edges `active` (in that order), with its symbolic analysis:
-    /// supernodal from [`super::super::PolishParams::supernodal_threshold`] on.
+    /// The pattern of the active edges `active`, with its symbolic analysis: supernodal from
+    /// [`super::super::PolishParams::supernodal_threshold`] on.
     pub(crate) fn active_pattern(&self, active: &[(usize, f64)]) -> Result<ActivePattern> {
-        let pairs: Vec<[usize; 2]> = active.iter().map(|&(e, _)| self.edges[e]).collect();
-        let pattern = BlockPattern::new(self.n, &pairs);
+        let edges: Vec<usize> = active.iter().map(|a| a.0).collect();
         let threshold = self.params.polish.supernodal_threshold;
-        let symbolic = SymbolicLlt::with_supernodal_threshold(&pattern, threshold)?;
-        Ok(ActivePattern { pattern, symbolic })
+        ActivePattern::new(self.n, &self.edges, &edges, threshold)
     }
 
-    /// Factors `P + Σ_A (w_e ∇²c_e + ρ ∇c_e∇c_eᵀ)` at `x`, with `w_e = max(λ_e + ρ c_e, 0)`,
-    /// on the pattern `ap` of `active`.
+    /// Factors `P + Σ_A (w_e ∇²c_e + ρ ∇c_e∇c_eᵀ)` at `x`, with `w_e = max(λ_e + ρ c_e, 0)`
+    /// (the augmented Lagrangian's Hessian), on the pattern `ap` (which holds every edge of
+    /// `active`).
     pub(crate) fn factor_active(
         &self,
         x: &[f64],
@@ -36,14 +35,29 @@ impl InextensibilityLayer {
         rho: f64,
         ap: &ActivePattern,
     ) -> Result<Llt> {
+        ap.symbolic
+            .factor(&self.assemble_active(x, active, rho, ap, |lam, c| (lam + rho * c).max(0.0)))
+    }
+
+    /// The values of `P + Σ_A (w_e ∇²c_e + ρ ∇c_e∇c_eᵀ)` at `x` on the pattern `ap`, with
+    /// `w_e = weight(λ_e, c_e)` and `∇²c_e = (I − n_e n_eᵀ) / l_e` on the edge's
+    /// blocks.
+    pub(crate) fn assemble_active(
+        &self,
+        x: &[f64],
+        active: &[(usize, f64)],
+        rho: f64,
+        ap: &ActivePattern,
+        weight: impl Fn(f64, f64) -> f64,
+    ) -> Vec<f64> {
         let mut vals = vec![0.0; ap.pattern.nnz()];
         for i in 0..self.n {
             ap.pattern.add_diag_scalar(&mut vals, i, self.k[i]);
         }
-        for (p, &(e, lam)) in active.iter().enumerate() {
+        for &(e, lam) in active {
             let (nv, l) = self.edge_dir(x, e);
             let c = l - self.lmax[e];
-            let w = (lam + rho * c).max(0.0) / l;
+            let w = weight(lam, c) / l;
             let mut b: Mat3 = [[0.0; 3]; 3];
             for a in 0..3 {
                 for bb in 0..3 {
@@ -51,9 +65,9 @@ impl InextensibilityLayer {
                     b[a][bb] = w * (id - nv[a] * nv[bb]) + rho * nv[a] * nv[bb];
                 }
             }
-            ap.pattern.add_edge_block(&mut vals, p, &b);
+            ap.pattern.add_edge_block(&mut vals, ap.block_of[e], &b);
         }
-        ap.symbolic.factor(&vals)
+        vals
     }
 
     /// Gradient of the augmented Lagrangian, and the constraint values.

@@ -38,6 +38,7 @@ use super::params::PolishParams;
 use crate::linalg::{max_abs, BlockPattern, SymbolicLlt};
 use crate::Result;
 use minimize::AlState;
+use std::sync::Arc;
 
 /// A round that brings `max |c_e|` to this and the stationarity to [`DONE_STATIONARITY`]
 /// ends the polish.
@@ -47,11 +48,52 @@ const DONE_STATIONARITY: f64 = 1e-10;
 /// `ρ` is raised tenfold after a round that did not shrink `max |c_e|` by this factor.
 const PENALTY_PROGRESS: f64 = 0.1;
 
-/// The sparsity of `P + Σ_A (…)`: the diagonal blocks and the blocks of the active edges, in
-/// the order of the active list it was built from, with its symbolic factorization.
+/// The sparsity of `P + Σ_A (…)`: the diagonal blocks and the blocks of a set of edges (the
+/// active ones, or a superset), with its symbolic factorization. Edges of the set that are not
+/// active contribute nothing to the values.
+#[derive(Clone)]
 pub(crate) struct ActivePattern {
-    pub pattern: BlockPattern,
-    pub symbolic: SymbolicLlt,
+    pub pattern: Arc<BlockPattern>,
+    pub symbolic: Arc<SymbolicLlt>,
+    /// For every edge of the layer, its block pair in `pattern`, or `usize::MAX`.
+    pub block_of: Vec<usize>,
+}
+
+impl ActivePattern {
+    /// The pattern of `edges` (indices into the layer's `all` edges) among `n` vertices,
+    /// supernodal from `threshold` on ([`SymbolicLlt::with_supernodal_threshold`]).
+    pub fn new(n: usize, all: &[[usize; 2]], edges: &[usize], threshold: f64) -> Result<Self> {
+        let pairs: Vec<[usize; 2]> = edges.iter().map(|&e| all[e]).collect();
+        let pattern = BlockPattern::new(n, &pairs);
+        let symbolic = SymbolicLlt::with_supernodal_threshold(&pattern, threshold)?;
+        let mut block_of = vec![usize::MAX; all.len()];
+        for (p, &e) in edges.iter().enumerate() {
+            block_of[e] = p;
+        }
+        Ok(ActivePattern {
+            pattern: Arc::new(pattern),
+            symbolic: Arc::new(symbolic),
+            block_of,
+        })
+    }
+
+    /// Edges in the pattern.
+    pub fn pattern_edges(&self) -> usize {
+        self.block_of.iter().filter(|&&b| b != usize::MAX).count()
+    }
+
+    /// The same pattern for a layer whose edge `ws[e]` is this one's edge `e` (`m` edges).
+    pub fn renumbered(&self, ws: &[usize], m: usize) -> ActivePattern {
+        let mut block_of = vec![usize::MAX; m];
+        for (e, &b) in self.block_of.iter().enumerate() {
+            block_of[ws[e]] = b;
+        }
+        ActivePattern {
+            pattern: Arc::clone(&self.pattern),
+            symbolic: Arc::clone(&self.symbolic),
+            block_of,
+        }
+    }
 }
 
 /// The polished solution.

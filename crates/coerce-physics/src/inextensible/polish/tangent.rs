@@ -9,7 +9,6 @@ use crate::linalg::{max_abs, Llt};
 const CONVERGED: f64 = 1e-15;
 /// …or is at the round-off floor of the solve once a solve no longer halves it.
 const NO_PROGRESS: f64 = 0.5;
-
 impl InextensibilityLayer {
     /// `y = Z (Zᵀ H Z)⁻¹ Zᵀ g` at a polished point, with the factorization `llt` of
     /// `H + ρ CᵀC` on the pattern `ap` (from [`InextensibilityLayer::factor_active`] at the

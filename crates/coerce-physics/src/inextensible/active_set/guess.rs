@@ -1,0 +1,107 @@
+//! The start of the active-set Newton method: sweeps of dual coordinate ascent from r̂, the
+//! edges with a positive multiplier there as the first active set, and the pattern the Newton
+//! matrix is factored on.
+//!
+//! Dual coordinate ascent is Gauss–Seidel strain limiting that keeps each edge's multiplier:
+//! an edge beyond its bound is pulled to it (its multiplier grows by the impulse), an edge
+//! whose multiplier is positive but that is shorter than its bound is let go again (the
+//! multiplier shrinks, down to zero). Plain strain limiting only ever shortens edges and
+//! leaves far more of them at their bound than the projection does; the ascent converges to
+//! the projection and its multipliers.
+
+use super::super::layer::InextensibilityLayer;
+use super::super::polish::ActivePattern;
+use crate::Result;
+
+/// The first iterate, active set and pattern.
+pub(crate) struct Guess {
+    /// r̂ after the sweeps (scaled units).
+    pub x: Vec<f64>,
+    /// Edges with a positive multiplier there, ascending, with it.
+    pub active: Vec<(usize, f64)>,
+    /// Edges of the Newton matrix's pattern: those within `pattern_margin` of their bound
+    /// there or at r̂.
+    pub in_pattern: Vec<bool>,
+}
+
+impl InextensibilityLayer {
+    /// [`super::super::ActiveSetParams::sweeps`] sweeps of dual coordinate ascent from `xh`,
+    /// and the sets read off them.
+    pub(crate) fn active_guess(&self, xh: &[f64]) -> Guess {
+        let p = &self.params.active_set;
+        let (x, lam) = self.dual_ascent(xh, p.sweeps);
+        let m = self.edges.len();
+        let active = (0..m)
+            .filter(|&e| lam[e] > 0.0)
+            .map(|e| (e, lam[e]))
+            .collect();
+        let near = 1.0 - p.pattern_margin;
+        // every edge with a positive multiplier is in the pattern, wherever its length ended
+        let in_pattern = (0..m)
+            .map(|e| lam[e] > 0.0 || self.ratio(&x, e) > near || self.ratio(xh, e) > near)
+            .collect();
+        Guess {
+            x,
+            active,
+            in_pattern,
+        }
+    }
+
+    /// `sweeps` sweeps of dual coordinate ascent over the edges from `xh` (see the module
+    /// documentation): the positions and every edge's multiplier.
+    pub(crate) fn dual_ascent(&self, xh: &[f64], sweeps: usize) -> (Vec<f64>, Vec<f64>) {
+        let mut x = xh.to_vec();
+        let mut lam = vec![0.0; self.edges.len()];
+        for _ in 0..sweeps {
+            for (e, &[i, j]) in self.edges.iter().enumerate() {
+                let (d, l) = self.edge_vector(&x, e);
+                let c = l - self.lmax[e];
+                // (a zero-length edge has no direction to pull along)
+                if (c <= 0.0 && lam[e] == 0.0) || !(l > 0.0) {
+                    continue;
+                }
+                let (wi, wj) = (1.0 / self.k[i], 1.0 / self.k[j]);
+                let delta = (c / (wi + wj)).max(-lam[e]);
+                lam[e] += delta;
+                let f = delta / l;
+                for a in 0..3 {
+                    x[3 * i + a] -= wi * f * d[a];
+                    x[3 * j + a] += wj * f * d[a];
+                }
+            }
+        }
+        (x, lam)
+    }
+
+    /// The pattern of the edges marked `in_pattern`: every edge's (shared by every solve on
+    /// this layer) once they are more than
+    /// [`super::super::ActiveSetParams::full_pattern_fraction`] of them.
+    pub(crate) fn newton_pattern(&self, in_pattern: &[bool]) -> Result<ActivePattern> {
+        let edges: Vec<usize> = (0..self.edges.len()).filter(|&e| in_pattern[e]).collect();
+        let threshold = self.params.polish.supernodal_threshold;
+        if edges.len() as f64
+            > self.params.active_set.full_pattern_fraction * in_pattern.len() as f64
+        {
+            return self.full_active_pattern();
+        }
+        ActivePattern::new(self.n, &self.edges, &edges, threshold)
+    }
+
+    /// The pattern of every edge, analysed once per layer.
+    pub(crate) fn full_active_pattern(&self) -> Result<ActivePattern> {
+        if let Some(ap) = self.full_pattern.get() {
+            return Ok(ap.clone());
+        }
+        let all: Vec<usize> = (0..self.edges.len()).collect();
+        let threshold = self.params.polish.supernodal_threshold;
+        let ap = ActivePattern::new(self.n, &self.edges, &all, threshold)?;
+        Ok(self.full_pattern.get_or_init(|| ap).clone())
+    }
+
+    /// Adds to the pattern the `violated` edges, the edges among their one-ring, and every edge
+    /// within the pattern margin of its bound at `x`.
+    pub(crate) fn grow_pattern(&self, in_pattern: &mut [bool], x: &[f64], violated: &[usize]) {
+        let margin = self.params.active_set.pattern_margin;
+        self.grow_working_set(in_pattern, x, violated, margin);
+    }
+}

@@ -1,0 +1,251 @@
+//! The active-set Newton method, tried before the interior point
+//! ([`super::ActiveSetParams`]).
+//!
+//! On a guessed active set `A` the projection is the equality-constrained problem
+//!
+//! ```text
+//! min ½ (x − x̂)ᵀ P (x − x̂)   s.t.  c_e(x) = ‖x_i − x_j‖ − l_e^max = 0,  e ∈ A,
+//! ```
+//!
+//! whose KKT conditions Newton's method solves with one factorization per step
+//! ([`step`]): `[H Cᵀ; C 0] [Δx; λ⁺] = [−P(x − x̂); −c]`, `H = P + Σ_A max(λ_e, 0) ∇²c_e`.
+//! The Hessian carries the multipliers as they are (clipped at zero only where negative ones
+//! make it indefinite). During the first steps the set is corrected after every step as in a
+//! primal–dual active-set method: edges whose multiplier came out negative leave it, edges
+//! beyond their bound join it. Near the solution the set is kept until the point is certified
+//! on it, so that dependent edges, whose multipliers are not unique and may come out negative
+//! on the way, are refitted (non-negative least squares) before they leave. The start is
+//! dual coordinate ascent from r̂ ([`guess`]), whose edges with a positive multiplier are the
+//! first set. When the KKT conditions of the full problem (Eq. 2) hold to the polish's
+//! tolerances, the answer is certified as the polish's is, and the backward pass is the same.
+//! Otherwise (the residual still large after the correcting steps, a diverging step, a set
+//! seen before, the iterations run out) the answer is `None` and the interior point solves the
+//! problem: on strong stretches with most edges active the corrections cycle among dependent
+//! edges.
+//!
+//! Unlike the interior point, whose every iteration factors the matrix of all the constrained
+//! edges, the method costs a few factorizations on the pattern of the edges near their bound:
+//! it wins most where the interior point is slowest, on strong stretches with most edges
+//! active.
+
+pub(crate) mod guess;
+pub(crate) mod step;
+
+use super::forward::Core;
+use super::ipm::{IpmState, Work};
+use super::layer::InextensibilityLayer;
+use super::polish::{ActivePattern, Polished};
+use super::solution::Derivative;
+use crate::linalg::max_abs;
+use crate::Result;
+use std::time::Instant;
+
+/// An inactive edge longer than this times its bound is violated (round-off of lengths at
+/// their bound).
+const VIOLATION_SLACK: f64 = 1.0 + 1e-13;
+/// A multiplier below minus this leaves the set.
+const NEGATIVE_MULTIPLIER: f64 = 1e-12;
+
+/// The KKT residuals of a point on its active set.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Kkt {
+    /// `max_A |c_e|`.
+    pub constraint: f64,
+    /// `‖P (x − x̂) + Σ_A λ_e ∇c_e‖∞ / (1 + ‖P(x − x̂)‖∞)`.
+    pub stationarity: f64,
+}
+
+impl Kkt {
+    fn merit(&self) -> f64 {
+        self.constraint.max(self.stationarity)
+    }
+}
+
+/// The state of the iterations: the point, the active set with its multipliers (ascending by
+/// edge), the pattern and the sets seen before.
+struct Iterate {
+    x: Vec<f64>,
+    active: Vec<(usize, f64)>,
+    in_pattern: Vec<bool>,
+    ap: ActivePattern,
+    seen: Vec<Vec<usize>>,
+}
+
+/// What a correction of the set did.
+enum Correction {
+    Kept,
+    Changed,
+    /// The new set was seen before.
+    Cycles,
+}
+
+impl InextensibilityLayer {
+    /// The driver (see the module documentation): the certified solution, or `None`.
+    pub(crate) fn solve_active_set(&self, xh: &[f64], work: &mut Work) -> Result<Option<Core>> {
+        let p = &self.params.active_set;
+        let t = Instant::now();
+        let g = self.active_guess(xh);
+        let ap = self.newton_pattern(&g.in_pattern)?;
+        tracing::debug!(
+            "dual ascent and pattern: {:.2} ms, {} edges with a positive multiplier, {} in the pattern",
+            t.elapsed().as_secs_f64() * 1e3,
+            g.active.len(),
+            ap.pattern_edges()
+        );
+        let mut it = Iterate {
+            x: g.x,
+            active: g.active,
+            in_pattern: g.in_pattern,
+            ap,
+            seen: Vec::new(),
+        };
+        let mut kkt = self.kkt(xh, &it.x, &it.active);
+        for k in 0..p.max_iterations {
+            work.active_set_iterations += 1;
+            let start = kkt.merit();
+            let step = self.newton_step(xh, &it.x, &it.active, &it.ap, start, work)?;
+            for (xi, d) in it.x.iter_mut().zip(&step.dx) {
+                *xi += d;
+            }
+            for (a, l) in it.active.iter_mut().zip(&step.lambda) {
+                a.1 = *l;
+            }
+            kkt = self.kkt(xh, &it.x, &it.active);
+            tracing::trace!(
+                "active-set Newton: |c| {:.2e} stationarity {:.2e}, {} active, {} inner solves",
+                kkt.constraint,
+                kkt.stationarity,
+                it.active.len(),
+                step.solves
+            );
+            let violated = self.violated_outside(&it.x, &it.active);
+            let certified = self.certified(&kkt);
+            if certified && violated.is_empty() {
+                if let Some(done) = self.accept(xh, &it, kkt) {
+                    return Ok(Some(done));
+                }
+            }
+            let diverged = !(kkt.merit() <= p.divergence * start.max(1e-300));
+            let far = k + 1 == p.correcting_steps && kkt.merit() > p.give_up_above;
+            if diverged || far {
+                tracing::debug!(
+                    "active-set Newton: {:.1e} after {} steps",
+                    kkt.merit(),
+                    k + 1
+                );
+                return Ok(None);
+            }
+            let correcting = k < p.correcting_steps && kkt.merit() > p.freeze_below;
+            if certified || correcting {
+                match self.correct(&mut it, &violated)? {
+                    Correction::Kept => {}
+                    Correction::Changed => kkt = self.kkt(xh, &it.x, &it.active),
+                    Correction::Cycles => {
+                        tracing::debug!("active-set Newton: the set cycles");
+                        return Ok(None);
+                    }
+                }
+            }
+        }
+        tracing::debug!(
+            "active-set Newton: iterations exhausted ({:.1e})",
+            kkt.merit()
+        );
+        Ok(None)
+    }
+
+    /// The primal–dual active-set correction: negative multipliers leave, the `violated`
+    /// edges join (the pattern grows where they are outside it).
+    fn correct(&self, it: &mut Iterate, violated: &[usize]) -> Result<Correction> {
+        let before: Vec<usize> = it.active.iter().map(|a| a.0).collect();
+        it.active.retain(|a| a.1 >= -NEGATIVE_MULTIPLIER);
+        if violated.iter().any(|&e| !it.in_pattern[e]) {
+            self.grow_pattern(&mut it.in_pattern, &it.x, violated);
+            it.ap = self.newton_pattern(&it.in_pattern)?;
+        }
+        it.active.extend(violated.iter().map(|&e| (e, 0.0)));
+        it.active.sort_unstable_by_key(|a| a.0);
+        let after: Vec<usize> = it.active.iter().map(|a| a.0).collect();
+        if after == before {
+            return Ok(Correction::Kept);
+        }
+        if it.seen.contains(&after) {
+            return Ok(Correction::Cycles);
+        }
+        it.seen.push(before);
+        Ok(Correction::Changed)
+    }
+
+    /// The KKT residuals of `x` with the multipliers of `active`.
+    pub(crate) fn kkt(&self, xh: &[f64], x: &[f64], active: &[(usize, f64)]) -> Kkt {
+        let cs: Vec<f64> = active
+            .iter()
+            .map(|&(e, _)| self.edge_vector(x, e).1 - self.lmax[e])
+            .collect();
+        Kkt {
+            constraint: max_abs(&cs),
+            stationarity: self.stationarity(xh, x, active),
+        }
+    }
+
+    /// Whether the residuals meet the polish's tolerances.
+    fn certified(&self, kkt: &Kkt) -> bool {
+        let p = &self.params.polish;
+        kkt.constraint <= p.constraint_tolerance && kkt.stationarity <= p.stationarity_tolerance
+    }
+
+    /// The edges outside `active` beyond their bound at `x`.
+    fn violated_outside(&self, x: &[f64], active: &[(usize, f64)]) -> Vec<usize> {
+        let mut inside = vec![false; self.edges.len()];
+        for a in active {
+            inside[a.0] = true;
+        }
+        (0..self.edges.len())
+            .filter(|&e| !inside[e] && self.ratio(x, e) > VIOLATION_SLACK)
+            .collect()
+    }
+
+    /// A point whose residuals meet the tolerances with every inactive edge feasible: its
+    /// solution when the multipliers are non-negative, or once a non-negative refit of them
+    /// keeps it stationary (dependent active edges: the multipliers are not unique).
+    fn accept(&self, xh: &[f64], it: &Iterate, kkt: Kkt) -> Option<Core> {
+        let lam_min = it.active.iter().map(|a| a.1).fold(f64::INFINITY, f64::min);
+        let mut pol = Polished {
+            x: it.x.clone(),
+            active: it.active.clone(),
+            pattern: it.ap.clone(),
+            constraint_residual: kkt.constraint,
+            stationarity: kkt.stationarity,
+        };
+        if lam_min < -NEGATIVE_MULTIPLIER {
+            let before = pol.stationarity;
+            pol.stationarity = f64::INFINITY;
+            let after = self.refit_multipliers(xh, &mut pol);
+            let lam_min = pol.active.iter().map(|a| a.1).fold(f64::INFINITY, f64::min);
+            tracing::debug!("active-set Newton refit: stationarity {before:.1e} -> {after:.1e}");
+            if !(after <= self.params.polish.stationarity_tolerance && lam_min >= 0.0) {
+                return None;
+            }
+        }
+        // no interior point ran: its residuals are the KKT residuals
+        let st = IpmState {
+            x: Vec::new(),
+            s: Vec::new(),
+            z: Vec::new(),
+            iterations: 0,
+            primal_residual: pol.constraint_residual,
+            dual_residual: pol.stationarity,
+            gap: 0.0,
+        };
+        Some(Core {
+            x: pol.x.clone(),
+            polish: Some((0, pol.constraint_residual.max(pol.stationarity))),
+            deriv: Derivative::Active {
+                x: pol.x,
+                active: pol.active,
+                pattern: pol.pattern,
+            },
+            st,
+        })
+    }
+}

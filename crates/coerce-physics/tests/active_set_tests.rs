@@ -1,0 +1,151 @@
+//! Tests of the active-set Newton method (the first stage of the inextensibility layer's
+//! forward pass) and of the hard families of inputs of `coerce bench inextensible`: strong
+//! stretches with half or more of the edges active (family 3) and a uniform stretch plus a
+//! wave with nearly every edge active (family 4). Each against Clarabel, the KKT conditions
+//! of Eq. 2 and central differences of the forward pass.
+mod common;
+use coerce_mesh::garment::{tshirt, TShirtPreset};
+use coerce_physics::bench::uniform_stretch;
+use coerce_physics::inextensible::reference::ConicForm;
+use coerce_physics::{
+    InextensibilityLayer, InextensibleParams, InextensibleSolution, SolverStatus,
+};
+use common::*;
+
+/// A grid sheet of `nx × (nx − 1)` vertices 0.55 m wide and its layer (density 0.15).
+fn sheet(nx: usize, params: InextensibleParams) -> (Vec<f64>, InextensibilityLayer) {
+    let (x, f) = grid(nx, nx - 1, 0.55 / (nx - 1) as f64);
+    let layer = InextensibilityLayer::from_rest_mesh(&x, &f, 0.15, params).unwrap();
+    (x, layer)
+}
+
+/// The coarse shirt pressed flat and its layer (density 0.15).
+fn coarse_shirt(params: InextensibleParams) -> (Vec<f64>, InextensibilityLayer) {
+    let g = tshirt(TShirtPreset::Coarse).unwrap();
+    let topo = g.topology().unwrap();
+    let rest = g.rest_state(&topo).unwrap();
+    let m = rest.masses(&topo, &g.faces, 0.15);
+    let layer = InextensibilityLayer::new(&topo, &rest, &m, params).unwrap();
+    (g.pressed_flat_positions(), layer)
+}
+
+/// Clarabel's optimum, the KKT conditions and a JVP against central differences, printed and
+/// bounded: objective within 1e-8 of Clarabel's, violation ≤ 1e-12, stationarity ≤ 1e-9,
+/// the derivative within `jvp_bound` of the differences.
+fn check_accuracy(
+    layer: &InextensibilityLayer,
+    rh: &[f64],
+    sol: &InextensibleSolution,
+    jvp_bound: f64,
+) {
+    let c = layer.solve_clarabel(rh, ConicForm::Quadratic).unwrap();
+    let rel = (sol.stats.objective - c.objective) / c.objective;
+    let stat = stationarity(layer, rh, sol);
+    let v = random_vec(rh.len(), 17);
+    let jv = sol.jvp(&v).unwrap();
+    let h = 1e-7 * max_abs(rh);
+    let at = |s: f64| {
+        let r: Vec<f64> = rh.iter().zip(&v).map(|(a, b)| a + s * h * b).collect();
+        layer.forward(&r).unwrap().r_star
+    };
+    let (p, m) = (at(1.0), at(-1.0));
+    let fd: Vec<f64> = p.iter().zip(&m).map(|(a, b)| (a - b) / (2.0 * h)).collect();
+    let jerr = max_abs_diff(&jv, &fd) / max_abs(&fd);
+    println!(
+        "{:?}: {} active of {}, objective {rel:.1e} off Clarabel's, violation {:.1e}, \
+         stationarity {stat:.1e}, JVP {jerr:.1e} off central differences",
+        sol.stats.status,
+        sol.stats.active_constraints,
+        layer.edges().len(),
+        sol.stats.max_violation
+    );
+    assert!(rel.abs() <= 1e-8, "objective {rel:e} off Clarabel's");
+    assert!(sol.stats.max_violation <= 1e-12, "{:?}", sol.stats);
+    assert!(stat <= 1e-9, "stationarity {stat:e}");
+    assert!(jerr <= jvp_bound, "JVP {jerr:e} off central differences");
+}
+
+/// `‖k ⊙ (r* − r̂) + Σ λ_e n_e‖∞ / (1 + ‖k ⊙ (r* − r̂)‖∞)` from the public outputs.
+fn stationarity(layer: &InextensibilityLayer, rh: &[f64], sol: &InextensibleSolution) -> f64 {
+    let k = layer.stiffnesses();
+    let r = &sol.r_star;
+    let mut g: Vec<f64> = (0..r.len()).map(|i| k[i / 3] * (r[i] - rh[i])).collect();
+    let pmax = max_abs(&g);
+    for (&[i, j], &lam) in layer.edges().iter().zip(&sol.multipliers()) {
+        let d: Vec<f64> = (0..3).map(|a| r[3 * i + a] - r[3 * j + a]).collect();
+        let l = d.iter().map(|v| v * v).sum::<f64>().sqrt();
+        for a in 0..3 {
+            g[3 * i + a] += lam * d[a] / l;
+            g[3 * j + a] -= lam * d[a] / l;
+        }
+    }
+    max_abs(&g) / (1.0 + pmax)
+}
+
+#[test]
+fn a_smooth_stretch_is_solved_by_the_active_set_newton_method_without_interior_point() {
+    let (x, layer) = coarse_shirt(InextensibleParams::default());
+    let rh = smooth_displacement(&x, 0.6, 0.25, 3);
+    let sol = layer.forward(&rh).unwrap();
+    println!("{:?}", sol.stats);
+    assert_eq!(sol.stats.status, SolverStatus::Polished);
+    assert_eq!(sol.stats.iterations, 0, "no interior-point iteration");
+    assert!(sol.stats.active_set_iterations >= 1);
+    check_accuracy(&layer, &rh, &sol, 1e-5);
+    // the interior point on the same input: the same solution
+    let (_, ipm) = coarse_shirt(InextensibleParams::default().with_active_set(false));
+    let other = ipm.forward(&rh).unwrap();
+    assert!(other.stats.iterations > 0);
+    let dx = max_abs_diff(&sol.r_star, &other.r_star);
+    println!("|Δr*| against the interior point {dx:.1e}");
+    assert!(dx <= 1e-10 * max_abs(&rh), "{dx:e}");
+    let g = random_vec(rh.len(), 3);
+    let (a, b) = (sol.vjp(&g).unwrap(), other.vjp(&g).unwrap());
+    assert!(max_abs_diff(&a, &b) <= 1e-7 * max_abs(&a));
+}
+
+#[test]
+fn a_strong_stretch_with_half_the_edges_active_matches_clarabel_and_differences() {
+    let (x, layer) = sheet(16, InextensibleParams::default());
+    let rh = smooth_displacement(&x, 0.55, 0.6, 5);
+    let sol = layer.forward(&rh).unwrap();
+    let frac = sol.stats.active_constraints as f64 / layer.edges().len() as f64;
+    println!("{:?}", sol.stats);
+    assert!(
+        frac >= 0.3,
+        "a strong stretch: {frac:.2} of the edges active"
+    );
+    assert!(sol.stats.status.is_converged());
+    check_accuracy(&layer, &rh, &sol, 1e-5);
+}
+
+#[test]
+fn a_uniform_stretch_with_nearly_every_edge_active_matches_clarabel_and_differences() {
+    let (x, layer) = sheet(12, InextensibleParams::default());
+    let rh = uniform_stretch(&x, 1.15, 0.05, 0.55, 7);
+    let sol = layer.forward(&rh).unwrap();
+    let frac = sol.stats.active_constraints as f64 / layer.edges().len() as f64;
+    println!("{:?}", sol.stats);
+    assert!(
+        frac >= 0.6,
+        "a uniform stretch: {frac:.2} of the edges active"
+    );
+    assert!(sol.stats.status.is_converged());
+    check_accuracy(&layer, &rh, &sol, 1e-5);
+}
+
+#[test]
+fn the_active_set_newton_method_gives_up_to_the_interior_point_without_changing_the_answer() {
+    // too few steps to certify anything: the interior point answers, as without the method
+    let mut p = InextensibleParams::default();
+    p.active_set.max_iterations = 1;
+    p.active_set.correcting_steps = 1;
+    let (x, layer) = sheet(14, p);
+    let (_, ipm) = sheet(14, InextensibleParams::default().with_active_set(false));
+    let rh = smooth_displacement(&x, 0.55, 0.4, 2);
+    let (a, b) = (layer.forward(&rh).unwrap(), ipm.forward(&rh).unwrap());
+    println!("{:?}\n{:?}", a.stats, b.stats);
+    assert_eq!(a.stats.active_set_iterations, 1);
+    assert!(a.stats.iterations > 0);
+    assert_eq!(a.r_star, b.r_star);
+}
