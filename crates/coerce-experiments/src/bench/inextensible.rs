@@ -171,24 +171,7 @@ fn cases(family: Family, o: &Options) -> Result<Vec<Case>> {
     let smooth = |m: &Instance, amp: f64| smooth_displacement(&m.x, m.size, amp, 7);
     let uniform = |m: &Instance| uniform_stretch(&m.x, 1.15, 0.05, m.size, 7);
     Ok(match family {
-        Family::Network => {
-            let mut out = Vec::new();
-            for path in &o.network {
-                let shirt = paper_shirt()?;
-                let r_hat = read_obj(path)?.positions;
-                if r_hat.len() != shirt.x.len() {
-                    return Err(ExperimentError::Input(format!(
-                        "{}: {} vertices, the paper shirt has {}",
-                        path.display(),
-                        r_hat.len() / 3,
-                        shirt.x.len() / 3
-                    )));
-                }
-                let name = path.file_stem().map(|s| s.to_string_lossy().into_owned());
-                out.push(case(name.unwrap_or_default(), shirt, r_hat));
-            }
-            out
-        }
+        Family::Network => network_cases(&o.network)?,
         Family::Smooth => {
             let (shirt, g) = (paper_shirt()?, grid(55, 54)?);
             vec![
@@ -238,15 +221,7 @@ fn cases(family: Family, o: &Options) -> Result<Vec<Case>> {
         }
         Family::Foreign => match &o.foreign {
             None => Vec::new(),
-            Some(path) => {
-                let name = path.file_stem().map(|s| s.to_string_lossy().into_owned());
-                let name = name.unwrap_or_default();
-                let m = foreign(path)?;
-                vec![
-                    case(format!("{name}, 50 %"), foreign(path)?, smooth(&m, 0.5)),
-                    case(format!("{name}, ×1.15 + wave"), foreign(path)?, uniform(&m)),
-                ]
-            }
+            Some(path) => foreign_cases(path)?,
         },
         Family::Size if o.small => Vec::new(),
         Family::Size => {
@@ -270,6 +245,52 @@ fn cases(family: Family, o: &Options) -> Result<Vec<Case>> {
             ]
         }
     })
+}
+
+/// The network family: each OBJ a prediction of the `paper` shirt.
+fn network_cases(paths: &[PathBuf]) -> Result<Vec<Case>> {
+    let mut out = Vec::new();
+    for path in paths {
+        let shirt = paper_shirt()?;
+        let r_hat = read_obj(path)?.positions;
+        if r_hat.len() != shirt.x.len() {
+            return Err(ExperimentError::Input(format!(
+                "{}: {} vertices, the paper shirt has {}",
+                path.display(),
+                r_hat.len() / 3,
+                shirt.x.len() / 3
+            )));
+        }
+        let name = path.file_stem().map(|s| s.to_string_lossy().into_owned());
+        out.push(Case {
+            family: Family::Network,
+            name: name.unwrap_or_default(),
+            mesh: shirt,
+            r_hat,
+        });
+    }
+    Ok(out)
+}
+
+/// The foreign family: the garment in `path` under a strong and a uniform stretch.
+fn foreign_cases(path: &std::path::Path) -> Result<Vec<Case>> {
+    let name = path.file_stem().map(|s| s.to_string_lossy().into_owned());
+    let name = name.unwrap_or_default();
+    let m = foreign(path)?;
+    let strong = smooth_displacement(&m.x, m.size, 0.5, 7);
+    let uniform = uniform_stretch(&m.x, 1.15, 0.05, m.size, 7);
+    let case = |name: String, r_hat: Vec<f64>| -> Result<Case> {
+        Ok(Case {
+            family: Family::Foreign,
+            name,
+            mesh: foreign(path)?,
+            r_hat,
+        })
+    };
+    Ok(vec![
+        case(format!("{name}, 50 %"), strong)?,
+        case(format!("{name}, ×1.15 + wave"), uniform)?,
+    ])
 }
 
 /// A garment mesh from an OBJ file, its positions as the rest state (density 0.15 kg/m²),
