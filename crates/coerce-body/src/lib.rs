@@ -7,16 +7,25 @@
 //! a pose sampler and smooth pose paths ([`sampler`]); and the cloth embedding that makes
 //! r̃(θ) follow the skinned body, with per-vertex local frames ([`embedding`]).
 //!
-//! Other body sources (a realistic mesh with its own rig) implement [`BodyModel`].
+//! The default realistic body is the CC0 MakeHuman base mesh with its game_engine rig
+//! ([`makehuman`]), a [`rigged::RiggedBody`] whose contact level set is the exact signed
+//! distance to the skinned mesh ([`mesh_sdf`]); [`Body`] holds either. A user's own SMPL-family
+//! model can be posed with its own joint rotations ([`smpl`]).
 
+pub mod body;
 pub mod embedding;
 pub mod error;
+pub mod makehuman;
+pub mod mesh_sdf;
 pub mod placement;
 pub mod procedural;
+pub mod rigged;
 pub mod sampler;
 pub mod shape;
 pub mod skeleton;
+pub mod smpl;
 
+pub use body::{Body, BodyKind, Posed};
 pub use embedding::Embedding;
 pub use error::BodyError;
 pub use procedural::ProceduralBody;

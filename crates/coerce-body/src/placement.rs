@@ -7,12 +7,12 @@
 //! distance reaches `margin`; vertices whose ray misses the body, and seam vertices, stay at
 //! `z = 0`. A few smoothing passes then only move vertices outwards.
 
-use crate::procedural::PosedBody;
+use crate::body::Posed;
 use coerce_mesh::garment::Garment;
 use glam::DVec3;
 
 /// Places `g` around `body` with its hem at height `hem`, at least `margin` from the body.
-pub fn place_garment(g: &Garment, body: &PosedBody, hem: f64, margin: f64) -> Vec<f64> {
+pub fn place_garment(g: &Garment, body: &Posed, hem: f64, margin: f64) -> Vec<f64> {
     let n = g.n_vertices;
     // panel side: +1 for panels facing the viewer, −1 for flipped ones
     let mut side = vec![0.0f64; n];
@@ -96,13 +96,8 @@ pub struct Outfit {
 }
 
 impl Outfit {
-    /// Places `g` on the procedural body (neutral pose) and binds it.
-    pub fn new(
-        body: &crate::ProceduralBody,
-        g: &Garment,
-        hem: f64,
-        margin: f64,
-    ) -> crate::Result<Outfit> {
+    /// Places `g` on the body (neutral pose) and binds it.
+    pub fn new(body: &crate::Body, g: &Garment, hem: f64, margin: f64) -> crate::Result<Outfit> {
         use crate::BodyModel;
         let neutral = crate::Pose::neutral(body.skeleton());
         let posed = body.posed(&neutral)?;
@@ -111,9 +106,9 @@ impl Outfit {
 
     /// Binds garment positions `placed` given in the neutral pose (for example the neutral
     /// drape, the shrink-wrap reference of the embedding) to the body.
-    pub fn bind(body: &crate::ProceduralBody, placed: Vec<f64>) -> crate::Result<Outfit> {
+    pub fn bind(body: &crate::Body, placed: Vec<f64>) -> crate::Result<Outfit> {
         use crate::BodyModel;
-        let bv = body.rest_vertices();
+        let bv = body.neutral_vertices();
         let embedding = crate::Embedding::bind(bv, body.faces(), &placed)?;
         let rt = embedding.positions(bv, body.faces());
         let frames = embedding.frames(bv, body.faces());
@@ -129,7 +124,7 @@ impl Outfit {
     /// The skinned garment in pose θ, with the posed body vertices.
     pub fn in_pose(
         &self,
-        body: &crate::ProceduralBody,
+        body: &crate::Body,
         pose: &crate::Pose,
     ) -> crate::Result<(Vec<f64>, Vec<f64>)> {
         use crate::BodyModel;

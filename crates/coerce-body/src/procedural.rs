@@ -210,6 +210,32 @@ impl ProceduralBody {
         })
     }
 
+    /// Distances of `points` to the union of the torso's primitives (pelvis, spine, chest) in
+    /// pose θ.
+    pub fn torso_distances(&self, pose: &Pose, points: &[DVec3]) -> Result<Vec<f64>> {
+        let inv: Vec<DAffine3> = self
+            .skeleton
+            .transforms(pose)?
+            .iter()
+            .map(|t| t.inverse())
+            .collect();
+        let torso: Vec<usize> = crate::makehuman::TORSO
+            .iter()
+            .filter_map(|n| self.skeleton.joint(n))
+            .collect();
+        Ok(points
+            .iter()
+            .map(|&p| {
+                self.shape
+                    .parts
+                    .iter()
+                    .filter(|(j, _)| torso.contains(j))
+                    .map(|(j, prim)| prim.eval(inv[*j].transform_point3(p)).0)
+                    .fold(f64::INFINITY, f64::min)
+            })
+            .collect())
+    }
+
     /// Neutral-pose surface vertices.
     pub fn rest_vertices(&self) -> &[f64] {
         &self.rest_vertices
@@ -232,19 +258,7 @@ impl ProceduralBody {
             .zip(&self.rest_inv)
             .map(|(t, r)| *t * *r)
             .collect();
-        let mut out = Vec::with_capacity(self.rest_vertices.len());
-        for (i, w) in self.weights.iter().enumerate() {
-            let p = DVec3::new(
-                self.rest_vertices[3 * i],
-                self.rest_vertices[3 * i + 1],
-                self.rest_vertices[3 * i + 2],
-            );
-            let q = w.iter().fold(DVec3::ZERO, |acc, &(j, wt)| {
-                acc + wt * m[j].transform_point3(p)
-            });
-            out.extend_from_slice(&[q.x, q.y, q.z]);
-        }
-        out
+        crate::rigged::blend(&self.rest_vertices, &self.weights, &m)
     }
 }
 

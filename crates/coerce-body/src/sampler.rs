@@ -1,8 +1,7 @@
 //! Poses: a deterministic sampler inside the joint limits that rejects arms deep inside the
 //! torso, and smooth paths between poses.
 
-use crate::procedural::ProceduralBody;
-use crate::{BodyModel, Pose, Result};
+use crate::{Body, BodyModel, Pose, Result};
 use glam::DVec3;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -10,10 +9,10 @@ use rand_chacha::ChaCha8Rng;
 /// Samples a pose with seed `seed`: every angle uniform in `scale` × its range (around the
 /// neutral pose where the range contains it), rejecting poses whose elbows or wrists lie more
 /// than 1 cm inside the torso.
-pub fn sample_pose(body: &ProceduralBody, seed: u64, scale: f64) -> Result<Pose> {
+pub fn sample_pose(body: &Body, seed: u64, scale: f64) -> Result<Pose> {
     let sk = body.skeleton();
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
-    let torso: Vec<usize> = ["pelvis", "spine", "chest"]
+    let ends: Vec<usize> = ["l_elbow", "r_elbow", "l_wrist", "r_wrist"]
         .iter()
         .filter_map(|n| sk.joint(n))
         .collect();
@@ -32,23 +31,13 @@ pub fn sample_pose(body: &ProceduralBody, seed: u64, scale: f64) -> Result<Pose>
             })
             .collect();
         let pose = Pose(theta);
-        let posed = body.posed(&pose)?;
-        let (t, inv) = (posed.transforms(), posed.inverses());
-        let ok = ["l_elbow", "r_elbow", "l_wrist", "r_wrist"]
+        let t = sk.transforms(&pose)?;
+        let points: Vec<DVec3> = ends.iter().map(|&j| t[j].translation).collect();
+        if body
+            .torso_distances(&pose, &points)?
             .iter()
-            .all(|n| {
-                let p = t[sk.joint(n).unwrap()].translation;
-                // distance to the torso primitives only
-                let d = body
-                    .shape()
-                    .parts
-                    .iter()
-                    .filter(|(j, _)| torso.contains(j))
-                    .map(|(j, prim)| prim.eval(inv[*j].transform_point3(p)).0)
-                    .fold(f64::INFINITY, f64::min);
-                d > -0.01
-            });
-        if ok {
+            .all(|&d| d > -0.01)
+        {
             return Ok(pose);
         }
     }
@@ -64,7 +53,7 @@ pub fn path(a: &Pose, b: &Pose, t: f64) -> Pose {
 }
 
 /// A world point of a joint, for tests and rendering (its translation).
-pub fn joint_position(body: &ProceduralBody, pose: &Pose, joint: &str) -> Result<DVec3> {
+pub fn joint_position(body: &Body, pose: &Pose, joint: &str) -> Result<DVec3> {
     let sk = body.skeleton();
     let j = sk
         .joint(joint)

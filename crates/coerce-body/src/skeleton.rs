@@ -75,27 +75,73 @@ impl Pose {
     }
 }
 
+/// Where the joints of the upper-body skeleton sit and how its arms hang in one body: the
+/// degrees of freedom, their names, order and ranges are those of the module table for every
+/// body; only this geometry differs.
+#[derive(Clone, Debug)]
+pub struct UpperBodyGeometry {
+    /// World position of the pelvis (the fixed root).
+    pub pelvis: DVec3,
+    /// Offsets of the spine from the pelvis, the chest from the spine, the neck from the chest.
+    pub trunk: [DVec3; 3],
+    /// Offsets of the clavicle from the chest, the shoulder from the clavicle, the elbow from
+    /// the shoulder and the wrist from the elbow, for the left (`[0]`) and right (`[1]`) arm.
+    pub arms: [[DVec3; 4]; 2],
+    /// Fixed rotation of the left shoulder about z before its degrees of freedom (radians;
+    /// positive raises the arm; mirrored for the right).
+    pub shoulder_rest: f64,
+    /// The left shoulder's twist axis (unit, in its frame; mirrored for the right).
+    pub twist_axis: DVec3,
+    /// The left elbow's flexion axis (unit, in its frame; mirrored for the right).
+    pub elbow_axis: DVec3,
+    /// The elbow's flexion range (radians).
+    pub elbow_range: (f64, f64),
+}
+
+impl UpperBodyGeometry {
+    /// The procedural body's: arms straight along ±x from the shoulders, lowered 20°.
+    pub fn procedural() -> UpperBodyGeometry {
+        let mirror = |v: DVec3| DVec3::new(-v.x, v.y, v.z);
+        let left = [
+            DVec3::new(0.02, 0.16, 0.0),
+            DVec3::new(0.17, 0.0, 0.0),
+            DVec3::new(0.28, 0.0, 0.0),
+            DVec3::new(0.25, 0.0, 0.0),
+        ];
+        UpperBodyGeometry {
+            pelvis: DVec3::new(0.0, 1.0, 0.0),
+            trunk: [
+                DVec3::new(0.0, 0.08, 0.0),
+                DVec3::new(0.0, 0.20, 0.0),
+                DVec3::new(0.0, 0.22, 0.0),
+            ],
+            arms: [left, left.map(mirror)],
+            shoulder_rest: -20f64.to_radians(),
+            twist_axis: DVec3::X,
+            elbow_axis: -DVec3::Y,
+            elbow_range: (0.0, 2.2),
+        }
+    }
+}
+
 impl Skeleton {
-    /// The built-in upper-body skeleton (20 degrees of freedom; see the module table).
+    /// The built-in upper-body skeleton of the procedural body (20 degrees of freedom; see the
+    /// module table).
     pub fn upper_body() -> Skeleton {
-        let mut s = Skeleton {
-            joints: Vec::new(),
-            dofs: Vec::new(),
-        };
+        Skeleton::upper_body_with(&UpperBodyGeometry::procedural())
+    }
+
+    /// The upper-body skeleton of the module table on the joint geometry `g`.
+    pub fn upper_body_with(g: &UpperBodyGeometry) -> Skeleton {
+        let mut s = Skeleton::empty();
         let x = DVec3::X;
         let y = DVec3::Y;
         let z = DVec3::Z;
-        let pelvis = s.add(
-            "pelvis",
-            None,
-            DVec3::new(0.0, 1.0, 0.0),
-            DQuat::IDENTITY,
-            &[],
-        );
+        let pelvis = s.add("pelvis", None, g.pelvis, DQuat::IDENTITY, &[]);
         let spine = s.add(
             "spine",
             Some(pelvis),
-            DVec3::new(0.0, 0.08, 0.0),
+            g.trunk[0],
             DQuat::IDENTITY,
             &[
                 ("flex", x, -0.3, 0.5),
@@ -106,7 +152,7 @@ impl Skeleton {
         let chest = s.add(
             "chest",
             Some(spine),
-            DVec3::new(0.0, 0.20, 0.0),
+            g.trunk[1],
             DQuat::IDENTITY,
             &[
                 ("flex", x, -0.2, 0.3),
@@ -117,17 +163,18 @@ impl Skeleton {
         s.add(
             "neck",
             Some(chest),
-            DVec3::new(0.0, 0.22, 0.0),
+            g.trunk[2],
             DQuat::IDENTITY,
             &[("flex", x, -0.4, 0.5), ("twist", y, -0.6, 0.6)],
         );
-        for (side, sx) in [("l", 1.0), ("r", -1.0)] {
+        for (k, (side, sx)) in [("l", 1.0), ("r", -1.0)].into_iter().enumerate() {
             // mirroring x → −x maps a rotation axis (a, b, c) to (a, −b, −c)
             let m = |a: DVec3| DVec3::new(a.x, sx * a.y, sx * a.z);
+            let [clav_off, sh_off, el_off, wr_off] = g.arms[k];
             let clav = s.add(
                 &format!("{side}_clavicle"),
                 Some(chest),
-                DVec3::new(sx * 0.02, 0.16, 0.0),
+                clav_off,
                 DQuat::IDENTITY,
                 &[
                     ("elevation", m(z), -0.1, 0.3),
@@ -137,25 +184,25 @@ impl Skeleton {
             let sh = s.add(
                 &format!("{side}_shoulder"),
                 Some(clav),
-                DVec3::new(sx * 0.17, 0.0, 0.0),
-                DQuat::from_axis_angle(m(z), -20f64.to_radians()),
+                sh_off,
+                DQuat::from_axis_angle(m(z), g.shoulder_rest),
                 &[
                     ("abduction", m(z), -0.9, 1.4),
                     ("flexion", m(-y), -0.8, 1.5),
-                    ("twist", m(x), -1.0, 1.0),
+                    ("twist", m(g.twist_axis), -1.0, 1.0),
                 ],
             );
             let el = s.add(
                 &format!("{side}_elbow"),
                 Some(sh),
-                DVec3::new(sx * 0.28, 0.0, 0.0),
+                el_off,
                 DQuat::IDENTITY,
-                &[("flex", m(-y), 0.0, 2.2)],
+                &[("flex", m(g.elbow_axis), g.elbow_range.0, g.elbow_range.1)],
             );
             s.add(
                 &format!("{side}_wrist"),
                 Some(el),
-                DVec3::new(sx * 0.25, 0.0, 0.0),
+                wr_off,
                 DQuat::IDENTITY,
                 &[],
             );
@@ -163,7 +210,18 @@ impl Skeleton {
         s
     }
 
-    fn add(
+    /// A skeleton without joints, to be built with [`Skeleton::add`].
+    pub fn empty() -> Skeleton {
+        Skeleton {
+            joints: Vec::new(),
+            dofs: Vec::new(),
+        }
+    }
+
+    /// Appends joint `name` (its parent must exist already) with translation `offset` from the
+    /// parent, fixed rotation `rest`, and degrees of freedom `(name, axis, min, max)`; returns
+    /// its index.
+    pub fn add(
         &mut self,
         name: &str,
         parent: Option<usize>,

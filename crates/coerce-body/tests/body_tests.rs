@@ -1,12 +1,16 @@
 use coerce_body::placement::{place_garment, Outfit, TSHIRT_HEM};
-use coerce_body::sampler::{path, sample_pose};
-use coerce_body::{BodyModel, Embedding, Pose, ProceduralBody};
+use coerce_body::sampler::path;
+use coerce_body::{Body, BodyModel, Embedding, Pose, Posed, ProceduralBody};
 use coerce_mesh::garment::{tshirt, TShirtPreset};
 use coerce_mesh::{validate, Topology, TriMesh};
 use glam::{DAffine3, DQuat, DVec3};
 
 fn body() -> ProceduralBody {
     ProceduralBody::new(0.02).unwrap()
+}
+
+fn sample_pose(b: &ProceduralBody, seed: u64, scale: f64) -> coerce_body::Result<Pose> {
+    coerce_body::sampler::sample_pose(&Body::Procedural(b.clone()), seed, scale)
 }
 
 #[test]
@@ -109,10 +113,10 @@ fn pose_sampler_is_deterministic_and_inside_limits() {
 
 #[test]
 fn embedding_reproduces_bound_positions_and_follows_rigid_motion_exactly() {
-    let b = body();
+    let b = Body::Procedural(body());
     let g = tshirt(TShirtPreset::Coarse).unwrap();
     let outfit = Outfit::new(&b, &g, TSHIRT_HEM, 0.01).unwrap();
-    let bv = b.rest_vertices();
+    let bv = b.neutral_vertices();
     let e = &outfit.embedding;
     // at the neutral pose r̃ is the bound (closest) point, and r̃ + R Δ is the placed shirt
     let rt = e.positions(bv, b.faces());
@@ -165,7 +169,7 @@ fn embedding_reproduces_bound_positions_and_follows_rigid_motion_exactly() {
 fn initial_placement_does_not_penetrate_the_body() {
     let b = body();
     let g = tshirt(TShirtPreset::Coarse).unwrap();
-    let posed = b.posed(&Pose::neutral(b.skeleton())).unwrap();
+    let posed = Posed::Procedural(b.posed(&Pose::neutral(b.skeleton())).unwrap());
     let x = place_garment(&g, &posed, TSHIRT_HEM, 0.01);
     let topo = g.topology().unwrap();
     let v = |i: usize| DVec3::new(x[3 * i], x[3 * i + 1], x[3 * i + 2]);

@@ -29,7 +29,7 @@ enum Command {
     Demo(cmd::demo::Args),
     /// Build a garment mesh from its sewing patterns.
     Garment(cmd::garment::Args),
-    /// Write the procedural body in a pose as OBJ.
+    /// Write a body (MakeHuman, procedural, or your own SMPL model) in a pose as OBJ.
     Body(cmd::body::Args),
     /// Render the shirt on the body (or any OBJ) to PNG.
     Render(cmd::render::Args),

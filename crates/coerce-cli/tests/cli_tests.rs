@@ -565,12 +565,11 @@ fn data_train_eval_predict_end_to_end() {
             .arg(&obj),
     );
     let m = read_obj(&obj).unwrap().mesh().unwrap();
-    assert_eq!(
-        m.n_vertices(),
-        tshirt(TShirtPreset::Coarse).unwrap().n_vertices
-    );
+    // the demo's shirt: the coarse preset sized to its body
+    let spec = coerce_sim::data::DataSpec::demo();
+    let g = coerce_sim::data::garment(&spec.garment, spec.body).unwrap();
+    assert_eq!(m.n_vertices(), g.n_vertices);
     // the inextensible postprocess holds the strain limit on the predicted shirt
-    let g = tshirt(TShirtPreset::Coarse).unwrap();
     let topo = g.topology().unwrap();
     let rest = g.rest_state(&topo).unwrap();
     let worst = coerce_mesh::edge_ratios(&m.positions, &topo.edges, &rest.edge_lengths)
@@ -765,4 +764,68 @@ fn reproduce_report_only_reports_the_runs_trained_elsewhere_and_trains_nothing()
         .collect();
     kept.sort();
     assert_eq!(kept, ["baseline", "quasistatic-mu0.1"]);
+}
+
+#[test]
+fn body_smpl_contract_poses_a_user_model_file() {
+    use coerce_mesh::npy::{write_npz, NpzMember};
+    let dir = tmp("smpl");
+    // two joints, J0 = (0, 0, 0) and J1 = (0, 1, 0), regressed from two marker vertices
+    let v = [0.2, 0.5, 0.0, 0.0, 1.5, 0.3, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0];
+    let w = [1.0, 0.0, 0.0, 1.0, 0.0, 1.0, 1.0, 0.0];
+    let jr = [0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 1.0, 0.0];
+    let model = dir.join("model.npz");
+    write_npz(
+        &model,
+        &[
+            NpzMember::F64("v_template", &[4, 3], &v),
+            NpzMember::I64("f", &[2, 3], &[0, 1, 2, 0, 2, 3]),
+            NpzMember::F64("weights", &[4, 2], &w),
+            NpzMember::F64("J_regressor", &[2, 4], &jr),
+            NpzMember::I64("kintree_table", &[2, 2], &[-1, 0, 0, 1]),
+        ],
+    )
+    .unwrap();
+    let out = dir.join("posed.obj");
+    let smpl = |pose: Option<&str>| {
+        let mut c = bin();
+        c.args(["body", "--model", "smpl", "--smpl-model"])
+            .arg(&model)
+            .arg("--out")
+            .arg(&out);
+        if let Some(p) = pose {
+            c.args(["--pose", p]);
+        }
+        c
+    };
+    // no pose: the rest pose, v_template exactly
+    run_ok(&mut smpl(None));
+    let rest = read_obj(&out).unwrap();
+    assert_eq!(rest.positions, v.to_vec());
+    assert_eq!(rest.faces, vec![[0, 1, 2], [0, 2, 3]]);
+    // root −90° about x, joint 1 +90° about z (a leading minus sign must parse as a value)
+    let h = std::f64::consts::FRAC_PI_2;
+    run_ok(&mut smpl(Some(&format!("-{h},0,0,0,0,{h}"))));
+    let x = read_obj(&out).unwrap().positions;
+    // v0 = Rx(−90°)(0.2, 0.5, 0) = (0.2, 0, −0.5); J1 → (0, 0, −1);
+    // v1 = Rx(−90°) Rz(90°) (0, 0.5, 0.3) + (0, 0, −1) = (−0.5, 0.3, −1)
+    let want = [
+        0.2, 0.0, -0.5, -0.5, 0.3, -1.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0,
+    ];
+    let e = max_abs_diff(&x, &want);
+    assert!(e < 1e-12, "{x:?}");
+    // wrong pose length, no model file: clear errors, nothing written
+    std::fs::remove_file(&out).unwrap();
+    let o = smpl(Some("0,0,0")).output().unwrap();
+    assert!(!o.status.success());
+    let msg = String::from_utf8_lossy(&o.stderr);
+    assert!(msg.contains("three axis-angle numbers per joint"), "{msg}");
+    assert!(!out.exists());
+    let o = bin()
+        .args(["body", "--model", "smpl", "--out"])
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert!(!o.status.success());
+    assert!(String::from_utf8_lossy(&o.stderr).contains("--smpl-model"));
 }

@@ -3,7 +3,7 @@
 
 use crate::files::{write_json, write_text};
 use crate::{ExperimentError, Result};
-use coerce_body::{BodyModel, Pose, ProceduralBody};
+use coerce_body::{Body, BodyModel, Pose};
 use coerce_render::{front_and_back, vertex_stretch_colors, Layer, Paint};
 use coerce_sim::data::{percentiles, DataSet, SampleRecord};
 use std::path::Path;
@@ -108,7 +108,7 @@ fn render_samples(ds: &DataSet, out: &Path, renders: usize) -> Result<Vec<String
     let n = ds.meta.n_vertices;
     let topo = coerce_mesh::Topology::new(n, &ds.faces)?;
     let rest = coerce_mesh::RestState::from_positions(&topo, &ds.faces, &ds.rest_positions)?;
-    let body = ProceduralBody::new(ds.meta.spec.body_resolution)?;
+    let body = Body::new(ds.meta.spec.body, ds.meta.spec.body_resolution)?;
     let dofs = ds.meta.dof_names.len();
     let tr = &ds.splits[0];
     let mut lines = Vec::new();

@@ -86,7 +86,7 @@ struct Measures {
 
 impl Measures {
     fn of(t: &Trainer) -> Result<Measures> {
-        let g = coerce_sim::data::garment(&t.data.meta.spec.garment)?;
+        let g = coerce_sim::data::garment(&t.data.meta.spec.garment, t.data.meta.spec.body)?;
         let topo = g.topology()?;
         let rest = g.rest_state(&topo)?;
         let masses = &t.data.masses;

@@ -4,7 +4,7 @@
 use crate::files::{run_data, write_run_data};
 use crate::{ExperimentError, Progress, Result};
 use coerce_body::placement::Outfit;
-use coerce_body::{BodyModel, Pose, ProceduralBody};
+use coerce_body::{Body, BodyModel, Pose};
 use coerce_net::prior::Prior;
 use coerce_net::train::{read_json, Checkpoint, EpochLog, TrainConfig, Trainer};
 use coerce_physics::quasistatic::LinearSolver;
@@ -167,7 +167,7 @@ pub fn predict(
     post: Option<Postprocess>,
 ) -> Result<coerce_mesh::obj::ObjData> {
     let spec = &t.data.meta.spec;
-    let body = ProceduralBody::new(spec.body_resolution)?;
+    let body = Body::new(spec.body, spec.body_resolution)?;
     let pose = match pose {
         PoseSource::Angles(a) => Pose(a),
         PoseSource::Seed(seed) => coerce_body::sampler::sample_pose(&body, seed, spec.pose_scale)?,
@@ -182,7 +182,7 @@ pub fn predict(
     let frames =
         coerce_body::Embedding::frames_row_major(&outfit.embedding.frames(&bv, body.faces()));
     let r_hat = t.predict_pose(&pose.0, &rt, &frames)?;
-    let g = coerce_sim::data::garment(&spec.garment)?;
+    let g = coerce_sim::data::garment(&spec.garment, spec.body)?;
     let topo = g.topology()?;
     let rest = g.rest_state(&topo)?;
     let masses = &t.data.masses;

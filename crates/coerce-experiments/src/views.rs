@@ -4,8 +4,8 @@
 use crate::{ExperimentError, Result};
 use coerce_body::placement::{Outfit, TSHIRT_HEM};
 use coerce_body::sampler::sample_pose;
-use coerce_body::{BodyModel, Pose, ProceduralBody};
-use coerce_mesh::garment::{tshirt, TShirtPreset};
+use coerce_body::{Body, BodyKind, BodyModel, Pose};
+use coerce_mesh::garment::TShirtPreset;
 use coerce_mesh::obj::read_obj;
 use coerce_mesh::{RestState, Topology};
 use coerce_render::{checkerboard, front_and_back, vertex_stretch_colors, Layer, Paint};
@@ -75,6 +75,7 @@ pub fn mesh_file(mesh: &Path, rest: Option<&Path>, size: u32, out: &Path) -> Res
 /// (the neutral pose for `None`) into `out`; returns the paths.
 pub fn shirt_on_body(
     preset: &str,
+    body: BodyKind,
     seeds: &[Option<u64>],
     coloring: Coloring,
     size: u32,
@@ -82,10 +83,12 @@ pub fn shirt_on_body(
 ) -> Result<Vec<PathBuf>> {
     let preset = TShirtPreset::parse(preset)
         .ok_or_else(|| ExperimentError::Input(format!("unknown preset `{preset}`")))?;
-    let g = tshirt(preset)?;
+    let g = body
+        .tshirt_params()
+        .build_with_vertices(preset.target_vertices())?;
     let topo = g.topology()?;
     let rest = g.rest_state(&topo)?;
-    let body = ProceduralBody::new(0.012)?;
+    let body = Body::new(body, 0.012)?;
     let outfit = Outfit::new(&body, &g, TSHIRT_HEM, 0.01)?;
     let mut paths = Vec::new();
     for &seed in seeds {

@@ -15,6 +15,14 @@ pub enum MeshError {
         /// What is wrong with it.
         msg: String,
     },
+    /// A file that is not of the expected format (no line to point at).
+    #[error("{path}: {msg}")]
+    Format {
+        /// File (or archive member).
+        path: String,
+        /// What is wrong.
+        msg: String,
+    },
     /// Reading or writing a file failed.
     #[error("{path}: {source}")]
     Io {

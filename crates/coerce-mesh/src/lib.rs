@@ -11,6 +11,7 @@
 pub mod error;
 pub mod garment;
 pub mod mesh;
+pub mod npy;
 pub mod obj;
 pub mod ply;
 pub mod rest;

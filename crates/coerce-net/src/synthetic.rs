@@ -10,7 +10,7 @@ use coerce_sim::data::{DataSet, DataSpec, Meta, Split};
 /// puffed up like a pillow, identity frames, and targets `r̃ + d` with smooth random `d` of a
 /// few centimetres.
 pub fn dataset(garment: &str, count: usize, seed: u64) -> Result<DataSet> {
-    let g = coerce_sim::data::garment(garment)?;
+    let g = coerce_sim::data::garment(garment, coerce_body::BodyKind::Procedural)?;
     let topo = g.topology().map_err(|e| NetError::Input(e.to_string()))?;
     let rest = g
         .rest_state(&topo)
@@ -53,6 +53,7 @@ pub fn dataset(garment: &str, count: usize, seed: u64) -> Result<DataSet> {
             version: 1,
             spec: DataSpec {
                 garment: garment.into(),
+                body: coerce_body::BodyKind::Procedural,
                 ..DataSpec::demo()
             },
             n_vertices: n,

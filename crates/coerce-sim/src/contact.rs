@@ -16,7 +16,7 @@ pub trait Sdf: Sync {
     fn eval(&self, p: DVec3) -> (f64, DVec3);
 }
 
-impl Sdf for coerce_body::procedural::PosedBody<'_> {
+impl Sdf for coerce_body::Posed<'_> {
     fn eval(&self, p: DVec3) -> (f64, DVec3) {
         self.sdf(p)
     }

@@ -12,7 +12,7 @@
 
 use crate::{ClothSim, Result, SimError, SimParams, StepStats, Stepping};
 use coerce_body::placement::{place_garment, Outfit};
-use coerce_body::{Pose, ProceduralBody};
+use coerce_body::{Body, Pose};
 use coerce_mesh::garment::Garment;
 use coerce_mesh::{RestState, Topology};
 use coerce_physics::SolverStatus;
@@ -106,7 +106,7 @@ pub struct SampleStats {
 /// The garment, the body and the simulator.
 pub struct Scene {
     /// The body.
-    pub body: ProceduralBody,
+    pub body: Body,
     /// The garment.
     pub garment: Garment,
     /// Its topology.
@@ -131,7 +131,7 @@ impl Scene {
     /// (`hem` height, 1 cm margin), or reuses `drape` when given (for example from a data
     /// set's files).
     pub fn new(
-        body: ProceduralBody,
+        body: Body,
         garment: Garment,
         hem: f64,
         sim_params: SimParams,

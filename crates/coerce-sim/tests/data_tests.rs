@@ -25,6 +25,8 @@ fn tiny() -> DataSpec {
             drape_dt: 0.05,
             settle_damping: Some(5.0),
         },
+        // the fast body: the plumbing is the same for every body
+        body: coerce_body::BodyKind::Procedural,
         ..DataSpec::demo()
     }
 }

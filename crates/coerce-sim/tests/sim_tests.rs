@@ -203,7 +203,7 @@ fn default_sample_steps_settle_coarse_samples_outside_the_body() {
     let p = coerce_sim::SampleParams::default();
     assert_eq!((p.drive_dt, p.settle_dt), (0.08, 0.1));
     let scene = coerce_sim::Scene::new(
-        coerce_body::ProceduralBody::new(0.012).unwrap(),
+        coerce_body::Body::new(coerce_body::BodyKind::Procedural, 0.012).unwrap(),
         tshirt(TShirtPreset::Coarse).unwrap(),
         TSHIRT_HEM,
         coerce_sim::SimParams::default(),
@@ -227,5 +227,84 @@ fn default_sample_steps_settle_coarse_samples_outside_the_body() {
         assert!(st.max_penetration < 1e-3, "pose {s}: {st:?}");
         assert!(st.max_stretch <= 0.1 + 1e-6, "pose {s}: {st:?}");
         assert!(x.iter().all(|v| v.is_finite()));
+    }
+}
+
+/// The largest depth inside `body` in `pose` of the cloth `x`, at its vertices and at the
+/// midpoints of `edges`.
+fn depth_inside(
+    body: &coerce_body::Body,
+    pose: &coerce_body::Pose,
+    x: &[f64],
+    edges: &[[usize; 2]],
+) -> (f64, f64) {
+    let posed = body.posed(pose).unwrap();
+    let v = |i: usize| glam::DVec3::new(x[3 * i], x[3 * i + 1], x[3 * i + 2]);
+    let at_vertices = (0..x.len() / 3)
+        .map(|i| -posed.sdf(v(i)).0)
+        .fold(f64::MIN, f64::max);
+    let at_edges = edges
+        .iter()
+        .map(|&[i, j]| -posed.sdf(0.5 * (v(i) + v(j))).0)
+        .fold(f64::MIN, f64::max);
+    (at_vertices, at_edges)
+}
+
+/// The `paper` preset's neutral drape on the MakeHuman body ends outside the skinned mesh (the
+/// exact mesh distance) by less than 1 mm at the cloth's vertices and at its edge midpoints.
+#[test]
+fn makehuman_paper_drape_does_not_penetrate_the_body() {
+    let dir = std::env::temp_dir().join(format!("coerce_mh_paper_{}", std::process::id()));
+    let spec = coerce_sim::data::DataSpec::paper();
+    assert_eq!(spec.body, coerce_body::BodyKind::MakeHuman);
+    let scene = coerce_sim::data::scene(&dir, &spec).unwrap();
+    let neutral = coerce_body::Pose::neutral(coerce_body::BodyModel::skeleton(&scene.body));
+    let (dv, de) = depth_inside(
+        &scene.body,
+        &neutral,
+        &scene.outfit.placed,
+        &scene.topo.edges,
+    );
+    println!(
+        "paper drape: deepest vertex {:.3} mm, edge midpoint {:.3} mm",
+        dv * 1e3,
+        de * 1e3
+    );
+    assert!(dv < 1e-3 && de < 1e-3);
+}
+
+/// The demo preset's coarse shirt on the MakeHuman body: the drape and sampled poses end less
+/// than 1 mm inside the skinned mesh at the cloth's vertices (contact acts on vertices; the
+/// coarse shirt's 3 cm edges may cut a few millimetres into the body's sharper features, which
+/// the thicker contact layer of this body keeps small), within the strain limit, settled.
+#[test]
+fn makehuman_demo_drape_and_samples_do_not_penetrate_the_body() {
+    let dir = std::env::temp_dir().join(format!("coerce_mh_scene_{}", std::process::id()));
+    let spec = coerce_sim::data::DataSpec::demo();
+    assert_eq!(spec.body, coerce_body::BodyKind::MakeHuman);
+    let scene = coerce_sim::data::scene(&dir, &spec).unwrap();
+    let edges = &scene.topo.edges;
+    let neutral = coerce_body::Pose::neutral(coerce_body::BodyModel::skeleton(&scene.body));
+    let (dv, de) = depth_inside(&scene.body, &neutral, &scene.outfit.placed, edges);
+    println!(
+        "demo drape: deepest vertex {:.3} mm, edge midpoint {:.3} mm",
+        dv * 1e3,
+        de * 1e3
+    );
+    assert!(dv < 1e-3 && de < 3e-3);
+    for s in 0..2 {
+        let pose = coerce_body::sampler::sample_pose(&scene.body, s, spec.pose_scale).unwrap();
+        let (x, st) = scene.simulate(&pose).unwrap();
+        let (dv, de) = depth_inside(&scene.body, &pose, &x, edges);
+        println!(
+            "pose {s}: settled {}, deepest vertex {:.3} mm, edge midpoint {:.3} mm, stretch {:.4}",
+            st.settled,
+            dv * 1e3,
+            de * 1e3,
+            st.max_stretch
+        );
+        assert!(st.settled, "pose {s}: {st:?}");
+        assert!(dv < 1e-3 && de < 3e-3, "pose {s}");
+        assert!(st.max_stretch <= spec.eps + 1e-6);
     }
 }

@@ -40,6 +40,9 @@ pub struct GenArgs {
     /// Fraction of the joint ranges the poses are drawn from.
     #[arg(long)]
     pose_scale: Option<f64>,
+    /// The body (makehuman, procedural); overrides the preset's.
+    #[arg(long)]
+    body: Option<String>,
     /// Output folder.
     #[arg(long)]
     out: PathBuf,
@@ -104,6 +107,9 @@ fn generate(a: GenArgs) -> anyhow::Result<()> {
     spec.val = a.val.unwrap_or(spec.val);
     spec.test = a.test.unwrap_or(spec.test);
     spec.pose_scale = a.pose_scale.unwrap_or(spec.pose_scale);
+    if let Some(b) = &a.body {
+        spec.body = coerce_body::BodyKind::parse(b)?;
+    }
     spec.seed = a.seed;
     if let Some(t) = a.threads {
         rayon::ThreadPoolBuilder::new()

@@ -11,6 +11,9 @@ pub struct Args {
     /// Garment preset for the shirt-on-body renders.
     #[arg(long, default_value = "coarse")]
     preset: String,
+    /// The body: makehuman or procedural.
+    #[arg(long, default_value = "makehuman")]
+    model: String,
     /// Pose seeds (one pair of images each); none means the neutral pose.
     #[arg(long)]
     pose_seed: Vec<u64>,
@@ -43,7 +46,14 @@ pub fn run(a: Args) -> anyhow::Result<()> {
             } else {
                 a.pose_seed.iter().map(|s| Some(*s)).collect()
             };
-            views::shirt_on_body(&a.preset, &seeds, coloring, a.size, &a.out)?
+            views::shirt_on_body(
+                &a.preset,
+                coerce_body::BodyKind::parse(&a.model)?,
+                &seeds,
+                coloring,
+                a.size,
+                &a.out,
+            )?
         }
     };
     for p in paths {

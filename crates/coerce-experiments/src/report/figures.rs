@@ -4,7 +4,7 @@
 use crate::pipeline::{Evaluated, PipelineOptions};
 use crate::plan::{Plan, RunKey};
 use crate::Result;
-use coerce_body::{BodyModel, Pose, ProceduralBody};
+use coerce_body::{Body, BodyModel, Pose};
 use coerce_mesh::garment::Garment;
 use coerce_net::prior::Prior;
 use coerce_physics::quasistatic::LinearSolver;
@@ -15,7 +15,7 @@ use std::fmt::Write as _;
 
 /// The posed body of the first test sample and the garment, for drawing.
 struct Scene {
-    body: ProceduralBody,
+    body: Body,
     bx: Vec<f64>,
     garment: Garment,
     edges: Vec<[usize; 2]>,
@@ -55,10 +55,10 @@ pub fn first_test_sample(
         return Ok(());
     }
     let n = ds.meta.n_vertices;
-    let body = ProceduralBody::new(ds.meta.spec.body_resolution)?;
+    let body = Body::new(ds.meta.spec.body, ds.meta.spec.body_resolution)?;
     let dofs = ds.meta.dof_names.len();
     let bx = body.skin(&Pose(test.theta[..dofs].to_vec()))?;
-    let garment = data::garment(&ds.meta.spec.garment)?;
+    let garment = data::garment(&ds.meta.spec.garment, ds.meta.spec.body)?;
     let topo = garment.topology()?;
     let rest = garment.rest_state(&topo)?;
     let inext = Prior::inextensible(&topo, &rest, &ds.masses, 0.1)?;

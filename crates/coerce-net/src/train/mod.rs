@@ -97,7 +97,7 @@ fn sigma_of(train: &Split) -> [f64; 3] {
 /// The layer of a run's mode on the data set's garment.
 fn prior_for(cfg: &TrainConfig, data: &DataSet) -> Result<Prior> {
     let n = data.meta.n_vertices;
-    let g = coerce_sim::data::garment(&data.meta.spec.garment)?;
+    let g = coerce_sim::data::garment(&data.meta.spec.garment, data.meta.spec.body)?;
     if g.n_vertices != n {
         return Err(NetError::Input(format!(
             "data set has {n} vertices, the {} garment {}",

@@ -89,60 +89,23 @@ pub fn write_i64(path: &Path, shape: &[usize], data: &[i64]) -> Result<(), NpyEr
     write_bytes(path, &out)
 }
 
-/// A parsed header: dtype descriptor, shape and the data's byte offset.
+/// A parsed header: dtype descriptor, shape and the data's byte offset
+/// ([`coerce_mesh::npy::parse_header`]; Fortran-order arrays are refused here).
 fn parse(path: &Path, bytes: &[u8]) -> Result<(String, Vec<usize>, usize), NpyError> {
+    let name = path.display().to_string();
     let bad = |msg: String| NpyError::Format {
-        path: path.display().to_string(),
+        path: name.clone(),
         msg,
     };
-    if bytes.len() < 10 || &bytes[..6] != b"\x93NUMPY" {
-        return Err(bad("not a .npy file (bad magic)".into()));
-    }
-    let (hlen, start) = match bytes[6] {
-        1 => (u16::from_le_bytes([bytes[8], bytes[9]]) as usize, 10),
-        2 | 3 if bytes.len() >= 12 => (
-            u32::from_le_bytes([bytes[8], bytes[9], bytes[10], bytes[11]]) as usize,
-            12,
-        ),
-        v => return Err(bad(format!("unsupported .npy version {v}"))),
-    };
-    let h = bytes
-        .get(start..start + hlen)
-        .ok_or_else(|| bad("truncated header".into()))?;
-    let h = std::str::from_utf8(h).map_err(|_| bad("header is not text".into()))?;
-    let field = |name: &str| -> Result<&str, NpyError> {
-        let k = h
-            .find(&format!("'{name}'"))
-            .ok_or_else(|| bad(format!("header lacks '{name}'")))?;
-        Ok(h[k + name.len() + 2..]
-            .trim_start()
-            .trim_start_matches(':')
-            .trim_start())
-    };
-    let descr = field("descr")?;
-    let descr = descr
-        .strip_prefix('\'')
-        .and_then(|d| d.split('\'').next())
-        .ok_or_else(|| bad("bad descr".into()))?
-        .to_string();
-    if field("fortran_order")?.starts_with("True") {
+    let (descr, fortran, shape, off) =
+        coerce_mesh::npy::parse_header(bytes, &name).map_err(|e| match e {
+            coerce_mesh::MeshError::Format { msg, .. } => bad(msg),
+            other => bad(other.to_string()),
+        })?;
+    if fortran {
         return Err(bad("Fortran-order arrays are not supported".into()));
     }
-    let shape = field("shape")?;
-    let inner = shape
-        .strip_prefix('(')
-        .and_then(|s| s.split(')').next())
-        .ok_or_else(|| bad("bad shape".into()))?;
-    let shape = inner
-        .split(',')
-        .map(str::trim)
-        .filter(|s| !s.is_empty())
-        .map(|s| {
-            s.parse::<usize>()
-                .map_err(|_| bad(format!("bad dimension {s:?}")))
-        })
-        .collect::<Result<Vec<_>, _>>()?;
-    Ok((descr, shape, start + hlen))
+    Ok((descr, shape, off))
 }
 
 fn read_bytes(path: &Path) -> Result<Vec<u8>, NpyError> {

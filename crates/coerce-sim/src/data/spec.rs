@@ -4,8 +4,8 @@
 use super::{io_err, npy, SplitName, FORMAT_VERSION};
 use crate::{Result, SampleParams, Scene, SimError, SimParams};
 use coerce_body::placement::TSHIRT_HEM;
-use coerce_body::ProceduralBody;
-use coerce_mesh::garment::{tshirt, Garment, TShirtPreset};
+use coerce_body::{Body, BodyKind};
+use coerce_mesh::garment::{Garment, TShirtPreset};
 use serde::{Deserialize, Serialize};
 use std::path::Path;
 
@@ -33,8 +33,12 @@ pub struct DataSpec {
     pub seed: u64,
     /// Fraction of every joint range the poses are drawn from.
     pub pose_scale: f64,
-    /// Edge length of the body mesh (m).
+    /// Edge length of the body mesh (m; the procedural body's).
     pub body_resolution: f64,
+    /// The body the garment hangs on. Written to `meta.json` only where it is not the
+    /// procedural body, so that data sets from before the field existed keep their file.
+    #[serde(default, skip_serializing_if = "is_procedural")]
+    pub body: BodyKind,
     /// Strain limit ε of the ground truth.
     pub eps: f64,
     /// Largest accepted penetration (m) at the end of a sample.
@@ -54,7 +58,7 @@ pub struct DataSpec {
 }
 
 impl DataSpec {
-    /// The `paper` data set: the paper's shirt, 1000 / 200 / 200 samples.
+    /// The `paper` data set: the paper's shirt on the MakeHuman body, 1000 / 200 / 200 samples.
     pub fn paper() -> Self {
         DataSpec {
             garment: "paper".into(),
@@ -64,6 +68,7 @@ impl DataSpec {
             seed: 0,
             pose_scale: 0.45,
             body_resolution: 0.012,
+            body: BodyKind::MakeHuman,
             eps: 0.1,
             max_penetration: 1e-3,
             max_attempts: 4,
@@ -72,7 +77,7 @@ impl DataSpec {
         }
     }
 
-    /// The small `demo` data set: the coarse shirt, 40 / 10 / 10 samples.
+    /// The small `demo` data set: the coarse shirt on the MakeHuman body, 40 / 10 / 10 samples.
     pub fn demo() -> Self {
         DataSpec {
             garment: "coarse".into(),
@@ -160,18 +165,20 @@ pub(crate) fn mix(seed: u64, index: u64, attempt: u64) -> u64 {
     z ^ (z >> 31)
 }
 
-/// The garment of a preset name.
-pub fn garment(name: &str) -> Result<Garment> {
+/// The garment of a preset name, its pattern sized to `body` ([`BodyKind::tshirt_params`]).
+pub fn garment(name: &str, body: BodyKind) -> Result<Garment> {
     let p = TShirtPreset::parse(name)
         .ok_or_else(|| SimError::Input(format!("unknown garment {name:?} (paper, coarse)")))?;
-    tshirt(p).map_err(|e| SimError::Input(e.to_string()))
+    body.tshirt_params()
+        .build_with_vertices(p.target_vertices())
+        .map_err(|e| SimError::Input(e.to_string()))
 }
 
 /// The scene of a data set (the drape reused from `DIR/mesh/drape.npy` when present).
 pub fn scene(dir: &Path, spec: &DataSpec) -> Result<Scene> {
-    let g = garment(&spec.garment)?;
+    let g = garment(&spec.garment, spec.body)?;
     let body =
-        ProceduralBody::new(spec.body_resolution).map_err(|e| SimError::Input(e.to_string()))?;
+        Body::new(spec.body, spec.body_resolution).map_err(|e| SimError::Input(e.to_string()))?;
     let drape_path = dir.join("mesh/drape.npy");
     let drape = if drape_path.exists() {
         let (shape, d) = npy::read_f64(&drape_path).map_err(|e| io_err(&drape_path, e))?;
@@ -187,9 +194,31 @@ pub fn scene(dir: &Path, spec: &DataSpec) -> Result<Scene> {
     };
     let sim = SimParams {
         eps: spec.eps,
+        thickness: contact_thickness(spec.body, &g)?,
         ..SimParams::default()
     };
     Scene::new(body, g, TSHIRT_HEM, sim, spec.sample.clone(), drape)
+}
+
+/// The cloth's contact thickness on `body`: the default 3 mm, and on the MakeHuman mesh at
+/// least a fifth of the garment's mean edge length. Contact acts on cloth vertices; a coarse
+/// shirt's 3 cm triangles span the mesh body's sharper features (nipples, the acromion), which
+/// would show through them at 3 mm, while the procedural body's are blended smooth.
+fn contact_thickness(body: BodyKind, g: &Garment) -> Result<f64> {
+    let default = SimParams::default().thickness;
+    if body == BodyKind::Procedural {
+        return Ok(default);
+    }
+    let topo = g.topology().map_err(|e| SimError::Input(e.to_string()))?;
+    let rest = g
+        .rest_state(&topo)
+        .map_err(|e| SimError::Input(e.to_string()))?;
+    let mean = rest.edge_lengths.iter().sum::<f64>() / rest.edge_lengths.len().max(1) as f64;
+    Ok(default.max(0.2 * mean))
+}
+
+fn is_procedural(b: &BodyKind) -> bool {
+    *b == BodyKind::Procedural
 }
 
 /// Reads `DIR/meta.json`.
