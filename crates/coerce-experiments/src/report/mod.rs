@@ -56,11 +56,15 @@ fn header(opts: &PipelineOptions, ds: &DataSet) -> String {
     let mut md = String::new();
     let _ = writeln!(
         md,
-        "# coerce {}\n\nThe whole pipeline: {} simulated samples of the {} T-shirt ({} vertices) on the procedural body, split {} / {} / {}; a network trained without a prior (baseline, {} epochs) and networks fine-tuned from it with each physics prior ({} epochs). SqrtMSE and MaxDist are in millimetres, means over the examples of each split. The data set is small and the training short, so the numbers show the pipeline working, not the paper's accuracy.\n",
+        "# coerce {}\n\nThe whole pipeline: {} simulated samples of the {} T-shirt ({} vertices) on the {} body, split {} / {} / {}; a network trained without a prior (baseline, {} epochs) and networks fine-tuned from it with each physics prior ({} epochs). SqrtMSE and MaxDist are in millimetres, means over the examples of each split. The data set is small and the training short, so the numbers show the pipeline working, not the paper's accuracy.\n",
         if opts.full { "reproduce" } else { "demo" },
         spec.train + spec.val + spec.test,
         spec.garment,
         ds.meta.n_vertices,
+        match ds.meta.spec.body {
+            coerce_body::BodyKind::Procedural => "procedural",
+            coerce_body::BodyKind::MakeHuman => "MakeHuman",
+        },
         spec.train,
         spec.val,
         spec.test,

@@ -29,25 +29,10 @@ pub enum NpyError {
     },
 }
 
+/// The preamble and header of a version-1.0 C-order array, padded so that the data starts at a
+/// multiple of 64 bytes ([`coerce_mesh::npy::npy_bytes`] without data).
 fn header(descr: &str, shape: &[usize]) -> Vec<u8> {
-    let dims = match shape.len() {
-        0 => String::new(),
-        1 => format!("{},", shape[0]),
-        _ => shape
-            .iter()
-            .map(|d| d.to_string())
-            .collect::<Vec<_>>()
-            .join(", "),
-    };
-    let mut h = format!("{{'descr': '{descr}', 'fortran_order': False, 'shape': ({dims}), }}");
-    // pad so that the data starts at a multiple of 64 bytes, header ending in '\n'
-    let total = 10 + h.len() + 1;
-    h.push_str(&" ".repeat((64 - total % 64) % 64));
-    h.push('\n');
-    let mut out = b"\x93NUMPY\x01\x00".to_vec();
-    out.extend_from_slice(&(h.len() as u16).to_le_bytes());
-    out.extend_from_slice(h.as_bytes());
-    out
+    coerce_mesh::npy::npy_bytes(descr, shape, &[])
 }
 
 fn write_bytes(path: &Path, bytes: &[u8]) -> Result<(), NpyError> {
