@@ -787,15 +787,15 @@ fn body_smpl_contract_poses_a_user_model_file() {
     )
     .unwrap();
     let out = dir.join("posed.obj");
+    // the contract's order: --pose (whose value may start with a minus sign) before --out
     let smpl = |pose: Option<&str>| {
         let mut c = bin();
         c.args(["body", "--model", "smpl", "--smpl-model"])
-            .arg(&model)
-            .arg("--out")
-            .arg(&out);
+            .arg(&model);
         if let Some(p) = pose {
             c.args(["--pose", p]);
         }
+        c.arg("--out").arg(&out);
         c
     };
     // no pose: the rest pose, v_template exactly

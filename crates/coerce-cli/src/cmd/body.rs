@@ -41,7 +41,7 @@ pub struct Args {
     /// The pose, comma-separated: for `smpl` three axis-angle numbers per joint in the model's
     /// joint order; for the other models one angle per degree of freedom (see `--print-pose`).
     /// Without it (and without `--pose-seed`): the rest pose.
-    #[arg(long, allow_hyphen_values = true, value_delimiter = ',', num_args = 1..)]
+    #[arg(long, allow_hyphen_values = true, value_delimiter = ',', num_args = 1)]
     pose: Option<Vec<f64>>,
     /// Seed of the pose sampler (makehuman and procedural).
     #[arg(long, conflicts_with = "pose")]
