@@ -136,5 +136,6 @@ impl Outfit {
     }
 }
 
-/// Default hem height of the T-shirt on the procedural body (metres).
+/// Default hem height of the T-shirt (metres): about 6 cm below the pelvis joint, which both
+/// bodies place at 1 m.
 pub const TSHIRT_HEM: f64 = 0.94;

@@ -18,7 +18,8 @@
 //! (row-major 3 × 3 blocks, joints 1…K−1) when `posedirs` is present; global transforms
 //! `G_root = [R_root | J_root]`, `G_k = G_parent(k) · [R_k | J_k − J_parent(k)]`; skinning
 //! matrices `A_k = G_k · [I | −J_k]`; vertices `v_i = Σ_k w_ik A_k v_p,i`. The rest pose
-//! (all ω = 0) gives `v_template` exactly.
+//! (all ω = 0) gives `v_template` exactly (returned as it is, without the round-off of
+//! `(x − J) + J`).
 
 use crate::{BodyError, Result};
 use coerce_mesh::npy::{NpyArray, Npz};
@@ -172,6 +173,10 @@ impl SmplModel {
         }
         if let Some(k) = pose.iter().position(|v| !v.is_finite()) {
             return Err(BodyError::Pose(format!("pose value {k} is not finite")));
+        }
+        if pose.iter().all(|&v| v == 0.0) {
+            // the rest pose: v_template itself, without the round-off of (x − J) + J
+            return Ok(self.v_template.clone());
         }
         let rot: Vec<DMat3> = pose
             .chunks_exact(3)

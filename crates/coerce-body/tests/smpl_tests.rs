@@ -67,6 +67,12 @@ fn smpl_rest_pose_is_the_template_and_a_posed_chain_matches_a_hand_computation()
     assert_eq!((m.n_joints(), m.n_vertices()), (3, 6));
     let rest = m.pose(&[0.0; 9]).unwrap();
     assert_eq!(rest, m.v_template, "the rest pose is v_template exactly");
+    // (on coordinates where (x − J) + J rounds, too)
+    let mut odd = m.clone();
+    for (k, v) in odd.v_template.iter_mut().enumerate() {
+        *v += 0.1 * (k as f64 * 0.7).sin();
+    }
+    assert_eq!(odd.pose(&[0.0; 9]).unwrap(), odd.v_template);
     let x = m.pose(&POSE).unwrap();
     // R0 = Rz(90°): (x, y, z) → (−y, x, z); R1 = Ry(90°): (x, y, z) → (z, y, −x).
     // v0 = R0 v0 = (−0.1, 0.5, 0); J1 moves to R0 (1, 0, 0) = (0, 1, 0);
