@@ -18,7 +18,7 @@
 //! - the elbow's range is `−β + 0.05 … 2.2 − β`: from almost straight to 2.2 rad of flexion.
 
 use crate::rigged::{RiggedBody, SkinWeights};
-use crate::skeleton::UpperBodyGeometry;
+use crate::skeleton::{UpperBodyGeometry, TORSO};
 use crate::{BodyError, Result, Skeleton};
 use glam::{DAffine3, DVec3};
 use serde::Deserialize;
@@ -41,9 +41,6 @@ struct JointFile {
     parent: Option<usize>,
     head: [f64; 3],
 }
-
-/// The joints that the pose sampler keeps the arms out of.
-pub const TORSO: [&str; 3] = ["pelvis", "spine", "chest"];
 
 /// Builds the MakeHuman body.
 pub fn makehuman() -> Result<RiggedBody> {

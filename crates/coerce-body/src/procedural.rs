@@ -219,7 +219,7 @@ impl ProceduralBody {
             .iter()
             .map(|t| t.inverse())
             .collect();
-        let torso: Vec<usize> = crate::makehuman::TORSO
+        let torso: Vec<usize> = crate::skeleton::TORSO
             .iter()
             .filter_map(|n| self.skeleton.joint(n))
             .collect();
@@ -253,11 +253,7 @@ impl ProceduralBody {
 
     /// Linear blend skinning with given joint transforms.
     pub fn skin_with(&self, fwd: &[DAffine3]) -> Vec<f64> {
-        let m: Vec<DAffine3> = fwd
-            .iter()
-            .zip(&self.rest_inv)
-            .map(|(t, r)| *t * *r)
-            .collect();
+        let m = crate::rigged::skinning_matrices(fwd, &self.rest_inv);
         crate::rigged::blend(&self.rest_vertices, &self.weights, &m)
     }
 }

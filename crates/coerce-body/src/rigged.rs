@@ -10,6 +10,12 @@ use glam::{DAffine3, DVec3};
 /// Up to four `(joint, weight)` pairs per vertex, summing to one.
 pub type SkinWeights = Vec<Vec<(usize, f64)>>;
 
+/// The per-joint skinning matrices `T_j(θ) T_j(bind)⁻¹` (bind → posed) from the joints' world
+/// transforms `fwd` and the inverses of their bind transforms.
+pub fn skinning_matrices(fwd: &[DAffine3], bind_inv: &[DAffine3]) -> Vec<DAffine3> {
+    fwd.iter().zip(bind_inv).map(|(t, b)| *t * *b).collect()
+}
+
 /// Linear blend skinning of `vertices` (flat) with per-joint matrices `m` (bind → posed).
 pub fn blend(vertices: &[f64], weights: &[Vec<(usize, f64)>], m: &[DAffine3]) -> Vec<f64> {
     let mut out = Vec::with_capacity(vertices.len());
@@ -180,23 +186,14 @@ impl RiggedBody {
 
     /// Vertices for given joint world transforms.
     pub fn skin_with(&self, fwd: &[DAffine3]) -> Vec<f64> {
-        let m: Vec<DAffine3> = fwd
-            .iter()
-            .zip(&self.bind_inv)
-            .map(|(t, b)| *t * *b)
-            .collect();
+        let m = skinning_matrices(fwd, &self.bind_inv);
         blend(&self.bind_vertices, &self.weights, &m)
     }
 
     /// Vertices in pose θ by dual-quaternion skinning ([`blend_dual_quaternion`]), for
     /// comparison; the simulator and the data sets use linear blend skinning.
     pub fn skin_pose_dual_quaternion(&self, pose: &Pose) -> Result<Vec<f64>> {
-        let fwd = self.skeleton.transforms(pose)?;
-        let m: Vec<DAffine3> = fwd
-            .iter()
-            .zip(&self.bind_inv)
-            .map(|(t, b)| *t * *b)
-            .collect();
+        let m = skinning_matrices(&self.skeleton.transforms(pose)?, &self.bind_inv);
         Ok(blend_dual_quaternion(
             &self.bind_vertices,
             &self.weights,

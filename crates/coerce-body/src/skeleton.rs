@@ -75,6 +75,10 @@ impl Pose {
     }
 }
 
+/// The upper-body skeleton's torso joints, whose surface the pose sampler keeps elbows and
+/// wrists out of.
+pub const TORSO: [&str; 3] = ["pelvis", "spine", "chest"];
+
 /// Where the joints of the upper-body skeleton sit and how its arms hang in one body: the
 /// degrees of freedom, their names, order and ranges are those of the module table for every
 /// body; only this geometry differs.

@@ -1,3 +1,5 @@
+mod common;
+
 use coerce_body::placement::{place_garment, Outfit, TSHIRT_HEM};
 use coerce_body::sampler::path;
 use coerce_body::{Body, BodyModel, Embedding, Pose, Posed, ProceduralBody};
@@ -78,11 +80,7 @@ fn sdf_sign_and_gradient_agree_with_finite_differences() {
             0.2 * (f * 0.71).sin(),
         );
         let (d, g) = posed.sdf(p);
-        let fd = DVec3::new(
-            posed.sdf(p + DVec3::X * h).0 - posed.sdf(p - DVec3::X * h).0,
-            posed.sdf(p + DVec3::Y * h).0 - posed.sdf(p - DVec3::Y * h).0,
-            posed.sdf(p + DVec3::Z * h).0 - posed.sdf(p - DVec3::Z * h).0,
-        ) / (2.0 * h);
+        let fd = common::central_gradient(|q| posed.sdf(q).0, p, h);
         let err = (fd - g).length() / g.length().max(1e-3);
         if d.abs() < 0.3 {
             worst = worst.max(err);

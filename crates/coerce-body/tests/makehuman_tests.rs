@@ -1,5 +1,7 @@
 //! The MakeHuman body: data, rig, skinning, signed distance, pose sampler.
 
+mod common;
+
 use coerce_body::makehuman::makehuman;
 use coerce_body::sampler::sample_pose;
 use coerce_body::{Body, BodyModel, Pose};
@@ -171,11 +173,7 @@ fn mesh_sdf_sign_and_gradient_agree_with_finite_differences() {
             0.05 + 0.2 * (f * 0.71).sin(),
         );
         let (d, g) = posed.sdf(p);
-        let fd = DVec3::new(
-            posed.sdf(p + DVec3::X * h).0 - posed.sdf(p - DVec3::X * h).0,
-            posed.sdf(p + DVec3::Y * h).0 - posed.sdf(p - DVec3::Y * h).0,
-            posed.sdf(p + DVec3::Z * h).0 - posed.sdf(p - DVec3::Z * h).0,
-        ) / (2.0 * h);
+        let fd = common::central_gradient(|q| posed.sdf(q).0, p, h);
         assert!((g.length() - 1.0).abs() < 1e-9, "unit gradient at {p}");
         let err = (fd - g).length();
         if d.abs() > 0.003 {
