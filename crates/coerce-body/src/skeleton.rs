@@ -278,6 +278,21 @@ impl Skeleton {
         Ok(())
     }
 
+    /// Checks that every angle of `pose` lies in its degree of freedom's range (the poses a
+    /// network was trained on); an error names the first one outside.
+    pub fn check_limits(&self, pose: &Pose) -> Result<()> {
+        self.check(pose)?;
+        for (k, (v, d)) in pose.0.iter().zip(&self.dofs).enumerate() {
+            if *v < d.min || *v > d.max {
+                return Err(BodyError::Pose(format!(
+                    "angle {k} ({}) = {v} rad is outside its range [{}, {}]",
+                    d.name, d.min, d.max
+                )));
+            }
+        }
+        Ok(())
+    }
+
     /// Clamps every angle into its range.
     pub fn clamp(&self, pose: &Pose) -> Pose {
         Pose(

@@ -1,7 +1,7 @@
 //! `coerce data stats`: percentiles of a data set's simulation figures, and renders of
 //! samples chosen by a seeded shuffle.
 
-use crate::files::{write_json, write_text};
+use crate::files::write_together;
 use crate::{ExperimentError, Result};
 use coerce_body::{Body, BodyModel, Pose};
 use coerce_render::{front_and_back, vertex_stretch_colors, Layer, Paint};
@@ -92,14 +92,15 @@ pub fn write(data: &Path, out: &Path, renders: usize) -> Result<String> {
     for name in render_samples(&ds, out, renders)? {
         md.push_str(&name);
     }
-    write_text(&out.join("stats.md"), &md)?;
     let js = serde_json::json!({
         "samples": all.len(),
         "settled": settled,
         "percentiles": ["min", "p50", "p90", "p99", "max"],
         "rows": rows.iter().map(|(k, p)| serde_json::json!({"quantity": k, "values": p})).collect::<Vec<_>>(),
     });
-    write_json(&out.join("stats.json"), &js)?;
+    let json = serde_json::to_string_pretty(&js).map_err(|e| ExperimentError::io(out, e))?;
+    let (pm, pj) = (out.join("stats.md"), out.join("stats.json"));
+    write_together(&[(&pm, &md), (&pj, &json)])?;
     Ok(md)
 }
 

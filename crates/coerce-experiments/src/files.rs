@@ -14,6 +14,20 @@ pub fn write_json<T: serde::Serialize>(path: &Path, value: &T) -> Result<()> {
     write_text(path, &text)
 }
 
+/// Writes several text files together: each to a temporary name, then all renamed (a failure
+/// on the way leaves none of them changed).
+pub fn write_together(files: &[(&Path, &str)]) -> Result<()> {
+    let mut staged = coerce_mesh::files::Staged::new();
+    for (p, text) in files {
+        staged
+            .add(p, text.as_bytes())
+            .map_err(|e| ExperimentError::io(p, e))?;
+    }
+    staged
+        .commit()
+        .map_err(|e| ExperimentError::Input(e.to_string()))
+}
+
 /// Records in `run/data.json` which data folder a run trains on (so that `coerce eval --run`
 /// and `coerce predict --run` find it).
 pub fn write_run_data(run: &Path, data: &Path) -> Result<()> {

@@ -12,9 +12,10 @@
 //!     [--stats-json STATS.json]
 //! ```
 
-use crate::files::write_text;
 use crate::{ExperimentError, Result};
-use coerce_mesh::obj::{read_obj, write_obj, ObjData};
+use coerce_mesh::files::Staged;
+use coerce_mesh::obj::{obj_string, read_obj, ObjData};
+use coerce_mesh::rest::MAX_REST_COORDINATE;
 use coerce_mesh::{RestState, Topology};
 use coerce_physics::quasistatic::{LinearSolver, Material, Start, Stiffness};
 use coerce_physics::{
@@ -64,8 +65,10 @@ fn load(f: &Files) -> Result<Loaded> {
             f.density
         )));
     }
+    check_outputs(f)?;
     let rest = read(&f.rest, "--rest")?;
     let input = read(&f.input, "--input")?;
+    plausible(&input.positions, "--input", &f.input)?;
     let nv = rest.positions.len() / 3;
     if input.positions.len() != rest.positions.len() {
         return Err(ExperimentError::Input(format!(
@@ -83,6 +86,7 @@ fn load(f: &Files) -> Result<Loaded> {
     let target = match &f.gradient {
         Some((p, _)) => {
             let t = read(p, "--target")?;
+            plausible(&t.positions, "--target", p)?;
             if t.positions.len() != rest.positions.len() {
                 return Err(ExperimentError::Input(format!(
                     "--target has {} vertices but --rest has {nv}",
@@ -113,19 +117,75 @@ fn write_outputs(
     grad: Option<&[f64]>,
     stats: &Value,
 ) -> Result<()> {
+    if let Some(k) = r_star.iter().position(|v| !v.is_finite()) {
+        return Err(ExperimentError::Input(format!(
+            "the solve returned a non-finite position (vertex {}); nothing written",
+            k / 3
+        )));
+    }
     let mut out = l.input.clone();
     out.positions = r_star.to_vec();
-    write_obj(&f.out, &out).map_err(|e| ExperimentError::io(&f.out, e))?;
+    // every output to a temporary name first, renamed together at the end: a failure on the
+    // way leaves the old files (or none) instead of a partial set; `-` is standard output
+    let mut staged = Staged::new();
+    let mut stdout = Vec::new();
+    let mut put = |p: &Path, bytes: &[u8]| -> Result<()> {
+        if p == Path::new("-") {
+            stdout.extend_from_slice(bytes);
+            return Ok(());
+        }
+        staged.add(p, bytes).map_err(|e| ExperimentError::io(p, e))
+    };
+    put(&f.out, obj_string(&out).as_bytes())?;
     if let (Some((_, p)), Some(g)) = (&f.gradient, grad) {
         let mut s = String::with_capacity(g.len() * 24);
         for v in g.chunks_exact(3) {
             let _ = writeln!(s, "{} {} {}", v[0], v[1], v[2]);
         }
-        write_text(p, &s)?;
+        put(p, s.as_bytes())?;
     }
     if let Some(p) = &f.stats_json {
         let text = serde_json::to_string_pretty(stats).map_err(|e| ExperimentError::io(p, e))?;
-        write_text(p, &text)?;
+        put(p, text.as_bytes())?;
+    }
+    staged
+        .commit()
+        .map_err(|e| ExperimentError::Input(e.to_string()))?;
+    if !stdout.is_empty() {
+        use std::io::Write;
+        std::io::stdout()
+            .write_all(&stdout)
+            .map_err(|e| ExperimentError::io(Path::new("-"), e))?;
+    }
+    Ok(())
+}
+
+/// Checks that the outputs of a postprocess can be written (regular files or new paths, or
+/// `-`) before anything is solved.
+fn check_outputs(f: &Files) -> Result<()> {
+    let grad = f.gradient.as_ref().map(|g| g.1.as_path());
+    for p in std::iter::once(f.out.as_path())
+        .chain(grad)
+        .chain(f.stats_json.as_deref())
+    {
+        if p != Path::new("-") {
+            coerce_mesh::files::check_output(p)
+                .map_err(|e| ExperimentError::Input(e.to_string()))?;
+        }
+    }
+    Ok(())
+}
+
+/// Checks that every coordinate of a mesh read as `what` is at most
+/// [`MAX_REST_COORDINATE`] in magnitude.
+fn plausible(x: &[f64], what: &str, path: &Path) -> Result<()> {
+    if let Some(k) = x.iter().position(|v| v.abs() > MAX_REST_COORDINATE) {
+        return Err(ExperimentError::Input(format!(
+            "{what} {}: vertex {} has coordinate {}, beyond ±{MAX_REST_COORDINATE:e} m (meshes are in metres)",
+            path.display(),
+            k / 3,
+            x[k]
+        )));
     }
     Ok(())
 }
@@ -214,6 +274,7 @@ fn start_positions(init: Option<&Path>, input: &ObjData) -> Result<Vec<f64>> {
         return Ok(input.positions.clone());
     };
     let m = read(p, "--init")?;
+    plausible(&m.positions, "--init", p)?;
     if m.positions.len() != input.positions.len() || m.faces != input.faces {
         return Err(ExperimentError::Input(format!(
             "--init has {} vertices and {} triangles, --input {} and {} (the faces must be the same)",

@@ -51,7 +51,14 @@ pub fn train_into(
     progress: &dyn Progress,
 ) -> Result<Trainer> {
     let mut t = Trainer::new(cfg, ds.clone())?;
-    write_run_data(dir, data_dir)?;
+    let _lock = coerce_mesh::files::FolderLock::acquire(dir, "train", "coerce train")?;
+    Trainer::recover_interrupted_save(dir)?;
+    if !Trainer::has_checkpoint(dir) && run_started(dir) {
+        return Err(ExperimentError::Input(format!(
+            "{} holds a run without its checkpoint (checkpoint/state.json missing): resuming is impossible, and starting anew would replace its best weights and log; pass --restart to start over, or use a new --out",
+            dir.display()
+        )));
+    }
     if Trainer::has_checkpoint(dir) {
         t.resume(dir, Checkpoint::Latest)?;
         progress.note(&format!(
@@ -73,6 +80,7 @@ pub fn train_into(
             }
         }
     }
+    write_run_data(dir, data_dir)?;
     let mut epoch = t.state.epoch;
     t.fit(dir, on_epoch, &mut |done, total| {
         if done == 1 {
@@ -83,6 +91,42 @@ pub fn train_into(
     progress.finish();
     t.resume(dir, Checkpoint::Best)?;
     Ok(t)
+}
+
+/// The files of a run folder that a start from scratch would replace.
+const RUN_FILES: [&str; 6] = [
+    "checkpoint",
+    "best",
+    "log.jsonl",
+    "config.json",
+    "normalization.json",
+    "data.json",
+];
+
+/// Whether `dir` holds anything of a run (a checkpoint, best weights, a log, a configuration).
+pub fn run_started(dir: &Path) -> bool {
+    RUN_FILES[..4].iter().any(|f| dir.join(f).exists())
+}
+
+/// Removes a run's files from `dir` (`coerce train --restart`): its checkpoint, best weights,
+/// log, configuration and data record; other files stay. Takes the folder's lock.
+pub fn clear_run(dir: &Path) -> Result<()> {
+    if !dir.exists() {
+        return Ok(());
+    }
+    let _lock = coerce_mesh::files::FolderLock::acquire(dir, "train", "coerce train")?;
+    for f in RUN_FILES {
+        let p = dir.join(f);
+        let r = if p.is_dir() {
+            std::fs::remove_dir_all(&p)
+        } else if p.exists() {
+            std::fs::remove_file(&p)
+        } else {
+            Ok(())
+        };
+        r.map_err(|e| ExperimentError::io(&p, e))?;
+    }
+    Ok(())
 }
 
 /// The best weights of the run folder `run`, which must have the network shape of `like`.
@@ -103,6 +147,7 @@ fn best_weights_of(run: &Path, like: &Trainer) -> Result<Trainer> {
 /// for fewer epochs than `cfg` asks).
 pub fn load_finished(cfg: TrainConfig, ds: &Arc<DataSet>, dir: &Path) -> Result<Result<Trainer>> {
     let mut t = Trainer::new(cfg, ds.clone())?;
+    Trainer::recover_interrupted_save(dir)?;
     if !Trainer::has_checkpoint(dir) {
         return Ok(Err(ExperimentError::Input(format!(
             "no run in {}",
@@ -174,6 +219,7 @@ pub fn predict(
         PoseSource::Neutral => Pose::neutral(body.skeleton()),
     };
     body.skeleton().check(&pose)?;
+    body.skeleton().check_limits(&pose)?;
     let drape_path = run_data(run)?.join("mesh/drape.npy");
     let (_, drape) = npy::read_f64(&drape_path).map_err(|e| ExperimentError::io(&drape_path, e))?;
     let outfit = Outfit::bind(&body, drape)?;
@@ -196,5 +242,11 @@ pub fn predict(
                 .apply(&r_hat, &t.mu())?
         }
     };
+    if let Some(k) = x.iter().position(|v| !v.is_finite()) {
+        return Err(ExperimentError::Input(format!(
+            "the prediction is not finite (vertex {}): the run's best weights hold non-finite values",
+            k / 3
+        )));
+    }
     Ok(g.obj_data(&x))
 }

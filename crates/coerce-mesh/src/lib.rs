@@ -9,6 +9,7 @@
 //! (`x0, y0, z0, x1, …`), in metres.
 
 pub mod error;
+pub mod files;
 pub mod garment;
 pub mod mesh;
 pub mod npy;

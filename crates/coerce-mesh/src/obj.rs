@@ -31,18 +31,26 @@ impl ObjData {
     }
 }
 
-/// Reads an OBJ file.
+/// Reads a triangle mesh: an OBJ file, or an ASCII PLY file (told by its first line,
+/// whatever its name; [`crate::ply::parse_ply`]).
 pub fn read_obj(path: impl AsRef<Path>) -> Result<ObjData> {
     let p = path.as_ref();
     let text = std::fs::read_to_string(p).map_err(|e| MeshError::Io {
         path: p.display().to_string(),
         source: e,
     })?;
-    parse_obj(&text, &p.display().to_string())
+    let name = p.display().to_string();
+    let body = text.strip_prefix('\u{feff}').unwrap_or(&text);
+    if body.lines().next().map(str::trim) == Some("ply") {
+        return crate::ply::parse_ply(body, &name);
+    }
+    parse_obj(&text, &name)
 }
 
-/// Parses OBJ text; `name` is used in error messages.
+/// Parses OBJ text; `name` is used in error messages. A byte-order mark at the start is
+/// skipped.
 pub fn parse_obj(text: &str, name: &str) -> Result<ObjData> {
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     let mut p = Parser {
         name,
         d: ObjData::default(),
@@ -135,6 +143,13 @@ impl Parser<'_> {
                     }
                 };
                 self.group = Some(idx);
+            }
+            t if !t.chars().all(|c| c.is_ascii_graphic()) => {
+                let msg = format!(
+                    "statement `{}` holds invisible or non-ASCII characters (a byte-order mark inside the file?)",
+                    t.escape_unicode()
+                );
+                return Err(self.err(ln, msg));
             }
             _ => {}
         }
@@ -294,20 +309,4 @@ pub fn write_mesh_obj(
     write_obj(path, &d)
 }
 
-/// Writes `bytes` to `path` atomically: a temporary file in the same folder, then a rename.
-pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
-    let io = |e| MeshError::Io {
-        path: path.display().to_string(),
-        source: e,
-    };
-    if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
-        std::fs::create_dir_all(dir).map_err(io)?;
-    }
-    let fname = path
-        .file_name()
-        .map(|f| f.to_string_lossy().to_string())
-        .unwrap_or_default();
-    let tmp = path.with_file_name(format!(".{fname}.tmp{}", std::process::id()));
-    std::fs::write(&tmp, bytes).map_err(io)?;
-    std::fs::rename(&tmp, path).map_err(io)
-}
+pub use crate::files::write_atomic;

@@ -41,8 +41,17 @@ pub struct Topology {
 }
 
 impl Topology {
-    /// Derives the topology of `faces` over `n_vertices` vertices.
+    /// Derives the topology of `faces` over `n_vertices` vertices. Two faces over the same
+    /// three vertices (in either orientation) are an error: the layers' springs need one face
+    /// per triangle.
     pub fn new(n_vertices: usize, faces: &[[usize; 3]]) -> Result<Self> {
+        no_repeated_faces(faces)?;
+        Topology::build(n_vertices, faces)
+    }
+
+    /// [`Topology::new`] that also takes repeated faces (for [`crate::validate()`], which
+    /// reports them).
+    pub(crate) fn build(n_vertices: usize, faces: &[[usize; 3]]) -> Result<Self> {
         if n_vertices == 0 || faces.is_empty() {
             return Err(MeshError::Empty(format!(
                 "{n_vertices} vertices, {} faces",
@@ -135,6 +144,23 @@ fn unique_edges(n_vertices: usize, faces: &[[usize; 3]]) -> Result<(Vec<[usize; 
         map.insert(*e, i);
     }
     Ok((edges, map))
+}
+
+/// An error for two faces over the same three vertices, in either orientation (a duplicated
+/// face, or a double-sided sheet): their hinge would join a vertex to itself, and the two
+/// copies would carry every spring twice.
+fn no_repeated_faces(faces: &[[usize; 3]]) -> Result<()> {
+    let mut seen: HashMap<[usize; 3], usize> = HashMap::with_capacity(faces.len());
+    for (f, t) in faces.iter().enumerate() {
+        let mut key = *t;
+        key.sort_unstable();
+        if let Some(g) = seen.insert(key, f) {
+            return Err(MeshError::Degenerate(format!(
+                "faces {g} and {f} have the same three vertices {key:?} (a repeated face or a double-sided sheet); keep one of them"
+            )));
+        }
+    }
+    Ok(())
 }
 
 /// One hinge per edge with exactly two faces.

@@ -42,7 +42,7 @@ impl std::fmt::Display for ValidationReport {
 /// Checks a mesh for zero-area faces, non-manifold edges, duplicate faces and isolated vertices.
 pub fn validate(mesh: &TriMesh) -> ValidationReport {
     let mut r = ValidationReport::default();
-    let topo = match Topology::new(mesh.n_vertices(), &mesh.faces) {
+    let topo = match Topology::build(mesh.n_vertices(), &mesh.faces) {
         Ok(t) => t,
         Err(_) => return r,
     };

@@ -206,3 +206,67 @@ fn ply_has_vertices_colours_and_faces() {
     assert_eq!(body[4], "3 0 1 2");
     assert!(coerce_mesh::ply::write_ply(&p, &m.positions, &m.faces, &colors[..2]).is_err());
 }
+
+#[test]
+fn repeated_face_in_either_orientation_is_an_error() {
+    let x = [0., 0., 0., 1., 0., 0., 0., 1., 0., 1., 1., 0.];
+    // the same triangle twice, reversed (a double-sided sheet), and rotated
+    for second in [[2, 1, 0], [1, 2, 0], [0, 1, 2]] {
+        let faces = [[0, 1, 2], [1, 3, 2], second];
+        let e = RestState::from_mesh(&x, &faces, 0.1)
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("faces 0 and 2") && e.contains("same three vertices"),
+            "{e}"
+        );
+    }
+}
+
+#[test]
+fn byte_order_mark_before_the_first_vertex_is_skipped() {
+    let d = parse_obj("\u{feff}v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", "bom.obj").unwrap();
+    assert_eq!(d.positions.len(), 9);
+    // one inside the file names its line instead of dropping the vertex
+    let (l, m) = parse_err("v 0 0 0\n\u{feff}v 1 0 0\nv 0 1 0\nf 1 2 3\n");
+    assert_eq!(l, 2);
+    assert!(m.contains("byte-order mark"), "{m}");
+}
+
+#[test]
+fn ascii_ply_reads_as_a_mesh_and_binary_ply_says_so() {
+    let d = std::env::temp_dir().join(format!("coerce-ply-{}", std::process::id()));
+    std::fs::create_dir_all(&d).unwrap();
+    let x = [0., 0., 0., 1., 0., 0., 1., 1., 0., 0., 1., 0.25];
+    let faces = [[0, 1, 2], [0, 2, 3]];
+    let p = d.join("quad.ply");
+    coerce_mesh::ply::write_ply(&p, &x, &faces, &[[255, 0, 0]; 4]).unwrap();
+    let m = coerce_mesh::obj::read_obj(&p).unwrap();
+    assert_eq!(m.positions, x.to_vec());
+    assert_eq!(m.faces, faces.to_vec());
+    // a quad face is fanned into two triangles
+    let q = coerce_mesh::ply::parse_ply(
+        "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n",
+        "q.ply",
+    )
+    .unwrap();
+    assert_eq!(q.faces, faces.to_vec());
+    let b = d.join("binary.ply");
+    std::fs::write(
+        &b,
+        "ply\nformat binary_little_endian 1.0\nelement vertex 0\nend_header\n",
+    )
+    .unwrap();
+    let e = coerce_mesh::obj::read_obj(&b).unwrap_err().to_string();
+    assert!(e.contains("binary_little_endian PLY is not read"), "{e}");
+    let _ = std::fs::remove_dir_all(d);
+}
+
+#[test]
+fn rest_coordinates_near_1e300_name_the_vertex_and_the_units() {
+    let x = [0., 0., 0., 1e300, 0., 0., 0., 1., 0.];
+    let e = RestState::from_mesh(&x, &[[0, 1, 2]], 0.1)
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("vertex 1") && e.contains("metres"), "{e}");
+}

@@ -38,6 +38,18 @@ pub enum NetError {
     /// Bad configuration or input.
     #[error("{0}")]
     Input(String),
+    /// Training produced a non-finite loss or validation score; nothing of that epoch was
+    /// saved.
+    #[error("training stopped: {0}")]
+    NonFinite(String),
+    /// A run folder's checkpoint is missing, corrupt, inconsistent or of another run.
+    #[error("{path}: {msg}")]
+    Checkpoint {
+        /// The run folder or file.
+        path: String,
+        /// What is wrong, and what to do.
+        msg: String,
+    },
 }
 
 /// Result type of this crate.

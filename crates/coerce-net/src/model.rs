@@ -31,6 +31,22 @@ impl NetConfig {
     }
 }
 
+/// Gives a module's parameters the ids 1, 2, 3, … in visiting order, in place of burn's
+/// random ones: the ids are saved with the weights (and key the optimizer's state), so with
+/// them the same seed writes the same checkpoint bytes, in one process or resumed in another.
+struct NumberParams(u64);
+
+impl burn::module::ModuleMapper for NumberParams {
+    fn map_float<const D: usize>(
+        &mut self,
+        param: burn::module::Param<Tensor<D>>,
+    ) -> burn::module::Param<Tensor<D>> {
+        let (_, value, mapper) = param.consume();
+        self.0 += 1;
+        burn::module::Param::from_mapped_value(burn::module::ParamId::from(self.0), value, mapper)
+    }
+}
+
 /// The network.
 #[derive(Module, Debug)]
 pub struct ClothNet {
@@ -58,7 +74,7 @@ impl ClothNet {
             );
             c = next;
         }
-        ClothNet {
+        let net = ClothNet {
             fc1: LinearConfig::new(cfg.dofs, cfg.hidden).init(device),
             fc2: LinearConfig::new(cfg.hidden, cfg.base_channels * 16).init(device),
             ups,
@@ -68,7 +84,8 @@ impl ClothNet {
             base: cfg.base_channels,
             panels: cfg.panels,
             resolution: cfg.resolution,
-        }
+        };
+        net.map(&mut NumberParams(0))
     }
 
     /// Panel images `[B, 3·P, R, R]` (channel `3p + c` is component `c` of panel `p`).

@@ -14,6 +14,20 @@ pub enum Data {
     Merge(MergeArgs),
     /// Percentiles of penetration, stretch, settle time and self-collisions, with renders.
     Stats(StatsArgs),
+    /// Check every per-sample record and the merged arrays (exit status 1 when anything is
+    /// wrong; `coerce data generate` with the same options makes rejected samples again).
+    Verify(VerifyArgs),
+}
+
+/// Arguments of `coerce data verify`.
+#[derive(clap::Args)]
+pub struct VerifyArgs {
+    /// The data folder.
+    #[arg(long)]
+    data: PathBuf,
+    /// Print the findings as JSON.
+    #[arg(long)]
+    json: bool,
 }
 
 /// Arguments of `coerce data generate`.
@@ -88,6 +102,7 @@ pub fn run(d: Data) -> anyhow::Result<()> {
             println!("merged {}", a.out.display());
             Ok(())
         }
+        Data::Verify(a) => verify(a),
         Data::Stats(a) => {
             let out = a.out.unwrap_or_else(|| a.data.join("stats"));
             let md = coerce_experiments::data_stats::write(&a.data, &out, a.renders)?;
@@ -150,5 +165,39 @@ fn generate(a: GenArgs) -> anyhow::Result<()> {
             a.out.display()
         );
     }
+    Ok(())
+}
+
+fn verify(a: VerifyArgs) -> anyhow::Result<()> {
+    let rep = data::verify(&a.data)?;
+    if a.json {
+        println!("{}", serde_json::to_string_pretty(&rep)?);
+    } else {
+        println!(
+            "{}: {} per-sample records good, {} missing, {} rejected",
+            a.data.display(),
+            rep.records_ok,
+            rep.records_missing,
+            rep.records_bad.len()
+        );
+        for b in rep.records_bad.iter().take(10) {
+            println!("  rejected: {b}");
+        }
+        match &rep.merged_error {
+            None => println!(
+                "merged arrays: load; d_local agrees to {:.1e} m; {} samples differ from their record",
+                rep.max_d_local_mismatch,
+                rep.merged_differs.len()
+            ),
+            Some(e) => println!("merged arrays: {e}"),
+        }
+    }
+    if !rep.ok() {
+        anyhow::bail!(
+            "{} is not a complete, consistent data set; `coerce data generate` with its options makes rejected samples again and merges",
+            a.data.display()
+        );
+    }
+    println!("ok");
     Ok(())
 }

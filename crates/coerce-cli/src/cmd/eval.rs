@@ -4,7 +4,7 @@
 
 use super::Terminal;
 use coerce_experiments::evaluate::{csv, eval_markdown, evaluate_splits, run_mu, Output};
-use coerce_experiments::files::{write_json, write_text};
+use coerce_experiments::files::write_together;
 use coerce_experiments::runs::load_run;
 use std::path::PathBuf;
 
@@ -57,9 +57,13 @@ pub fn run(a: Args) -> anyhow::Result<()> {
     let rows = evaluate_splits(&t, &mu, &outputs, &splits, &Terminal::default())?;
     let out = a.out.unwrap_or_else(|| a.run.clone());
     let md = eval_markdown(&a.run, &t, &mu, &rows);
-    write_text(&out.join("eval.md"), &md)?;
-    write_text(&out.join("eval.csv"), &csv(&rows))?;
-    write_json(&out.join("eval.json"), &rows)?;
+    let json = serde_json::to_string_pretty(&rows)?;
+    let (pm, pc, pj) = (
+        out.join("eval.md"),
+        out.join("eval.csv"),
+        out.join("eval.json"),
+    );
+    write_together(&[(&pm, &md), (&pc, &csv(&rows)), (&pj, &json)])?;
     print!("{md}");
     println!("wrote {}/eval.{{md,csv,json}}", out.display());
     Ok(())

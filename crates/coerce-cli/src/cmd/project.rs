@@ -104,6 +104,14 @@ impl Io {
 
 /// Runs the command.
 pub fn run(p: Project) -> anyhow::Result<()> {
+    let io = match &p {
+        Project::Inextensible { io, .. } | Project::Quasistatic { io, .. } => io,
+    };
+    let dash = std::path::Path::new("-");
+    // an output on standard output: the summary line goes to standard error
+    let to_stdout = io.out == dash
+        || io.grad_out.as_deref() == Some(dash)
+        || io.stats_json.as_deref() == Some(dash);
     let line = match p {
         Project::Inextensible {
             io,
@@ -138,6 +146,10 @@ pub fn run(p: Project) -> anyhow::Result<()> {
             project::quasistatic(&io.files(), params, mu, init.as_deref())?
         }
     };
-    println!("{line}");
+    if to_stdout {
+        eprintln!("{line}");
+    } else {
+        println!("{line}");
+    }
     Ok(())
 }

@@ -3,7 +3,8 @@
 use super::Terminal;
 use anyhow::{bail, Context};
 use coerce_experiments::runs::{
-    epoch_line, load_run, predict as predict_pose, train_into, Init, PoseSource, Postprocess,
+    clear_run, epoch_line, load_run, predict as predict_pose, train_into, Init, PoseSource,
+    Postprocess,
 };
 use coerce_net::train::{Mode, MuLearning, TrainConfig};
 use coerce_physics::quasistatic::LinearSolver;
@@ -32,6 +33,10 @@ pub struct TrainArgs {
     /// Run folder (resumed if it holds a checkpoint).
     #[arg(long)]
     out: PathBuf,
+    /// Start over: remove the run folder's checkpoint, best weights, log and configuration
+    /// first (without it, a folder holding a run that cannot be resumed is refused).
+    #[arg(long)]
+    restart: bool,
     /// Epochs.
     #[arg(long, default_value_t = 50)]
     epochs: usize,
@@ -105,7 +110,11 @@ pub fn train(a: TrainArgs) -> anyhow::Result<()> {
         ..TrainConfig::default()
     };
     cfg.net.resolution = a.resolution;
+    cfg.validate()?;
     let ds = DataSet::load(&a.data).with_context(|| format!("loading {}", a.data.display()))?;
+    if a.restart {
+        clear_run(&a.out)?;
+    }
     let init = match &a.init_from {
         Some(run) => Init::BestOf(run),
         None => Init::Fresh,

@@ -2,7 +2,7 @@
 //! training state, warm starts) and `best/` (the best weights), each written beside the old
 //! one and swapped in by renames; and resuming from them.
 
-use super::{io, TrainConfig, Trainer};
+use super::{io, TrainConfig, TrainState, Trainer};
 use crate::prior::WarmStarts;
 use crate::{NetError, Result};
 use burn::module::Module;
@@ -80,6 +80,7 @@ impl Trainer {
             self.warm_train.write(&tmp.join("warm_train.bin"))?;
             self.warm_val.write(&tmp.join("warm_val.bin"))?;
         }
+        Manifest::of(&tmp, self.data.fingerprint())?.write(&tmp)?;
         let fin = dir.join(name);
         let old = dir.join(format!(".{name}.old"));
         let _ = std::fs::remove_dir_all(&old);
@@ -117,6 +118,16 @@ impl Trainer {
             )));
         }
         let c = dir.join(which.folder());
+        if !c.join("state.json").exists() {
+            return Err(NetError::Checkpoint {
+                path: c.display().to_string(),
+                msg: "no saved state (state.json) here".into(),
+            });
+        }
+        let fp = self.data.fingerprint();
+        Manifest::check(&c, latest.then_some(fp.as_str()))?;
+        let state: TrainState = read_json(&c.join("state.json"))?;
+        state.check(self.state.log_mu.len(), which == Checkpoint::Best, &c)?;
         let rec = ModuleRecord::load(c.join("model.bpk")).map_err(|e| io(&c, format!("{e:?}")))?;
         self.model = self
             .model
@@ -129,7 +140,7 @@ impl Trainer {
             self.optim =
                 std::mem::replace(&mut self.optim, AdamConfig::new().init()).load_record(o);
         }
-        self.state = read_json(&c.join("state.json"))?;
+        self.state = state;
         if latest && self.keeps_warm_starts() {
             self.read_warm_starts(&c)?;
         }
@@ -158,9 +169,88 @@ impl Trainer {
         self.cfg.warm_start && self.prior.takes_warm_starts()
     }
 
+    /// Completes a save that a crash interrupted between its two renames (the old folder moved
+    /// aside, the new one not yet in place): the old folder is put back, and resuming redoes
+    /// the epoch it was saving. Nothing happens when no save was interrupted.
+    pub fn recover_interrupted_save(dir: &Path) -> Result<()> {
+        for which in [Checkpoint::Latest, Checkpoint::Best] {
+            let name = which.folder();
+            let (fin, old) = (dir.join(name), dir.join(format!(".{name}.old")));
+            if !fin.exists() && old.join("state.json").exists() {
+                std::fs::rename(&old, &fin).map_err(|e| io(&fin, e))?;
+            }
+        }
+        Ok(())
+    }
+
     /// Whether `dir` holds a checkpoint to resume from.
     pub fn has_checkpoint(dir: &Path) -> bool {
         dir.join("checkpoint/state.json").exists()
+    }
+}
+
+/// `manifest.json` of a saved folder: the SHA-256 of every other file in it and the
+/// fingerprint of the data set it was trained on. Resuming checks both, so a corrupted file,
+/// a file copied in from another run or another `--data` is refused instead of loaded.
+#[derive(Debug, Serialize, Deserialize, PartialEq)]
+struct Manifest {
+    /// The data set's fingerprint ([`coerce_sim::data::DataSet::fingerprint`]).
+    data: String,
+    /// File name → SHA-256 (hex).
+    files: std::collections::BTreeMap<String, String>,
+}
+
+impl Manifest {
+    /// The manifest of the files now in folder `c`.
+    fn of(c: &Path, data: String) -> Result<Manifest> {
+        let mut files = std::collections::BTreeMap::new();
+        for e in std::fs::read_dir(c).map_err(|e| io(c, e))? {
+            let e = e.map_err(|e| io(c, e))?;
+            let name = e.file_name().to_string_lossy().to_string();
+            if name == "manifest.json" || name.starts_with('.') {
+                continue;
+            }
+            let sha = coerce_mesh::files::sha256_file(&e.path()).map_err(|e| io(c, e))?;
+            files.insert(name, sha);
+        }
+        Ok(Manifest { data, files })
+    }
+
+    fn write(&self, c: &Path) -> Result<()> {
+        write_json(&c.join("manifest.json"), self)
+    }
+
+    /// Checks folder `c` against its manifest, and with `data` the data set it was trained on
+    /// (folders saved before manifests have none and are taken as they are).
+    fn check(c: &Path, data: Option<&str>) -> Result<()> {
+        let mp = c.join("manifest.json");
+        if !mp.exists() {
+            return Ok(());
+        }
+        let bad = |msg: String| NetError::Checkpoint {
+            path: c.display().to_string(),
+            msg,
+        };
+        let saved: Manifest = read_json(&mp)?;
+        if let Some(data) = data.filter(|d| *d != saved.data) {
+            return Err(bad(format!(
+                "trained on another data set (fingerprint {} here, {data} given); use the run's own --data, or a new --out",
+                saved.data
+            )));
+        }
+        let now = Manifest::of(c, String::new())?;
+        for (name, sha) in &saved.files {
+            match now.files.get(name) {
+                None => return Err(bad(format!("{name} is missing"))),
+                Some(s) if s != sha => {
+                    return Err(bad(format!(
+                        "{name} is not the file saved with this checkpoint (corrupted or replaced); start over with --restart or restore it"
+                    )))
+                }
+                _ => {}
+            }
+        }
+        Ok(())
     }
 }
 

@@ -130,10 +130,40 @@ impl TrainConfig {
                 "resolution {r} must be a power of two ≥ 8"
             )));
         }
-        if self.batch_size == 0 || !(self.lr >= 0.0) || !(self.mu > 0.0) {
-            return Err(NetError::Input(
-                "batch size, learning rate and μ must be positive".into(),
-            ));
+        if self.batch_size == 0 {
+            return Err(NetError::Input("the batch size must be at least 1".into()));
+        }
+        // (name, value, whether 0 is allowed): every float of a run is finite, and so is
+        // everything written into config.json
+        for (name, v, zero_ok) in [
+            ("learning rate (--lr)", self.lr, true),
+            ("μ (--mu)", self.mu, false),
+            ("learning rate of log μ (--mu-lr)", self.mu_lr, true),
+            ("strain limit ε (--eps)", self.eps, true),
+            (
+                "image-loss weight (--image-loss)",
+                self.image_loss_weight,
+                true,
+            ),
+            (
+                "normal-loss weight (--normal-loss)",
+                self.normal_loss_weight,
+                true,
+            ),
+        ] {
+            let ok = v.is_finite() && (v > 0.0 || (zero_ok && v == 0.0));
+            if !ok {
+                let want = if zero_ok { "≥ 0" } else { "> 0" };
+                return Err(NetError::Input(format!(
+                    "the {name} must be a finite number {want}, got {v}"
+                )));
+            }
+        }
+        if self.mu.ln().abs() > 50.0 {
+            return Err(NetError::Input(format!(
+                "μ = {} is outside the range the layers can use (e^±50)",
+                self.mu
+            )));
         }
         Ok(())
     }

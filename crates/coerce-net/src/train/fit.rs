@@ -100,9 +100,20 @@ impl Trainer {
         if count == 0 {
             return Err(NetError::Input("no training samples".into()));
         }
+        if self.data.splits[1].len == 0 {
+            return Err(NetError::Input(
+                "the data set has no validation samples: training keeps the weights of the best validation epoch (generate it with --val 1 or more)".into(),
+            ));
+        }
         while self.state.epoch < self.cfg.epochs {
             let log = self.epoch(count, batch)?;
-            let better = !(log.val_sqrt_mse_mm >= self.state.best_val);
+            if !log.val_sqrt_mse_mm.is_finite() {
+                return Err(NetError::NonFinite(format!(
+                    "epoch {}: the validation SqrtMSE is {} (weights or data not finite; the last checkpoint is kept)",
+                    log.epoch, log.val_sqrt_mse_mm
+                )));
+            }
+            let better = log.val_sqrt_mse_mm < self.state.best_val;
             if better {
                 self.state.best_val = log.val_sqrt_mse_mm;
                 self.state.best_epoch = self.state.epoch;
@@ -134,6 +145,14 @@ impl Trainer {
         let (mut loss, mut phys, mut steps) = (0.0, 0.0, 0);
         for (k, bidx) in batches.iter().enumerate() {
             let (l, p) = self.step(bidx)?;
+            if !l.is_finite() {
+                return Err(NetError::NonFinite(format!(
+                    "epoch {}, batch {}: the training loss is {l} (learning rate {} too large, or absurd values in the data set: `coerce data verify`); the last checkpoint is kept",
+                    self.state.epoch + 1,
+                    k + 1,
+                    self.cfg.lr
+                )));
+            }
             loss += l * bidx.len() as f64;
             phys += p;
             steps += bidx.len();

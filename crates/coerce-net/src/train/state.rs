@@ -20,6 +20,53 @@ pub struct TrainState {
     pub mu_adam: MuAdam,
 }
 
+impl TrainState {
+    /// Checks a saved state against the run that loads it: `n_mu` values of log μ (one, or
+    /// one per vertex), all finite, μ's optimizer of the same length, a best validation score
+    /// that is finite once an epoch is done (a `best/` state always has one). `at` names the
+    /// folder in the error.
+    pub fn check(&self, n_mu: usize, best: bool, at: &std::path::Path) -> crate::Result<()> {
+        let bad = |msg: String| crate::NetError::Checkpoint {
+            path: at.display().to_string(),
+            msg: format!("state.json: {msg}"),
+        };
+        if self.log_mu.len() != n_mu {
+            return Err(bad(format!(
+                "{} values of log μ, the run has {n_mu}",
+                self.log_mu.len()
+            )));
+        }
+        if self.mu_adam.m.len() != n_mu || self.mu_adam.v.len() != n_mu {
+            return Err(bad(format!(
+                "the optimizer of log μ holds {} and {} moments for {n_mu} values",
+                self.mu_adam.m.len(),
+                self.mu_adam.v.len()
+            )));
+        }
+        let finite = |v: &[f64]| v.iter().all(|x| x.is_finite());
+        if !finite(&self.log_mu) || !finite(&self.mu_adam.m) || !finite(&self.mu_adam.v) {
+            return Err(bad("log μ or its optimizer is not finite".into()));
+        }
+        if self.mu_adam.v.iter().any(|&v| v < 0.0) {
+            return Err(bad("negative second moment of log μ".into()));
+        }
+        let scored = self.epoch > 0 || best;
+        if (scored && !self.best_val.is_finite()) || self.best_val.is_nan() || self.best_val < 0.0 {
+            return Err(bad(format!(
+                "best validation SqrtMSE {} after {} epochs",
+                self.best_val, self.epoch
+            )));
+        }
+        if self.best_epoch > self.epoch || (scored && self.best_epoch == 0) {
+            return Err(bad(format!(
+                "best epoch {} of {} epochs",
+                self.best_epoch, self.epoch
+            )));
+        }
+        Ok(())
+    }
+}
+
 /// One line of the log (`log.jsonl`).
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct EpochLog {

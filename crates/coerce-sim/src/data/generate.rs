@@ -63,6 +63,12 @@ pub fn generate(
         return Err(SimError::Input(format!("shard {shard} of {shards}")));
     }
     let t = std::time::Instant::now();
+    let _lock = coerce_mesh::files::FolderLock::acquire(
+        dir,
+        &format!("generate-{shard}-of-{shards}"),
+        &format!("coerce data generate, shard {shard} of {shards}"),
+    )
+    .map_err(|e| SimError::Input(e.to_string()))?;
     let scene = scene(dir, spec)?;
     write_mesh(dir, spec, &scene)?;
     let n = scene.garment.n_vertices;
@@ -76,7 +82,7 @@ pub fn generate(
             }
             match read_record(dir, split, i, n, dofs) {
                 Ok(Some(_)) => skipped += 1,
-                // absent, truncated or corrupt: (re)simulate
+                // absent, truncated or corrupt (see `read_record`): (re)simulate
                 _ => todo.push((split, i)),
             }
         }

@@ -1,6 +1,6 @@
 //! Loading a merged data set, every array checked.
 
-use super::record::SampleRecord;
+use super::record::{SampleRecord, MAX_COORDINATE};
 use super::spec::{read_meta, Meta};
 use super::{io_err, npy, SplitName};
 use crate::{Result, SimError};
@@ -42,6 +42,24 @@ pub struct DataSet {
     pub masses: Vec<f64>,
     /// Train, val, test (in [`SplitName::ALL`] order).
     pub splits: [Split; 3],
+}
+
+/// A float array of shape `want`, every value finite and at most `limit` in magnitude (an
+/// error names the file and the first bad sample, the array's first axis).
+fn bounded(p: &Path, want: &[usize], limit: f64) -> Result<Vec<f64>> {
+    let v = floats(p, want)?;
+    let per = want[1..].iter().product::<usize>().max(1);
+    if let Some(k) = v.iter().position(|x| x.abs() > limit) {
+        return Err(io_err(
+            p,
+            format!(
+                "implausible value {} in sample (row) {} (beyond ±{limit}): corrupted?",
+                v[k],
+                k / per
+            ),
+        ));
+    }
+    Ok(v)
 }
 
 /// A float array of shape `want`, every value finite (an error names the file and the first
@@ -94,8 +112,12 @@ impl DataSet {
             .into_iter()
             .map(|p| p.max(0) as usize)
             .collect();
-        let rest_positions = floats(&m.join("rest_positions.npy"), &[n, 3])?;
-        let masses = floats(&m.join("masses.npy"), &[n])?;
+        let rest_positions = bounded(&m.join("rest_positions.npy"), &[n, 3], MAX_COORDINATE)?;
+        let mp = m.join("masses.npy");
+        let masses = bounded(&mp, &[n], MAX_COORDINATE)?;
+        if let Some(k) = masses.iter().position(|&w| !(w > 0.0)) {
+            return Err(io_err(&mp, format!("vertex {k} has mass {}", masses[k])));
+        }
         Ok(DataSet {
             splits: [
                 load_split(dir, &meta, SplitName::Train)?,
@@ -109,6 +131,13 @@ impl DataSet {
             rest_positions,
             masses,
         })
+    }
+
+    /// A fingerprint of what the data set is ([`super::fingerprint`] of its `meta.json`
+    /// content: garment, body, counts, seed, simulator): a run's checkpoint records it, and a
+    /// resume on another data set is refused.
+    pub fn fingerprint(&self) -> String {
+        super::fingerprint(&serde_json::to_string(&self.meta).unwrap_or_default())
     }
 
     /// The split `name`.
@@ -137,13 +166,25 @@ fn load_split(dir: &Path, meta: &Meta, split: SplitName) -> Result<Split> {
             format!("{} lines for {c} samples", stats.len()),
         ));
     }
+    if let Some(k) = (0..c).find(|&k| stats[k].split != split || stats[k].index != k) {
+        return Err(io_err(
+            &sp,
+            format!(
+                "line {} is {} sample {}",
+                k + 1,
+                stats[k].split,
+                stats[k].index
+            ),
+        ));
+    }
+    let pos = |f: &str| bounded(&d.join(f), &[c, n, 3], MAX_COORDINATE);
     Ok(Split {
         len: c,
-        theta: floats(&d.join("theta.npy"), &[c, dofs])?,
-        r_t: floats(&d.join("r_T.npy"), &[c, n, 3])?,
-        r_tilde: floats(&d.join("r_tilde.npy"), &[c, n, 3])?,
-        frames: floats(&d.join("frames.npy"), &[c, n, 3, 3])?,
-        d_local: floats(&d.join("d_local.npy"), &[c, n, 3])?,
+        theta: bounded(&d.join("theta.npy"), &[c, dofs], MAX_COORDINATE)?,
+        r_t: pos("r_T.npy")?,
+        r_tilde: pos("r_tilde.npy")?,
+        frames: bounded(&d.join("frames.npy"), &[c, n, 3, 3], 1.0 + 1e-9)?,
+        d_local: pos("d_local.npy")?,
         stats,
     })
 }

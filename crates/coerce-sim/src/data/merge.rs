@@ -1,6 +1,6 @@
 //! Merging the per-sample records of every shard into the split arrays.
 
-use super::record::{read_record, sample_paths};
+use super::record::read_record;
 use super::spec::read_meta;
 use super::{io_err, npy, SplitName};
 use crate::{Result, SimError};
@@ -58,6 +58,8 @@ impl Stacked {
 /// Stacks the per-sample records into the split arrays (every sample must be present).
 pub fn merge(dir: &Path) -> Result<()> {
     let meta = read_meta(dir)?;
+    let _lock = coerce_mesh::files::FolderLock::acquire(dir, "merge", "coerce data merge")
+        .map_err(|e| SimError::Input(e.to_string()))?;
     let n = meta.n_vertices;
     let dofs = meta.dof_names.len();
     for split in SplitName::ALL {
@@ -68,14 +70,13 @@ pub fn merge(dir: &Path) -> Result<()> {
         };
         let mut missing = Vec::new();
         for i in 0..count {
-            let Some(rec) = read_record(dir, split, i, n, dofs)? else {
+            let Some((rec, figures)) = read_record(dir, split, i, n, dofs)? else {
                 missing.push(i);
                 continue;
             };
             st.push(&rec, n, dofs);
-            let (_, jp) = sample_paths(dir, split, i);
-            let js = std::fs::read_to_string(&jp).map_err(|e| io_err(&jp, e))?;
-            st.stats.push_str(js.trim());
+            let line = serde_json::to_string(&figures).map_err(|e| io_err(dir, e))?;
+            st.stats.push_str(&line);
             st.stats.push('\n');
         }
         if !missing.is_empty() {

@@ -26,7 +26,8 @@
 //! DIR/{train,val,test}/frames.npy   (N, n, 3, 3) local frames: columns t₁, t₂, n
 //! DIR/{train,val,test}/d_local.npy  (N, n, 3)    displacements (Δu, Δv, Δn) = framesᵀ (r_T − r̃)
 //! DIR/{train,val,test}/stats.jsonl  one line of simulation figures per sample
-//! DIR/samples/SPLIT/IIIIII.npy      per-sample records before merging (internal)
+//! DIR/samples/SPLIT/IIIIII.npy      per-sample records before merging (internal); the .json
+//!                               beside each holds its figures and the SHA-256 of the .npy
 //! ```
 //!
 //! So `r_T = r_tilde + frames @ d_local` per vertex.
@@ -37,13 +38,16 @@ mod mesh_files;
 pub mod npy;
 mod record;
 mod spec;
+mod verify;
 
 pub use generate::{generate, GenerateOptions, GenerateReport};
 pub use load::{DataSet, Split};
 pub use merge::merge;
 pub use mesh_files::write_mesh;
 pub use record::SampleRecord;
+pub use record::MAX_COORDINATE;
 pub use spec::{fingerprint, garment, read_meta, scene, simulator_fingerprint, DataSpec, Meta};
+pub use verify::{verify, VerifyReport};
 
 use crate::SimError;
 use serde::{Deserialize, Serialize};

@@ -53,15 +53,20 @@ fn check_len(path: &Path, shape: &[usize], len: usize) -> Result<(), NpyError> {
     Ok(())
 }
 
-/// Writes `data` (C order) with `shape` as `<f8`, atomically.
-pub fn write_f64(path: &Path, shape: &[usize], data: &[f64]) -> Result<(), NpyError> {
-    check_len(path, shape, data.len())?;
+/// The bytes of a `<f8` file of `data` (C order) with `shape`.
+pub fn f64_bytes(shape: &[usize], data: &[f64]) -> Vec<u8> {
     let mut out = header("<f8", shape);
     out.reserve(8 * data.len());
     for v in data {
         out.extend_from_slice(&v.to_le_bytes());
     }
-    write_bytes(path, &out)
+    out
+}
+
+/// Writes `data` (C order) with `shape` as `<f8`, atomically.
+pub fn write_f64(path: &Path, shape: &[usize], data: &[f64]) -> Result<(), NpyError> {
+    check_len(path, shape, data.len())?;
+    write_bytes(path, &f64_bytes(shape, data))
 }
 
 /// Writes `data` (C order) with `shape` as `<i8`, atomically.
@@ -124,14 +129,18 @@ fn payload<'a>(
 
 /// Reads a float array (`<f8` or `<f4`): `(shape, values)`.
 pub fn read_f64(path: &Path) -> Result<(Vec<usize>, Vec<f64>), NpyError> {
-    let bytes = read_bytes(path)?;
-    let (descr, shape, off) = parse(path, &bytes)?;
+    parse_f64(path, &read_bytes(path)?)
+}
+
+/// Parses the bytes of a float array file (`<f8` or `<f4`); `path` names it in errors.
+pub fn parse_f64(path: &Path, bytes: &[u8]) -> Result<(Vec<usize>, Vec<f64>), NpyError> {
+    let (descr, shape, off) = parse(path, bytes)?;
     let v = match descr.as_str() {
-        "<f8" => payload(path, &bytes, off, &shape, 8)?
+        "<f8" => payload(path, bytes, off, &shape, 8)?
             .chunks_exact(8)
             .map(|c| f64::from_le_bytes(c.try_into().unwrap()))
             .collect(),
-        "<f4" => payload(path, &bytes, off, &shape, 4)?
+        "<f4" => payload(path, bytes, off, &shape, 4)?
             .chunks_exact(4)
             .map(|c| f32::from_le_bytes(c.try_into().unwrap()) as f64)
             .collect(),

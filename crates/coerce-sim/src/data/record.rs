@@ -23,7 +23,15 @@ pub struct SampleRecord {
     pub seconds: f64,
     /// Simulation figures.
     pub sim: SampleStats,
+    /// SHA-256 of the sample's `.npy` record (absent in records written before it was kept):
+    /// a record whose bytes no longer match is corrupt, and `generate` makes it again.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub npy_sha256: Option<String>,
 }
+
+/// The largest coordinate magnitude (m) a plausible sample holds; beyond it a value is taken
+/// for corruption (a garment kilometres away from its body).
+pub const MAX_COORDINATE: f64 = 1e3;
 
 /// The `.npy` and `.json` paths of sample `i` of `split`.
 pub(crate) fn sample_paths(dir: &Path, split: SplitName, i: usize) -> (PathBuf, PathBuf) {
@@ -39,34 +47,66 @@ fn record_len(n: usize, dofs: usize) -> usize {
     dofs + 3 * n + 3 * n + 9 * n
 }
 
-/// Checks a per-sample record: right length, finite. `Ok(None)` if absent.
+/// Checks a per-sample record and returns its values: the `.json` parses and names this
+/// split and index, the `.npy` has the right length, finite and plausible values
+/// ([`MAX_COORDINATE`]; frame entries within ±1), and its bytes match the SHA-256 the `.json`
+/// recorded. `Ok(None)` if either file is absent; an error says what is wrong.
 pub(crate) fn read_record(
     dir: &Path,
     split: SplitName,
     i: usize,
     n: usize,
     dofs: usize,
-) -> Result<Option<Vec<f64>>> {
-    let (p, _) = sample_paths(dir, split, i);
-    if !p.exists() {
+) -> Result<Option<(Vec<f64>, SampleRecord)>> {
+    let (p, jp) = sample_paths(dir, split, i);
+    if !p.exists() || !jp.exists() {
         return Ok(None);
     }
-    let (shape, v) =
-        npy::read_f64(&p).map_err(|e| SimError::Input(format!("{split} sample {i}: {e}")))?;
+    let bad = |what: &Path, msg: String| {
+        SimError::Input(format!("{split} sample {i} ({}): {msg}", what.display()))
+    };
+    let js = std::fs::read_to_string(&jp).map_err(|e| bad(&jp, e.to_string()))?;
+    let rec: SampleRecord = serde_json::from_str(js.trim()).map_err(|e| bad(&jp, e.to_string()))?;
+    if rec.split != split || rec.index != i {
+        return Err(bad(
+            &jp,
+            format!("names {} sample {}", rec.split, rec.index),
+        ));
+    }
+    let bytes = std::fs::read(&p).map_err(|e| bad(&p, e.to_string()))?;
+    if let Some(sha) = &rec.npy_sha256 {
+        if *sha != coerce_mesh::files::sha256_hex(&bytes) {
+            return Err(bad(
+                &p,
+                "its bytes do not match the SHA-256 of its .json (corrupted)".into(),
+            ));
+        }
+    }
+    let (shape, v) = npy::parse_f64(&p, &bytes).map_err(|e| bad(&p, e.to_string()))?;
     if shape != [record_len(n, dofs)] {
-        return Err(SimError::Input(format!(
-            "{split} sample {i} ({}): shape {shape:?}, expected [{}] for {n} vertices",
-            p.display(),
-            record_len(n, dofs)
-        )));
+        return Err(bad(
+            &p,
+            format!(
+                "shape {shape:?}, expected [{}] for {n} vertices",
+                record_len(n, dofs)
+            ),
+        ));
     }
     if let Some(k) = v.iter().position(|x| !x.is_finite()) {
-        return Err(SimError::Input(format!(
-            "{split} sample {i} ({}): non-finite value at {k}",
-            p.display()
-        )));
+        return Err(bad(&p, format!("non-finite value at {k}")));
     }
-    Ok(Some(v))
+    let frames_from = dofs + 6 * n;
+    if let Some(k) = v.iter().enumerate().position(|(k, x)| {
+        let limit = if k >= frames_from {
+            1.0 + 1e-9
+        } else {
+            MAX_COORDINATE
+        };
+        x.abs() > limit
+    }) {
+        return Err(bad(&p, format!("implausible value {} at {k}", v[k])));
+    }
+    Ok(Some((v, rec)))
 }
 
 /// An accepted simulation of one sample.
@@ -151,6 +191,7 @@ fn write_record(dir: &Path, scene: &Scene, split: SplitName, i: usize, a: Accept
     rec.extend_from_slice(&a.x);
     rec.extend_from_slice(&rt);
     rec.extend(coerce_body::Embedding::frames_row_major(&frames));
+    let bytes = npy::f64_bytes(&[rec.len()], &rec);
     let (np, jp) = sample_paths(dir, split, i);
     let r = SampleRecord {
         split,
@@ -159,9 +200,10 @@ fn write_record(dir: &Path, scene: &Scene, split: SplitName, i: usize, a: Accept
         pose_seed: a.pose_seed,
         seconds: a.seconds,
         sim: a.sim,
+        npy_sha256: Some(coerce_mesh::files::sha256_hex(&bytes)),
     };
     let js = serde_json::to_string(&r).map_err(|e| io_err(&jp, e))?;
-    coerce_mesh::obj::write_atomic(&jp, js.as_bytes())
-        .map_err(|e| SimError::Input(e.to_string()))?;
-    npy::write_f64(&np, &[rec.len()], &rec).map_err(|e| SimError::Input(e.to_string()))
+    // the arrays first, then the figures that vouch for them: a record is done when both are
+    coerce_mesh::obj::write_atomic(&np, &bytes).map_err(|e| SimError::Input(e.to_string()))?;
+    coerce_mesh::obj::write_atomic(&jp, js.as_bytes()).map_err(|e| SimError::Input(e.to_string()))
 }
