@@ -10,6 +10,11 @@ use rand_chacha::ChaCha8Rng;
 /// neutral pose where the range contains it), rejecting poses whose elbows or wrists lie more
 /// than 1 cm inside the torso.
 pub fn sample_pose(body: &Body, seed: u64, scale: f64) -> Result<Pose> {
+    if !(0.0..=1.0).contains(&scale) {
+        return Err(crate::BodyError::Pose(format!(
+            "the pose scale must be in [0, 1] (a fraction of every joint's range), got {scale}"
+        )));
+    }
     let sk = body.skeleton();
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     let ends: Vec<usize> = ["l_elbow", "r_elbow", "l_wrist", "r_wrist"]

@@ -298,6 +298,16 @@ fn resume_with_another_data_set_is_refused() {
 }
 
 #[test]
+fn non_finite_pose_scale_is_refused_before_meta_json_is_written() {
+    let d = tmp("posescale");
+    for v in ["nan", "inf", "-0.5", "3"] {
+        let e = fails(generate(&d.join("data"), [1, 1, 1], 0).arg(format!("--pose-scale={v}")));
+        assert!(e.contains("pose scale"), "{v}: {e}");
+        assert!(!d.join("data/meta.json").exists());
+    }
+}
+
+#[test]
 fn data_set_without_validation_samples_is_refused_by_train() {
     let d = tmp("noval");
     let data = d.join("data");

@@ -58,6 +58,7 @@ pub fn generate(
     opts: GenerateOptions,
     progress: &(dyn Fn(usize, usize) + Sync),
 ) -> Result<GenerateReport> {
+    spec.validate()?;
     let (shard, shards) = (opts.shard, opts.shards);
     if shards == 0 || shard >= shards {
         return Err(SimError::Input(format!("shard {shard} of {shards}")));

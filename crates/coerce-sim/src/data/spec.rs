@@ -58,6 +58,37 @@ pub struct DataSpec {
 }
 
 impl DataSpec {
+    /// Checks the fields a data set cannot be made with (before anything is written, so that
+    /// `meta.json` never holds a non-finite value).
+    pub fn validate(&self) -> Result<()> {
+        let bad = |m: String| Err(SimError::Input(m));
+        if !(0.0..=1.0).contains(&self.pose_scale) {
+            return bad(format!(
+                "the pose scale must be in [0, 1] (a fraction of every joint's range), got {}",
+                self.pose_scale
+            ));
+        }
+        for (name, v) in [
+            ("strain limit ε", self.eps),
+            ("largest penetration", self.max_penetration),
+            ("stretch tolerance", self.stretch_tolerance),
+        ] {
+            if !(v.is_finite() && v >= 0.0) {
+                return bad(format!("the {name} must be finite and ≥ 0, got {v}"));
+            }
+        }
+        if !(self.body_resolution.is_finite() && self.body_resolution >= 1e-3) {
+            return bad(format!(
+                "the body resolution must be at least 1 mm, got {} m",
+                self.body_resolution
+            ));
+        }
+        if self.max_attempts == 0 {
+            return bad("at least one try per sample".into());
+        }
+        Ok(())
+    }
+
     /// The `paper` data set: the paper's shirt on the MakeHuman body, 1000 / 200 / 200 samples.
     pub fn paper() -> Self {
         DataSpec {
