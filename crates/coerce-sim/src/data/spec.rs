@@ -70,12 +70,18 @@ impl DataSpec {
         }
         for (name, v) in [
             ("strain limit ε", self.eps),
-            ("largest penetration", self.max_penetration),
             ("stretch tolerance", self.stretch_tolerance),
         ] {
             if !(v.is_finite() && v >= 0.0) {
                 return bad(format!("the {name} must be finite and ≥ 0, got {v}"));
             }
+        }
+        // a threshold only: a negative one rejects every sample (the fail-fast test uses it)
+        if !self.max_penetration.is_finite() {
+            return bad(format!(
+                "the largest penetration must be finite, got {}",
+                self.max_penetration
+            ));
         }
         if !(self.body_resolution.is_finite() && self.body_resolution >= 1e-3) {
             return bad(format!(
