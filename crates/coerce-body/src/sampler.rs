@@ -6,15 +6,21 @@ use glam::DVec3;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
-/// Samples a pose with seed `seed`: every angle uniform in `scale` × its range (around the
-/// neutral pose where the range contains it), rejecting poses whose elbows or wrists lie more
-/// than 1 cm inside the torso.
-pub fn sample_pose(body: &Body, seed: u64, scale: f64) -> Result<Pose> {
+/// Checks a pose scale: a fraction of every joint's range, in [0, 1] (NaN refused).
+pub fn check_scale(scale: f64) -> Result<()> {
     if !(0.0..=1.0).contains(&scale) {
         return Err(crate::BodyError::Pose(format!(
             "the pose scale must be in [0, 1] (a fraction of every joint's range), got {scale}"
         )));
     }
+    Ok(())
+}
+
+/// Samples a pose with seed `seed`: every angle uniform in `scale` × its range (around the
+/// neutral pose where the range contains it), rejecting poses whose elbows or wrists lie more
+/// than 1 cm inside the torso.
+pub fn sample_pose(body: &Body, seed: u64, scale: f64) -> Result<Pose> {
+    check_scale(scale)?;
     let sk = body.skeleton();
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     let ends: Vec<usize> = ["l_elbow", "r_elbow", "l_wrist", "r_wrist"]

@@ -100,7 +100,7 @@ pub fn write(data: &Path, out: &Path, renders: usize) -> Result<String> {
     });
     let json = serde_json::to_string_pretty(&js).map_err(|e| ExperimentError::io(out, e))?;
     let (pm, pj) = (out.join("stats.md"), out.join("stats.json"));
-    write_together(&[(&pm, &md), (&pj, &json)])?;
+    write_together(&[(&pm, md.as_bytes()), (&pj, json.as_bytes())])?;
     Ok(md)
 }
 

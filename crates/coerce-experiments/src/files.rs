@@ -14,18 +14,31 @@ pub fn write_json<T: serde::Serialize>(path: &Path, value: &T) -> Result<()> {
     write_text(path, &text)
 }
 
-/// Writes several text files together: each to a temporary name, then all renamed (a failure
-/// on the way leaves none of them changed).
-pub fn write_together(files: &[(&Path, &str)]) -> Result<()> {
+/// Writes one command's output files together: each to a temporary name, then all renamed (a
+/// failure on the way leaves none of them changed). A path `-` is standard output, written
+/// once the files are in place.
+pub fn write_together(files: &[(&Path, &[u8])]) -> Result<()> {
     let mut staged = coerce_mesh::files::Staged::new();
-    for (p, text) in files {
-        staged
-            .add(p, text.as_bytes())
-            .map_err(|e| ExperimentError::io(p, e))?;
+    let mut stdout = Vec::new();
+    for (p, bytes) in files {
+        if *p == Path::new("-") {
+            stdout.extend_from_slice(bytes);
+        } else {
+            staged
+                .add(p, bytes)
+                .map_err(|e| ExperimentError::io(p, e))?;
+        }
     }
     staged
         .commit()
-        .map_err(|e| ExperimentError::Input(e.to_string()))
+        .map_err(|e| ExperimentError::Input(e.to_string()))?;
+    if !stdout.is_empty() {
+        use std::io::Write;
+        std::io::stdout()
+            .write_all(&stdout)
+            .map_err(|e| ExperimentError::io(Path::new("-"), e))?;
+    }
+    Ok(())
 }
 
 /// Records in `run/data.json` which data folder a run trains on (so that `coerce eval --run`

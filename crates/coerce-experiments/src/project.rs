@@ -12,10 +12,9 @@
 //!     [--stats-json STATS.json]
 //! ```
 
+use crate::files::write_together;
 use crate::{ExperimentError, Result};
-use coerce_mesh::files::Staged;
 use coerce_mesh::obj::{obj_string, read_obj, ObjData};
-use coerce_mesh::rest::MAX_REST_COORDINATE;
 use coerce_mesh::{RestState, Topology};
 use coerce_physics::quasistatic::{LinearSolver, Material, Start, Stiffness};
 use coerce_physics::{
@@ -125,39 +124,22 @@ fn write_outputs(
     }
     let mut out = l.input.clone();
     out.positions = r_star.to_vec();
-    // every output to a temporary name first, renamed together at the end: a failure on the
-    // way leaves the old files (or none) instead of a partial set; `-` is standard output
-    let mut staged = Staged::new();
-    let mut stdout = Vec::new();
-    let mut put = |p: &Path, bytes: &[u8]| -> Result<()> {
-        if p == Path::new("-") {
-            stdout.extend_from_slice(bytes);
-            return Ok(());
-        }
-        staged.add(p, bytes).map_err(|e| ExperimentError::io(p, e))
-    };
-    put(&f.out, obj_string(&out).as_bytes())?;
+    // all together (a failure on the way leaves the old files, or none); `-` is stdout
+    let mesh = obj_string(&out);
+    let mut files: Vec<(&Path, Vec<u8>)> = vec![(&f.out, mesh.into_bytes())];
     if let (Some((_, p)), Some(g)) = (&f.gradient, grad) {
         let mut s = String::with_capacity(g.len() * 24);
         for v in g.chunks_exact(3) {
             let _ = writeln!(s, "{} {} {}", v[0], v[1], v[2]);
         }
-        put(p, s.as_bytes())?;
+        files.push((p, s.into_bytes()));
     }
     if let Some(p) = &f.stats_json {
         let text = serde_json::to_string_pretty(stats).map_err(|e| ExperimentError::io(p, e))?;
-        put(p, text.as_bytes())?;
+        files.push((p, text.into_bytes()));
     }
-    staged
-        .commit()
-        .map_err(|e| ExperimentError::Input(e.to_string()))?;
-    if !stdout.is_empty() {
-        use std::io::Write;
-        std::io::stdout()
-            .write_all(&stdout)
-            .map_err(|e| ExperimentError::io(Path::new("-"), e))?;
-    }
-    Ok(())
+    let refs: Vec<(&Path, &[u8])> = files.iter().map(|(p, b)| (*p, b.as_slice())).collect();
+    write_together(&refs)
 }
 
 /// Checks that the outputs of a postprocess can be written (regular files or new paths, or
@@ -176,18 +158,11 @@ fn check_outputs(f: &Files) -> Result<()> {
     Ok(())
 }
 
-/// Checks that every coordinate of a mesh read as `what` is at most
-/// [`MAX_REST_COORDINATE`] in magnitude.
+/// Checks that every coordinate of a mesh read as `what` is within
+/// ±[`coerce_mesh::mesh::MAX_COORDINATE`].
 fn plausible(x: &[f64], what: &str, path: &Path) -> Result<()> {
-    if let Some(k) = x.iter().position(|v| v.abs() > MAX_REST_COORDINATE) {
-        return Err(ExperimentError::Input(format!(
-            "{what} {}: vertex {} has coordinate {}, beyond ±{MAX_REST_COORDINATE:e} m (meshes are in metres)",
-            path.display(),
-            k / 3,
-            x[k]
-        )));
-    }
-    Ok(())
+    coerce_mesh::mesh::check_magnitude(x)
+        .map_err(|e| ExperimentError::Input(format!("{what} {}: {e}", path.display())))
 }
 
 /// `½ Σ ‖r − t‖²` and its gradient `r − t`.

@@ -103,7 +103,9 @@ const RUN_FILES: [&str; 6] = [
     "data.json",
 ];
 
-/// Whether `dir` holds anything of a run (a checkpoint, best weights, a log, a configuration).
+/// Whether `dir` holds anything of a run (a checkpoint, best weights, a log, a configuration:
+/// the first four of [`RUN_FILES`]; `data.json` alone is written before the first epoch, by a
+/// run that may have failed in it).
 pub fn run_started(dir: &Path) -> bool {
     RUN_FILES[..4].iter().any(|f| dir.join(f).exists())
 }
@@ -218,7 +220,6 @@ pub fn predict(
         PoseSource::Seed(seed) => coerce_body::sampler::sample_pose(&body, seed, spec.pose_scale)?,
         PoseSource::Neutral => Pose::neutral(body.skeleton()),
     };
-    body.skeleton().check(&pose)?;
     body.skeleton().check_limits(&pose)?;
     let drape_path = run_data(run)?.join("mesh/drape.npy");
     let (_, drape) = npy::read_f64(&drape_path).map_err(|e| ExperimentError::io(&drape_path, e))?;

@@ -117,6 +117,22 @@ pub fn check_finite(x: &[f64]) -> Result<()> {
     }
 }
 
+/// The largest coordinate magnitude (m) accepted in a mesh: beyond it lengths and areas lose
+/// every digit (or overflow), and a mesh is taken for one in the wrong units or corrupt.
+pub const MAX_COORDINATE: f64 = 1e6;
+
+/// An error naming the first vertex with a coordinate beyond ±[`MAX_COORDINATE`].
+pub fn check_magnitude(x: &[f64]) -> Result<()> {
+    match x.iter().position(|v| v.abs() > MAX_COORDINATE) {
+        Some(k) => Err(MeshError::Degenerate(format!(
+            "vertex {} has coordinate {}, beyond ±{MAX_COORDINATE:e} m (meshes are in metres)",
+            k / 3,
+            x[k]
+        ))),
+        None => Ok(()),
+    }
+}
+
 /// Length ratios `‖x_i − x_j‖ / L_e` of every edge `e = (i, j)` of flat positions `x` against
 /// reference lengths `lengths` (rest lengths for stretch, `(1 + ε)` rest for the inextensibility
 /// bound).

@@ -42,116 +42,41 @@ pub fn write_ply(
 /// A PLY header element: its name, count, and property names (`true`: a list property).
 type Element = (String, usize, Vec<(String, bool)>);
 
+/// Numbered, trimmed lines of a PLY file.
+type Lines<'a> = dyn Iterator<Item = (usize, &'a str)> + 'a;
+
+fn parse_err(name: &str, line: usize, msg: String) -> MeshError {
+    MeshError::Parse {
+        path: name.to_string(),
+        line,
+        msg,
+    }
+}
+
 /// Parses an ASCII PLY file's text (`name` in errors): the `x`, `y`, `z` properties of the
 /// vertex element and the vertex-index list of the face element. Binary PLY is refused with a
 /// clear error.
 pub fn parse_ply(text: &str, name: &str) -> Result<ObjData> {
-    let err = |line: usize, msg: String| MeshError::Parse {
-        path: name.to_string(),
-        line,
-        msg,
-    };
     let mut lines = text.lines().enumerate().map(|(k, l)| (k + 1, l.trim()));
     if lines.next().map(|(_, l)| l) != Some("ply") {
-        return Err(err(1, "not a PLY file (no `ply` line)".into()));
+        return Err(parse_err(name, 1, "not a PLY file (no `ply` line)".into()));
     }
-    // the header: elements in order, each with its property names (`list` marks a list)
-    let mut elements: Vec<Element> = Vec::new();
-    let mut ended = false;
-    for (ln, l) in lines.by_ref() {
-        let w: Vec<&str> = l.split_whitespace().collect();
-        match w.first().copied() {
-            Some("format") if w.get(1) != Some(&"ascii") => {
-                return Err(err(
-                    ln,
-                    format!(
-                        "{} PLY is not read; save it as ASCII PLY or OBJ",
-                        w.get(1).unwrap_or(&"unknown")
-                    ),
-                ));
-            }
-            Some("element") => {
-                let count = w
-                    .get(2)
-                    .and_then(|c| c.parse().ok())
-                    .ok_or_else(|| err(ln, format!("bad element line `{l}`")))?;
-                elements.push((w.get(1).unwrap_or(&"").to_string(), count, Vec::new()));
-            }
-            Some("property") => {
-                let Some(e) = elements.last_mut() else {
-                    return Err(err(ln, "property before any element".into()));
-                };
-                let list = w.get(1) == Some(&"list");
-                let pname = w.last().unwrap_or(&"").to_string();
-                e.2.push((pname, list));
-            }
-            Some("end_header") => {
-                ended = true;
-                break;
-            }
-            _ => {}
-        }
-    }
-    if !ended {
-        return Err(err(0, "no `end_header` line".into()));
-    }
+    let elements = header(&mut lines, name)?;
     let mut d = ObjData::default();
-    let mut nv = None;
     for (ename, count, props) in &elements {
         for _ in 0..*count {
             let Some((ln, l)) = lines.next() else {
-                return Err(err(0, format!("file ends inside the {ename} element")));
+                return Err(parse_err(
+                    name,
+                    0,
+                    format!("file ends inside the {ename} element"),
+                ));
             };
-            let vals: Vec<&str> = l.split_whitespace().collect();
-            if ename == "vertex" {
-                let mut xyz = [f64::NAN; 3];
-                if props.iter().any(|p| p.1) || vals.len() < props.len() {
-                    return Err(err(ln, format!("expected {} vertex values", props.len())));
-                }
-                for (k, (pn, _)) in props.iter().enumerate() {
-                    let axis = ["x", "y", "z"].iter().position(|a| a == pn);
-                    if let Some(a) = axis {
-                        let v: f64 = vals[k]
-                            .parse()
-                            .map_err(|_| err(ln, format!("`{}` is not a number", vals[k])))?;
-                        if !v.is_finite() {
-                            return Err(err(ln, format!("non-finite value `{}`", vals[k])));
-                        }
-                        xyz[a] = v;
-                    }
-                }
-                if xyz.iter().any(|v| v.is_nan()) {
-                    return Err(err(ln, "the vertex element lacks x, y or z".into()));
-                }
-                d.positions.extend_from_slice(&xyz);
-            } else if ename == "face" {
-                let n = nv.unwrap_or(d.positions.len() / 3);
-                nv = Some(n);
-                let idx: Vec<usize> = vals
-                    .iter()
-                    .map(|v| v.parse::<usize>())
-                    .collect::<std::result::Result<_, _>>()
-                    .map_err(|_| err(ln, format!("bad face `{l}`")))?;
-                let Some((&k, corners)) = idx.split_first() else {
-                    return Err(err(ln, "empty face line".into()));
-                };
-                if k < 3 || corners.len() < k {
-                    return Err(err(ln, format!("face of {k} corners: `{l}`")));
-                }
-                let c = &corners[..k];
-                if let Some(&bad) = c.iter().find(|&&v| v >= n) {
-                    return Err(err(
-                        ln,
-                        format!("vertex index {bad}, but the file has {n} vertices"),
-                    ));
-                }
-                for j in 1..k - 1 {
-                    let f = [c[0], c[j], c[j + 1]];
-                    if f[0] == f[1] || f[1] == f[2] || f[0] == f[2] {
-                        return Err(err(ln, format!("face repeats a vertex: {f:?}")));
-                    }
-                    d.faces.push(f);
-                }
+            let err = |msg: String| parse_err(name, ln, msg);
+            match ename.as_str() {
+                "vertex" => d.positions.extend_from_slice(&vertex_row(l, props, &err)?),
+                "face" => face_row(l, d.positions.len() / 3, &mut d.faces, &err)?,
+                _ => {}
             }
         }
     }
@@ -164,4 +89,102 @@ pub fn parse_ply(text: &str, name: &str) -> Result<ObjData> {
     }
     d.face_groups = vec![None; d.faces.len()];
     Ok(d)
+}
+
+/// The header after the `ply` line, up to `end_header`: elements in order, each with its
+/// property names. A format other than ASCII is an error.
+fn header(lines: &mut Lines<'_>, name: &str) -> Result<Vec<Element>> {
+    let mut elements: Vec<Element> = Vec::new();
+    for (ln, l) in &mut *lines {
+        let err = |msg: String| parse_err(name, ln, msg);
+        let w: Vec<&str> = l.split_whitespace().collect();
+        match w.first().copied() {
+            Some("format") if w.get(1) != Some(&"ascii") => {
+                return Err(err(format!(
+                    "{} PLY is not read; save it as ASCII PLY or OBJ",
+                    w.get(1).unwrap_or(&"unknown")
+                )));
+            }
+            Some("element") => {
+                let count = w
+                    .get(2)
+                    .and_then(|c| c.parse().ok())
+                    .ok_or_else(|| err(format!("bad element line `{l}`")))?;
+                elements.push((w.get(1).unwrap_or(&"").to_string(), count, Vec::new()));
+            }
+            Some("property") => {
+                let Some(e) = elements.last_mut() else {
+                    return Err(err("property before any element".into()));
+                };
+                let list = w.get(1) == Some(&"list");
+                e.2.push((w.last().unwrap_or(&"").to_string(), list));
+            }
+            Some("end_header") => return Ok(elements),
+            _ => {}
+        }
+    }
+    Err(parse_err(name, 0, "no `end_header` line".into()))
+}
+
+/// One vertex line: its `x`, `y`, `z` (finite), other properties skipped.
+fn vertex_row(
+    l: &str,
+    props: &[(String, bool)],
+    err: &dyn Fn(String) -> MeshError,
+) -> Result<[f64; 3]> {
+    let vals: Vec<&str> = l.split_whitespace().collect();
+    if props.iter().any(|p| p.1) || vals.len() < props.len() {
+        return Err(err(format!("expected {} vertex values", props.len())));
+    }
+    let mut xyz = [f64::NAN; 3];
+    for (k, (pn, _)) in props.iter().enumerate() {
+        if let Some(a) = ["x", "y", "z"].iter().position(|a| a == pn) {
+            let v: f64 = vals[k]
+                .parse()
+                .map_err(|_| err(format!("`{}` is not a number", vals[k])))?;
+            if !v.is_finite() {
+                return Err(err(format!("non-finite value `{}`", vals[k])));
+            }
+            xyz[a] = v;
+        }
+    }
+    if xyz.iter().any(|v| v.is_nan()) {
+        return Err(err("the vertex element lacks x, y or z".into()));
+    }
+    Ok(xyz)
+}
+
+/// One face line (`k i₀ … i_{k−1}`) over `n` vertices, fanned into triangles pushed onto
+/// `faces`.
+fn face_row(
+    l: &str,
+    n: usize,
+    faces: &mut Vec<[usize; 3]>,
+    err: &dyn Fn(String) -> MeshError,
+) -> Result<()> {
+    let idx: Vec<usize> = l
+        .split_whitespace()
+        .map(|v| v.parse::<usize>())
+        .collect::<std::result::Result<_, _>>()
+        .map_err(|_| err(format!("bad face `{l}`")))?;
+    let Some((&k, corners)) = idx.split_first() else {
+        return Err(err("empty face line".into()));
+    };
+    if k < 3 || corners.len() < k {
+        return Err(err(format!("face of {k} corners: `{l}`")));
+    }
+    let c = &corners[..k];
+    if let Some(&bad) = c.iter().find(|&&v| v >= n) {
+        return Err(err(format!(
+            "vertex index {bad}, but the file has {n} vertices"
+        )));
+    }
+    for j in 1..k - 1 {
+        let f = [c[0], c[j], c[j + 1]];
+        if f[0] == f[1] || f[1] == f[2] || f[0] == f[2] {
+            return Err(err(format!("face repeats a vertex: {f:?}")));
+        }
+        faces.push(f);
+    }
+    Ok(())
 }

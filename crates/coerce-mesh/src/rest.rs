@@ -4,11 +4,6 @@
 use crate::mesh::{triangle_area, vec3};
 use crate::{MeshError, Result, Topology};
 use glam::{DVec2, DVec3};
-
-/// The largest rest coordinate magnitude (m) accepted: beyond it lengths and areas lose every
-/// digit (or overflow) and a mesh is taken for one in the wrong units or corrupt.
-pub const MAX_REST_COORDINATE: f64 = 1e6;
-
 /// Rest geometry of a mesh, from 3D rest positions or from a flat 2D pattern.
 #[derive(Clone, Debug)]
 pub struct RestState {
@@ -34,13 +29,7 @@ impl RestState {
             )));
         }
         crate::mesh::check_finite(x)?;
-        if let Some(k) = x.iter().position(|v| v.abs() > MAX_REST_COORDINATE) {
-            return Err(MeshError::Degenerate(format!(
-                "vertex {}: rest coordinate {} is beyond ±{MAX_REST_COORDINATE:e} m (rest shapes are in metres)",
-                k / 3,
-                x[k]
-            )));
-        }
+        crate::mesh::check_magnitude(x)?;
         let edge_lengths = topo
             .edges
             .iter()

@@ -63,7 +63,12 @@ pub fn run(a: Args) -> anyhow::Result<()> {
         out.join("eval.csv"),
         out.join("eval.json"),
     );
-    write_together(&[(&pm, &md), (&pc, &csv(&rows)), (&pj, &json)])?;
+    let table = csv(&rows);
+    write_together(&[
+        (&pm, md.as_bytes()),
+        (&pc, table.as_bytes()),
+        (&pj, json.as_bytes()),
+    ])?;
     print!("{md}");
     println!("wrote {}/eval.{{md,csv,json}}", out.display());
     Ok(())

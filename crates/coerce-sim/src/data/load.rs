@@ -1,6 +1,6 @@
 //! Loading a merged data set, every array checked.
 
-use super::record::{SampleRecord, MAX_COORDINATE};
+use super::record::{SampleRecord, MAX_COORDINATE, MAX_FRAME_ENTRY};
 use super::spec::{read_meta, Meta};
 use super::{io_err, npy, SplitName};
 use crate::{Result, SimError};
@@ -183,7 +183,7 @@ fn load_split(dir: &Path, meta: &Meta, split: SplitName) -> Result<Split> {
         theta: bounded(&d.join("theta.npy"), &[c, dofs], MAX_COORDINATE)?,
         r_t: pos("r_T.npy")?,
         r_tilde: pos("r_tilde.npy")?,
-        frames: bounded(&d.join("frames.npy"), &[c, n, 3, 3], 1.0 + 1e-9)?,
+        frames: bounded(&d.join("frames.npy"), &[c, n, 3, 3], MAX_FRAME_ENTRY)?,
         d_local: pos("d_local.npy")?,
         stats,
     })

@@ -33,6 +33,9 @@ pub struct SampleRecord {
 /// for corruption (a garment kilometres away from its body).
 pub const MAX_COORDINATE: f64 = 1e3;
 
+/// The largest magnitude of a local frame's entry (unit columns, with round-off).
+pub const MAX_FRAME_ENTRY: f64 = 1.0 + 1e-9;
+
 /// The `.npy` and `.json` paths of sample `i` of `split`.
 pub(crate) fn sample_paths(dir: &Path, split: SplitName, i: usize) -> (PathBuf, PathBuf) {
     let d = dir.join("samples").join(split.as_str());
@@ -98,7 +101,7 @@ pub(crate) fn read_record(
     let frames_from = dofs + 6 * n;
     if let Some(k) = v.iter().enumerate().position(|(k, x)| {
         let limit = if k >= frames_from {
-            1.0 + 1e-9
+            MAX_FRAME_ENTRY
         } else {
             MAX_COORDINATE
         };

@@ -62,12 +62,8 @@ impl DataSpec {
     /// `meta.json` never holds a non-finite value).
     pub fn validate(&self) -> Result<()> {
         let bad = |m: String| Err(SimError::Input(m));
-        if !(0.0..=1.0).contains(&self.pose_scale) {
-            return bad(format!(
-                "the pose scale must be in [0, 1] (a fraction of every joint's range), got {}",
-                self.pose_scale
-            ));
-        }
+        coerce_body::sampler::check_scale(self.pose_scale)
+            .map_err(|e| SimError::Input(e.to_string()))?;
         for (name, v) in [
             ("strain limit ε", self.eps),
             ("stretch tolerance", self.stretch_tolerance),
