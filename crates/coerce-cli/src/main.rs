@@ -33,6 +33,8 @@ enum Command {
     Body(cmd::body::Args),
     /// Render the shirt on the body (or any OBJ) to PNG.
     Render(cmd::render::Args),
+    /// Write glTF 2.0 (.glb): a mesh, a data-set sample, or a run's predictions animated.
+    Export(cmd::export::Args),
     /// Apply a physics postprocess to a predicted mesh.
     #[command(subcommand)]
     Project(cmd::project::Project),
@@ -67,6 +69,7 @@ fn main() -> anyhow::Result<()> {
         Command::Garment(a) => cmd::garment::run(a),
         Command::Body(a) => cmd::body::run(a),
         Command::Render(a) => cmd::render::run(a),
+        Command::Export(a) => cmd::export::run(a),
         Command::Project(p) => cmd::project::run(p),
         Command::Bench(b) => cmd::bench::run(b),
         Command::Data(d) => cmd::data::run(d),

@@ -677,6 +677,33 @@ fn reproduce_only_inextensible_trains_and_reports_no_quasistatic_run() {
     // family: it used to be drawn here with the ground truth alone
     assert!(!report.contains("Fig. 7"), "{report}");
     assert!(!d.join("mu_sweep.png").exists());
+    // report.html: the same tables, and the 3D views of this family only
+    let page = std::fs::read_to_string(d.join("report.html")).unwrap();
+    assert!(page.contains("Inextensibility (the analogue of Table 1)"));
+    assert!(page.contains("<table>"));
+    let start = page.find("id=\"coerce-data\">").unwrap() + "id=\"coerce-data\">".len();
+    let end = start + page[start..].find("</script>").unwrap();
+    let data: serde_json::Value = serde_json::from_str(&page[start..end]).unwrap();
+    let samples = data["samples"].as_array().unwrap();
+    assert!(!samples.is_empty() && samples.len() <= 3);
+    let labels: Vec<&str> = samples[0]["views"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|v| v["label"].as_str().unwrap())
+        .collect();
+    assert_eq!(
+        labels,
+        [
+            "ground truth",
+            "network (baseline)",
+            "baseline + inextensibility postprocess",
+            "inextensible + postprocess"
+        ]
+    );
+    // the viewer is inlined: the page needs no other file and no network
+    assert!(page.contains("window.coerceViewer"));
+    assert!(!page.contains("<script src="));
     let out = reproduce_tiny(&d)
         .args(["--only", "quasi"])
         .output()

@@ -12,6 +12,7 @@ pub mod bench;
 pub mod cache;
 pub mod data_stats;
 pub mod evaluate;
+pub mod export;
 pub mod files;
 pub mod pipeline;
 pub mod plan;

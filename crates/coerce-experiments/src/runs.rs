@@ -213,41 +213,90 @@ pub fn predict(
     pose: PoseSource,
     post: Option<Postprocess>,
 ) -> Result<coerce_mesh::obj::ObjData> {
-    let spec = &t.data.meta.spec;
-    let body = Body::new(spec.body, spec.body_resolution)?;
-    let pose = match pose {
-        PoseSource::Angles(a) => Pose(a),
-        PoseSource::Seed(seed) => coerce_body::sampler::sample_pose(&body, seed, spec.pose_scale)?,
-        PoseSource::Neutral => Pose::neutral(body.skeleton()),
-    };
-    body.skeleton().check_limits(&pose)?;
-    let drape_path = run_data(run)?.join("mesh/drape.npy");
-    let (_, drape) = npy::read_f64(&drape_path).map_err(|e| ExperimentError::io(&drape_path, e))?;
-    let outfit = Outfit::bind(&body, drape)?;
-    let bv = body.skin(&pose)?;
-    let rt = outfit.embedding.positions(&bv, body.faces());
-    let frames =
-        coerce_body::Embedding::frames_row_major(&outfit.embedding.frames(&bv, body.faces()));
-    let r_hat = t.predict_pose(&pose.0, &rt, &frames)?;
-    let g = coerce_sim::data::garment(&spec.garment, spec.body)?;
-    let topo = g.topology()?;
-    let rest = g.rest_state(&topo)?;
-    let masses = &t.data.masses;
-    let x = match post {
-        None => r_hat,
-        Some(Postprocess::Inextensible) => {
-            Prior::inextensible(&topo, &rest, masses, t.cfg.eps)?.apply(&r_hat, &t.mu())?
-        }
-        Some(Postprocess::Quasistatic) => {
-            Prior::quasistatic(&topo, &rest, masses, LinearSolver::default())?
-                .apply(&r_hat, &t.mu())?
-        }
-    };
-    if let Some(k) = x.iter().position(|v| !v.is_finite()) {
-        return Err(ExperimentError::Input(format!(
-            "the prediction is not finite (vertex {}): the run's best weights hold non-finite values",
-            k / 3
-        )));
+    let p = Predictor::new(t, run)?;
+    let pose = p.pose(pose)?;
+    let (x, _) = p.at(&pose, post)?;
+    Ok(p.garment.obj_data(&x))
+}
+
+/// A run's predictions in many poses: the body, the drape's embedding, the garment and its
+/// rest state loaded once.
+pub struct Predictor<'a> {
+    t: &'a Trainer,
+    /// The body the run's data set was simulated on.
+    pub body: Body,
+    outfit: Outfit,
+    /// The garment (faces, pattern coordinates).
+    pub garment: coerce_mesh::garment::Garment,
+    /// Its topology.
+    pub topology: coerce_mesh::Topology,
+    /// Its rest state.
+    pub rest: coerce_mesh::RestState,
+}
+
+impl<'a> Predictor<'a> {
+    /// Loads what the predictions of `t` (run folder `run`) need.
+    pub fn new(t: &'a Trainer, run: &Path) -> Result<Self> {
+        let spec = &t.data.meta.spec;
+        let body = Body::new(spec.body, spec.body_resolution)?;
+        let drape_path = run_data(run)?.join("mesh/drape.npy");
+        let (_, drape) =
+            npy::read_f64(&drape_path).map_err(|e| ExperimentError::io(&drape_path, e))?;
+        let outfit = Outfit::bind(&body, drape)?;
+        let garment = coerce_sim::data::garment(&spec.garment, spec.body)?;
+        let topology = garment.topology()?;
+        let rest = garment.rest_state(&topology)?;
+        Ok(Predictor {
+            t,
+            body,
+            outfit,
+            garment,
+            topology,
+            rest,
+        })
     }
-    Ok(g.obj_data(&x))
+
+    /// The pose of `source`, checked against the skeleton's limits.
+    pub fn pose(&self, source: PoseSource) -> Result<Pose> {
+        let pose = match source {
+            PoseSource::Angles(a) => Pose(a),
+            PoseSource::Seed(seed) => coerce_body::sampler::sample_pose(
+                &self.body,
+                seed,
+                self.t.data.meta.spec.pose_scale,
+            )?,
+            PoseSource::Neutral => Pose::neutral(self.body.skeleton()),
+        };
+        self.body.skeleton().check_limits(&pose)?;
+        Ok(pose)
+    }
+
+    /// The shirt's positions in `pose` (optionally postprocessed) and the posed body's.
+    pub fn at(&self, pose: &Pose, post: Option<Postprocess>) -> Result<(Vec<f64>, Vec<f64>)> {
+        let t = self.t;
+        let bv = self.body.skin(pose)?;
+        let rt = self.outfit.embedding.positions(&bv, self.body.faces());
+        let frames = coerce_body::Embedding::frames_row_major(
+            &self.outfit.embedding.frames(&bv, self.body.faces()),
+        );
+        let r_hat = t.predict_pose(&pose.0, &rt, &frames)?;
+        let (topo, rest, masses) = (&self.topology, &self.rest, &t.data.masses);
+        let x = match post {
+            None => r_hat,
+            Some(Postprocess::Inextensible) => {
+                Prior::inextensible(topo, rest, masses, t.cfg.eps)?.apply(&r_hat, &t.mu())?
+            }
+            Some(Postprocess::Quasistatic) => {
+                Prior::quasistatic(topo, rest, masses, LinearSolver::default())?
+                    .apply(&r_hat, &t.mu())?
+            }
+        };
+        if let Some(k) = x.iter().position(|v| !v.is_finite()) {
+            return Err(ExperimentError::Input(format!(
+                "the prediction is not finite (vertex {}): the run's best weights hold non-finite values",
+                k / 3
+            )));
+        }
+        Ok((x, bv))
+    }
 }

@@ -281,3 +281,105 @@ fn the_simulator_fingerprint_of_earlier_data_sets_is_kept() {
     assert_ne!(data::simulator_fingerprint(&p), "1053cf2a34a99d9c");
     assert!(format!("{p:?}").ends_with("max_halvings: 5 }"), "{p:?}");
 }
+
+#[test]
+fn shards_in_folders_of_their_own_gather_into_the_unsharded_bytes() {
+    // three machines without a shared file system: each shard into its own folder; the
+    // folders gathered into a new one give the arrays of one unsharded run
+    let spec = tiny();
+    let whole = tmp("gather-whole");
+    data::generate(&whole, &spec, shard(0, 1), &|_, _| {}).unwrap();
+    data::merge(&whole).unwrap();
+    let parts: Vec<PathBuf> = (0..3).map(|s| tmp(&format!("gather-part{s}"))).collect();
+    for (s, p) in parts.iter().enumerate() {
+        data::generate(p, &spec, shard(s, 3), &|_, _| {}).unwrap();
+        let marks = data::finished_shards(p).unwrap();
+        assert_eq!(marks.len(), 1);
+        assert_eq!((marks[0].shard, marks[0].shards), (s, 3));
+    }
+    let out = tmp("gather-out");
+    let r = data::gather(&out, &parts).unwrap();
+    assert_eq!((r.shards, r.folders, r.samples, r.copied), (3, 3, 4, 4));
+    for f in [
+        "train/theta.npy",
+        "train/r_T.npy",
+        "train/frames.npy",
+        "val/r_T.npy",
+        "test/d_local.npy",
+        "mesh/drape.npy",
+        "meta.json",
+    ] {
+        assert_eq!(
+            bytes(&whole, f),
+            bytes(&out, f),
+            "{f}: gathered shards differ"
+        );
+    }
+    assert!(data::verify(&out).unwrap().ok());
+    // refusals, each naming what is wrong
+    let e = data::gather(&tmp("gather-x"), &parts[..2])
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("shards [2] of 3 are in none"), "{e}");
+    let twice = vec![parts[0].clone(), parts[0].clone()];
+    let e = data::gather(&tmp("gather-y"), &twice)
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("given twice"), "{e}");
+    let other = tmp("gather-seed");
+    let spec2 = DataSpec { seed: 7, ..tiny() };
+    data::generate(&other, &spec2, shard(2, 3), &|_, _| {}).unwrap();
+    let mixed = vec![parts[0].clone(), parts[2].clone(), other.clone()];
+    let e = data::gather(&tmp("gather-z"), &mixed)
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("another spec"), "{e}");
+    let four = tmp("gather-four");
+    data::generate(&four, &spec, shard(3, 4), &|_, _| {}).unwrap();
+    let e = data::gather(&tmp("gather-w"), &[parts[0].clone(), four.clone()])
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("one shard count"), "{e}");
+    // a sample of shard 0 found in shard 2's folder as well
+    let stray = parts[2].join("samples/train/000000.npy");
+    std::fs::create_dir_all(parts[2].join("samples/train")).unwrap();
+    std::fs::copy(parts[0].join("samples/train/000000.npy"), &stray).unwrap();
+    let e = data::gather(
+        &tmp("gather-v"),
+        &[parts[0].clone(), parts[2].clone(), parts[1].clone()],
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(e.contains("is also in"), "{e}");
+    std::fs::remove_file(&stray).unwrap();
+    // into one of the shard folders: the same arrays
+    let r = data::gather(&parts[1], &parts).unwrap();
+    assert_eq!(r.copied, 4 - 1, "shard 1's own sample stays where it is");
+    assert_eq!(
+        bytes(&whole, "train/r_T.npy"),
+        bytes(&parts[1], "train/r_T.npy")
+    );
+    // a finished shard whose record went missing (val 0 is sample 2 of all: shard 2)
+    std::fs::remove_file(parts[2].join("samples/val/000000.json")).unwrap();
+    let e = data::gather(&tmp("gather-u"), &[parts[0].clone(), parts[2].clone()])
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("shards [1] of 3"), "{e}");
+    let e = data::gather(
+        &tmp("gather-t"),
+        &[parts[0].clone(), parts[2].clone(), tmp_shard1(&spec)],
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(e.contains("missing from"), "{e}");
+    for d in parts.iter().chain([&whole, &out, &other, &four]) {
+        let _ = std::fs::remove_dir_all(d);
+    }
+}
+
+/// A fresh folder holding shard 1 of 3 of `spec`.
+fn tmp_shard1(spec: &DataSpec) -> PathBuf {
+    let d = tmp("gather-shard1");
+    data::generate(&d, spec, shard(1, 3), &|_, _| {}).unwrap();
+    d
+}

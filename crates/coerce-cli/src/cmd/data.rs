@@ -74,9 +74,14 @@ pub struct GenArgs {
 /// Arguments of `coerce data merge`.
 #[derive(clap::Args)]
 pub struct MergeArgs {
-    /// The data folder every shard wrote into.
+    /// The data folder: every shard wrote into it, or (with SHARD_DIR…) the data set the
+    /// shard folders are gathered into (new, or one of them).
     #[arg(long)]
     out: PathBuf,
+    /// Shard folders, each written by `coerce data generate --shard S --shards N` on its own
+    /// (checked: same spec and simulator, one shard count, every sample exactly once).
+    #[arg(value_name = "SHARD_DIR")]
+    shard_dirs: Vec<PathBuf>,
 }
 
 /// Arguments of `coerce data stats`.
@@ -97,9 +102,21 @@ pub struct StatsArgs {
 pub fn run(d: Data) -> anyhow::Result<()> {
     match d {
         Data::Generate(a) => generate(a),
-        Data::Merge(a) => {
+        Data::Merge(a) if a.shard_dirs.is_empty() => {
             data::merge(&a.out)?;
             println!("merged {}", a.out.display());
+            Ok(())
+        }
+        Data::Merge(a) => {
+            let r = data::gather(&a.out, &a.shard_dirs)?;
+            println!(
+                "merged {} shards from {} folders into {} ({} samples, {} records copied)",
+                r.shards,
+                r.folders,
+                a.out.display(),
+                r.samples,
+                r.copied
+            );
             Ok(())
         }
         Data::Verify(a) => verify(a),

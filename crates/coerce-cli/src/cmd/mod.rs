@@ -5,6 +5,7 @@ pub mod body;
 pub mod data;
 pub mod demo;
 pub mod eval;
+pub mod export;
 pub mod garment;
 pub mod project;
 pub mod render;

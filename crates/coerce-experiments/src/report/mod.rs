@@ -1,8 +1,10 @@
 //! The report of a pipeline, `report.md` with its figures: the analogues of Tables 1 (or 2),
 //! 3 and 4, the energies before and after the postprocesses (Figs. 5 and 9), and the
-//! figures of the first test sample ([`figures`]: Figs. 4, 7, 8 and 10).
+//! figures of the first test sample ([`figures`]: Figs. 4, 7, 8 and 10); the same as
+//! `report.html` with an interactive 3D view of test samples ([`html`]).
 
 pub mod figures;
+pub mod html;
 
 use crate::evaluate::{find_row, markdown_rows, Output, Row};
 use crate::files::write_text;
@@ -17,7 +19,8 @@ use std::time::Instant;
 /// One line of a table: its label, the rows it reads and the output it shows.
 type Line<'a> = (String, &'a [Row], Output);
 
-/// Writes `OUT/report.md` and its figures; returns its path.
+/// Writes `OUT/report.md` with its figures, and `OUT/report.html`; returns the markdown's
+/// path.
 pub fn write(opts: &PipelineOptions, ds: &DataSet, ev: &Evaluated, t0: Instant) -> Result<PathBuf> {
     let mut md = header(opts, ds);
     let f = opts.families;
@@ -46,6 +49,7 @@ pub fn write(opts: &PipelineOptions, ds: &DataSet, ev: &Evaluated, t0: Instant) 
     );
     let path = opts.out.join("report.md");
     write_text(&path, &md)?;
+    html::write(opts, ds, ev, &md)?;
     Ok(path)
 }
 

@@ -129,6 +129,7 @@ pub fn generate(
             failures[..failures.len().min(5)].join("; ")
         )));
     }
+    super::gather::mark_finished(dir, shard, shards, skipped + total)?;
     Ok(GenerateReport {
         simulated: total,
         skipped,

@@ -28,9 +28,11 @@
 //! DIR/{train,val,test}/stats.jsonl  one line of simulation figures per sample
 //! DIR/samples/SPLIT/IIIIII.npy      per-sample records before merging (internal); the .json
 //!                               beside each holds its figures and the SHA-256 of the .npy
+//! DIR/shards/SSSS-of-NNNN.json  a finished shard: {"shard", "shards", "samples"}
 //! ```
 //!
 //! So `r_T = r_tilde + frames @ d_local` per vertex.
+mod gather;
 mod generate;
 mod load;
 mod merge;
@@ -40,6 +42,7 @@ mod record;
 mod spec;
 mod verify;
 
+pub use gather::{finished_shards, gather, GatherReport, ShardMark};
 pub use generate::{generate, GenerateOptions, GenerateReport};
 pub use load::{DataSet, Split};
 pub use merge::merge;

@@ -152,7 +152,7 @@ impl DataSpec {
 }
 
 /// The contents of `meta.json`.
-#[derive(Clone, Debug, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Meta {
     /// `"coerce-data"`.
     pub format: String,
