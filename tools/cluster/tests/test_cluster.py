@@ -8,6 +8,7 @@ COERCE_BIN: the coerce binary (default: target/debug/coerce).
 """
 
 import glob
+import json
 import os
 import secrets
 import shutil
@@ -106,6 +107,19 @@ def test_ray_driver_with_a_killed_shard_retries_it_and_merges_the_unsharded_byte
     assert again.returncode == 0, again.stdout + again.stderr
     assert "4 already in" in again.stdout and "0 to run" in again.stdout, again.stdout
     same_arrays(out, reference)
+    # the same driver fans `coerce eval` out over runs and splits: the rows of a direct eval
+    run = tmp_path / "run"
+    t = subprocess.run([COERCE, "train", "--data", str(out), "--mode", "baseline", "--epochs", "1", "--batch", "2", "--resolution", "16", "--out", str(run)], capture_output=True, text=True)
+    assert t.returncode == 0, t.stdout + t.stderr
+    ev = tmp_path / "eval.json"
+    e = subprocess.run([sys.executable, str(CLUSTER / "coerce_ray.py"), "--address", ray_cluster, "--coerce", COERCE, "eval", "--run", str(run), "--split", "test", "--split", "val", "--out", str(ev), "--", "--postprocess", "inextensible"], capture_output=True, text=True, timeout=600)
+    assert e.returncode == 0, e.stdout + e.stderr
+    fanned = json.loads(ev.read_text())[str(run)]
+    assert sorted(fanned) == ["test", "val"]
+    direct = tmp_path / "direct"
+    subprocess.run([COERCE, "eval", "--run", str(run), "--split", "test", "--postprocess", "inextensible", "--out", str(direct)], check=True, capture_output=True)
+    rows = json.loads((direct / "eval.json").read_text())
+    assert fanned["test"] == rows, (fanned["test"], rows)
     # another spec into the same folder is refused
     other = subprocess.run(cmd[:-len(SPEC)] + [*SPEC, "--seed", "3"], capture_output=True, text=True, timeout=300)
     assert other.returncode != 0 and "another spec" in other.stderr, other.stdout + other.stderr
