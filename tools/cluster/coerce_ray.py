@@ -51,7 +51,12 @@ class Progress:
         self.attempts = {}
 
     def report(self, shard, done, total, attempt):
-        self.done[shard] = (done, total, time.time())
+        # (samples done, samples of the shard, when this try started, its samples then)
+        now = time.time()
+        prev = self.done.get(shard)
+        if prev is None or self.attempts.get(shard, 0) < attempt:
+            prev = (done, total, now, done)
+        self.done[shard] = (done, total, prev[2], prev[3])
         self.attempts[shard] = max(self.attempts.get(shard, 0), attempt)
 
     def read(self):
@@ -213,7 +218,12 @@ def generate(a) -> int:
             running = sorted(pending.values())
             n_done = sum(totals[s] for s in done) + sum(d.get(s, (0, 0, 0))[0] for s in running)
             rate = n_done / max(time.time() - t0, 1e-9)
-            per = ", ".join(f"{s}: {d.get(s, (0, totals[s]))[0]}/{totals[s]}" for s in running)
+            def line(s):
+                done_s, total_s, since, at = d.get(s, (0, totals[s], time.time(), 0))
+                r = (done_s - at) / max(time.time() - since, 1e-9)
+                return f"{s}: {done_s}/{total_s} ({r:.2f}/s)"
+
+            per = ", ".join(line(s) for s in running)
             print(f"{n_done}/{sum(totals.values())} samples, {rate:.2f}/s; shards in flight {per or '-'}; {len(failures)} failures", flush=True)
     if len(done) < a.shards:
         missing = sorted(set(range(a.shards)) - done)

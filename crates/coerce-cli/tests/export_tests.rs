@@ -181,3 +181,59 @@ fn bad_export_inputs_are_refused_with_clear_errors() {
     }
     let _ = std::fs::remove_dir_all(d);
 }
+
+#[test]
+fn a_samples_simulation_is_made_again_to_its_stored_bytes_and_exported_animated() {
+    let d = tmp("simulate");
+    let data = d.join("data");
+    let (ok, text) = run(bin()
+        .args([
+            "data",
+            "generate",
+            "--preset",
+            "demo",
+            "--train",
+            "1",
+            "--val",
+            "0",
+            "--test",
+            "1",
+            "--body",
+            "procedural",
+            "--out",
+        ])
+        .arg(&data));
+    assert!(ok, "{text}");
+    let out = d.join("sim.glb");
+    let (ok, text) = run(bin()
+        .args(["export", "--data"])
+        .arg(&data)
+        .args(["--sample", "test:0", "--simulate", "--out"])
+        .arg(&out));
+    assert!(ok, "{text}");
+    // the simulator is deterministic: the last frame is the data set's r_T to the bit
+    assert!(text.contains("exactly the stored r_T"), "{text}");
+    let bytes = std::fs::read(&out).unwrap();
+    let doc = gltf::Gltf::from_slice(&bytes).unwrap();
+    let names: Vec<&str> = doc.meshes().filter_map(|m| m.name()).collect();
+    assert_eq!(names, ["cloth", "body"]);
+    assert_eq!(doc.animations().count(), 1);
+    let blob = doc.blob.as_deref().unwrap();
+    for m in doc.meshes() {
+        let prim = m.primitives().next().unwrap();
+        let targets = prim.reader(|_| Some(blob)).read_morph_targets().count();
+        // the drape, the drive steps, the settling steps and r_T
+        assert!(
+            targets >= 3,
+            "{}: {targets} morph targets",
+            m.name().unwrap()
+        );
+    }
+    let (ok, text) = run(bin()
+        .args(["export", "--mesh"])
+        .arg(d.join("none.obj"))
+        .args(["--simulate", "--out"])
+        .arg(d.join("x.glb")));
+    assert!(!ok && text.contains("--simulate needs --data"), "{text}");
+    let _ = std::fs::remove_dir_all(d);
+}

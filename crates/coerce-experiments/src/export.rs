@@ -168,6 +168,57 @@ pub fn from_sample(data: &Path, split: SplitName, index: usize) -> Result<Scene>
     })
 }
 
+/// The simulation of sample `index` of `split` in the data set at `data`, made again from its
+/// pose (the simulator is deterministic): the drape, every drive and settling step, and r_T,
+/// with the body in each frame's pose. Also returns the largest difference (m) between the
+/// last frame and the sample's stored r_T (0 with the simulator that made the data set).
+pub fn from_sample_simulation(data: &Path, split: SplitName, index: usize) -> Result<(Scene, f64)> {
+    let ds = DataSet::load(data)?;
+    let sp = &ds.splits[split.index()];
+    if index >= sp.len {
+        return Err(ExperimentError::Input(format!(
+            "--sample {}:{index}: the {} split has {} samples",
+            split.as_str(),
+            split.as_str(),
+            sp.len
+        )));
+    }
+    let n = ds.meta.n_vertices;
+    let dofs = ds.meta.dof_names.len();
+    let scene = coerce_sim::data::scene(data, &ds.meta.spec)?;
+    let pose = Pose(sp.theta[index * dofs..(index + 1) * dofs].to_vec());
+    let mut cloth: Vec<Vec<f64>> = Vec::new();
+    let mut poses: Vec<Pose> = Vec::new();
+    scene.simulate_observed(&pose, &mut |x, p| {
+        cloth.push(x.to_vec());
+        poses.push(p.clone());
+    })?;
+    let body = poses
+        .iter()
+        .map(|p| scene.body.skin(p))
+        .collect::<std::result::Result<Vec<_>, _>>()?;
+    let stored = &sp.r_t[index * 3 * n..(index + 1) * 3 * n];
+    let last = cloth.last().expect("a simulation has frames");
+    let diff = last
+        .iter()
+        .zip(stored)
+        .map(|(a, b)| (a - b).abs())
+        .fold(0.0, f64::max);
+    let first = cloth.remove(0);
+    Ok((
+        Scene {
+            cloth: scene.garment.obj_data(&first),
+            cloth_frames: cloth,
+            rest: Some((scene.topo.edges.clone(), scene.rest.edge_lengths.clone())),
+            body: Some(BodyFrames {
+                faces: scene.body.faces().to_vec(),
+                frames: body,
+            }),
+        },
+        diff,
+    ))
+}
+
 /// The joint angles along a smooth path through `poses`: `frames` frames from each pose to
 /// the next (eased in and out, so the motion starts and stops at rest), the last pose
 /// included.

@@ -201,6 +201,17 @@ impl Scene {
     /// Simulates one sample: from the drape at rest in the neutral pose, along the smooth path
     /// to `target`, then settling. Returns the final positions r_T.
     pub fn simulate(&self, target: &Pose) -> Result<(Vec<f64>, SampleStats)> {
+        self.simulate_observed(target, &mut |_, _| {})
+    }
+
+    /// [`Scene::simulate`], calling `frame(positions, pose)` with the drape first, then after
+    /// every drive and settling step, and last with r_T (after the final strain limiting and
+    /// contact projection): the sample's simulation as frames, for animations.
+    pub fn simulate_observed(
+        &self,
+        target: &Pose,
+        frame: &mut dyn FnMut(&[f64], &Pose),
+    ) -> Result<(Vec<f64>, SampleStats)> {
         let sk = coerce_body::BodyModel::skeleton(&self.body);
         sk.check(target).map_err(body_err)?;
         let neutral = Pose::neutral(sk);
@@ -208,6 +219,7 @@ impl Scene {
         let mut x = self.drape().to_vec();
         let mut v = vec![0.0; x.len()];
         let mut st = SampleStats::default();
+        frame(&x, &neutral);
         let t0 = Instant::now();
         let drive = (p.drive_seconds / p.drive_dt).ceil().max(1.0) as usize;
         let note = |s: &StepStats, st: &mut SampleStats| {
@@ -231,6 +243,7 @@ impl Scene {
                 &mut st.retries,
             )?;
             note(&s, &mut st);
+            frame(&x, &pose);
         }
         st.drive_steps = drive;
         st.drive_wall_seconds = t0.elapsed().as_secs_f64();
@@ -253,6 +266,7 @@ impl Scene {
             )?;
             tracing::trace!("settle {}: {last:?}", st.settle_steps);
             note(&last, &mut st);
+            frame(&x, target);
             st.settle_steps += 1;
             if last.max_speed < p.settle_speed {
                 st.settled = true;
@@ -266,6 +280,7 @@ impl Scene {
         }
         let t2 = Instant::now();
         st.final_corrections = self.sim.finalize(&mut x, Some(&posed));
+        frame(&x, target);
         let pen = (0..x.len() / 3)
             .map(|i| -crate::Sdf::eval(&posed, coerce_mesh::vec3(&x, i)).0)
             .fold(0.0, f64::max);

@@ -1,6 +1,6 @@
 # The coerce binary in a small image, for the Kubernetes Indexed Job (k8s/data-job.yaml).
 #   docker build -f tools/cluster/k8s/Dockerfile -t REGISTRY/coerce:latest . && docker push REGISTRY/coerce:latest
-FROM rust:1.89-bookworm AS build
+FROM rust:1-bookworm AS build
 WORKDIR /src
 COPY . .
 RUN cargo build --release -p coerce-cli && cp target/release/coerce /coerce

@@ -28,6 +28,10 @@ pub struct Args {
     /// The sample of --data, as SPLIT:INDEX (e.g. test:0).
     #[arg(long, default_value = "test:0")]
     sample: String,
+    /// With --data: the sample's simulation, made again from its pose, every step a frame
+    /// (the drive from the neutral drape, the settling, the final projection), animated.
+    #[arg(long)]
+    simulate: bool,
     /// A run folder (`coerce train`): export its predictions along --pose-path, animated.
     #[arg(long)]
     run: Option<PathBuf>,
@@ -55,11 +59,24 @@ pub struct Args {
 
 /// Runs the command.
 pub fn run(a: Args) -> anyhow::Result<()> {
+    if a.simulate && a.data.is_none() {
+        bail!("--simulate needs --data (and --sample)");
+    }
     let scene: Scene = match (&a.mesh[..], &a.data, &a.run) {
         (m, None, None) if !m.is_empty() => {
             let meshes: Vec<&Path> = m.iter().map(PathBuf::as_path).collect();
             let bodies: Vec<&Path> = a.body.iter().map(PathBuf::as_path).collect();
             export::from_files(&meshes, a.rest.as_deref(), &bodies)?
+        }
+        ([], Some(d), None) if a.simulate => {
+            let (split, i) = export::parse_sample(&a.sample)?;
+            let (scene, diff) = export::from_sample_simulation(d, split, i)?;
+            println!(
+                "simulated {} again: its last frame is {} the stored r_T (largest difference {diff:.3e} m)",
+                a.sample,
+                if diff == 0.0 { "exactly" } else { "not exactly" }
+            );
+            scene
         }
         ([], Some(d), None) => {
             let (split, i) = export::parse_sample(&a.sample)?;
