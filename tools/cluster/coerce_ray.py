@@ -4,7 +4,8 @@
     python tools/cluster/coerce_ray.py generate --out data/ --shards 16 -- --preset paper --seed 0
     python tools/cluster/coerce_ray.py eval --run runs/base --run runs/inext --split test --split val
 
-`generate` runs one Ray task per shard. A task runs `coerce data generate --shard S --shards N`
+`generate` first computes the neutral drape once (`coerce data generate --prepare-only`) and
+ships it to every shard, then runs one Ray task per shard. A task runs `coerce data generate --shard S --shards N`
 (the spec is everything after `--`, as `coerce data generate` takes it) into a folder on its
 worker's local disk, then returns the shard folder as a tar archive, which the driver unpacks
 into OUT/shards/SSSS and marks done. No shared file system is needed. A task that fails or
@@ -67,14 +68,33 @@ def _count_records(folder: Path) -> int:
     return sum(1 for _ in folder.glob("samples/*/*.json"))
 
 
+@ray.remote(max_retries=2, retry_exceptions=True)
+def prepare(coerce: str, spec: list[str]):
+    """meta.json and mesh/ of the spec (the neutral drape), as a tar archive: every shard starts
+    from them instead of computing the drape again."""
+    with tempfile.TemporaryDirectory() as d:
+        r = subprocess.run([coerce, "data", "generate", *spec, "--prepare-only", "--out", d], capture_output=True, text=True)
+        if r.returncode != 0:
+            raise RuntimeError(f"coerce data generate --prepare-only: {r.stderr.strip()[-500:]}")
+        buf = io.BytesIO()
+        with tarfile.open(fileobj=buf, mode="w") as tar:
+            tar.add(Path(d) / "meta.json", arcname="meta.json")
+            tar.add(Path(d) / "mesh", arcname="mesh")
+        return buf.getvalue()
+
+
 @ray.remote(max_retries=0)
-def generate_shard(coerce: str, spec: list[str], key: str, shard: int, shards: int, total: int, progress, local_dir: str | None):
+def generate_shard(coerce: str, spec: list[str], key: str, shard: int, shards: int, total: int, progress, local_dir: str | None, seed: bytes | None):
     """Runs one shard into this worker's local folder and returns the folder as a tar archive.
 
-    The local folder is keyed by the spec and shard, so a retry on the same worker resumes it.
+    The local folder is keyed by the spec and shard, so a retry on the same worker resumes it;
+    a new one starts from `seed` (meta.json and mesh/ of the spec) when given.
     """
     local = Path(local_dir or tempfile.gettempdir()) / "coerce-ray" / key / f"{shard:04d}"
     local.mkdir(parents=True, exist_ok=True)
+    if seed is not None and not (local / "meta.json").exists():
+        with tarfile.open(fileobj=io.BytesIO(seed)) as tar:
+            tar.extractall(local, filter="data")
     # which try this is (kept beside the folder, so a retry knows it is one)
     tries = local.parent / f"{shard:04d}.tries"
     attempt = int(tries.read_text()) + 1 if tries.exists() else 1
@@ -175,13 +195,25 @@ def generate(a) -> int:
     _connect(a.address, a.num_cpus)
     progress = Progress.remote()
     t0 = time.time()
+    # the neutral drape once, shipped to every shard (kept beside the shards for a restart)
+    seed_file = shard_root / "seed.tar"
+    if todo and not a.no_seed:
+        if not seed_file.exists():
+            data = ray.get(prepare.options(num_cpus=a.cpus_per_shard).remote(a.coerce, spec))
+            tmp = seed_file.with_suffix(".partial")
+            tmp.write_bytes(data)
+            os.replace(tmp, seed_file)
+            print(f"the neutral drape: {time.time() - t0:.1f} s", flush=True)
+        seed = ray.put(seed_file.read_bytes())
+    else:
+        seed = None
     pending = {}
     tries = {s: 0 for s in todo}
     failures = []
 
     def submit(s):
         tries[s] += 1
-        ref = generate_shard.options(num_cpus=a.cpus_per_shard).remote(a.coerce, spec, key, s, a.shards, totals[s], progress, a.local_dir)
+        ref = generate_shard.options(num_cpus=a.cpus_per_shard).remote(a.coerce, spec, key, s, a.shards, totals[s], progress, a.local_dir, seed)
         pending[ref] = s
 
     for s in todo:
@@ -287,6 +319,7 @@ def main(argv=None) -> int:
     g.add_argument("--shards", type=int, required=True)
     g.add_argument("--progress-every", type=float, default=5.0, help="seconds between progress lines")
     g.add_argument("--summary", help="write the timing summary as JSON here")
+    g.add_argument("--no-seed", action="store_true", help="let every shard compute the neutral drape itself")
     e = sub.add_parser("eval", help="coerce eval of every --run on every --split; more eval options after --")
     e.add_argument("--run", action="append", required=True)
     e.add_argument("--split", action="append", default=None)

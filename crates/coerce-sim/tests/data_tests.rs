@@ -290,8 +290,23 @@ fn shards_in_folders_of_their_own_gather_into_the_unsharded_bytes() {
     let whole = tmp("gather-whole");
     data::generate(&whole, &spec, shard(0, 1), &|_, _| {}).unwrap();
     data::merge(&whole).unwrap();
+    // the drape once, copied into every shard folder before it starts (what the cluster
+    // drivers do): the same drape as a run that computes it itself
+    let seed = tmp("gather-seed-folder");
+    data::prepare(&seed, &spec).unwrap();
+    assert_eq!(
+        bytes(&seed, "mesh/drape.npy"),
+        bytes(&whole, "mesh/drape.npy")
+    );
+    assert!(!seed.join("samples").exists(), "prepare simulates nothing");
     let parts: Vec<PathBuf> = (0..3).map(|s| tmp(&format!("gather-part{s}"))).collect();
     for (s, p) in parts.iter().enumerate() {
+        std::fs::create_dir_all(p.join("mesh")).unwrap();
+        std::fs::copy(seed.join("meta.json"), p.join("meta.json")).unwrap();
+        for f in std::fs::read_dir(seed.join("mesh")).unwrap() {
+            let f = f.unwrap().path();
+            std::fs::copy(&f, p.join("mesh").join(f.file_name().unwrap())).unwrap();
+        }
         data::generate(p, &spec, shard(s, 3), &|_, _| {}).unwrap();
         let marks = data::finished_shards(p).unwrap();
         assert_eq!(marks.len(), 1);
@@ -372,7 +387,7 @@ fn shards_in_folders_of_their_own_gather_into_the_unsharded_bytes() {
     .unwrap_err()
     .to_string();
     assert!(e.contains("missing from"), "{e}");
-    for d in parts.iter().chain([&whole, &out, &other, &four]) {
+    for d in parts.iter().chain([&whole, &out, &other, &four, &seed]) {
         let _ = std::fs::remove_dir_all(d);
     }
 }

@@ -13,6 +13,11 @@ OUT_DIR="${OUT_DIR:-/out}"
 SHARD="$JOB_COMPLETION_INDEX"
 export SHARD
 name="$(printf '%04d' "$SHARD")"
+# the neutral drape computed once (coerce data generate --prepare-only --out $OUT_DIR/seed)
+if [ -e "$OUT_DIR/seed/meta.json" ] && [ ! -e "$WORK/$name/meta.json" ]; then
+    mkdir -p "$WORK/$name"
+    cp -r "$OUT_DIR/seed/meta.json" "$OUT_DIR/seed/mesh" "$WORK/$name/"
+fi
 "${COERCE:-coerce}" data generate "$@" --shard "$SHARD" --shards "$SHARDS" --out "$WORK/$name"
 if [ -n "${UPLOAD:-}" ]; then
     tar -C "$WORK/$name" -cf - . | sh -c "$UPLOAD"

@@ -130,6 +130,9 @@ def test_slurm_array_script_passes_the_task_id_as_the_shard(reference, tmp_path)
     script = CLUSTER / "slurm_generate.sh"
     env = dict(os.environ, COERCE=COERCE, SHARDS="4", OUT=str(out), LOCAL=str(tmp_path / "node"))
     env.pop("SLURM_CPUS_PER_TASK", None)
+    # the neutral drape once, into OUT/seed; every task starts from it
+    r = subprocess.run(["bash", str(script), "--", *SPEC], env=dict(env, MODE="prepare"), capture_output=True, text=True)
+    assert r.returncode == 0 and (out / "seed" / "mesh" / "drape.npy").exists(), r.stdout + r.stderr
     for task in (2, 0, 3, 1):
         r = subprocess.run(["bash", str(script), "--", *SPEC], env=dict(env, SLURM_ARRAY_TASK_ID=str(task)), capture_output=True, text=True)
         assert r.returncode == 0, r.stdout + r.stderr
@@ -162,6 +165,7 @@ def test_kubernetes_indexed_job_runs_the_shard_script_with_the_completion_index(
     assert "COPY tools/cluster/k8s/shard.sh /usr/local/bin/coerce-shard" in docker
     # the container's script, run here with the index Kubernetes would set
     work, out = tmp_path / "work", tmp_path / "out"
+    subprocess.run([COERCE, "data", "generate", *SPEC, "--prepare-only", "--out", str(out / "seed")], check=True, capture_output=True)
     for index in range(4):
         r = subprocess.run(
             ["sh", str(CLUSTER / "k8s" / "shard.sh"), *SPEC],

@@ -69,6 +69,10 @@ pub struct GenArgs {
     /// Threads (default: all cores).
     #[arg(long)]
     threads: Option<usize>,
+    /// Write meta.json and mesh/ (the neutral drape) and simulate nothing: copy the folder
+    /// into every shard's folder first, and no shard computes the drape again.
+    #[arg(long)]
+    prepare_only: bool,
 }
 
 /// Arguments of `coerce data merge`.
@@ -148,6 +152,15 @@ fn generate(a: GenArgs) -> anyhow::Result<()> {
             .num_threads(t)
             .build_global()
             .ok();
+    }
+    if a.prepare_only {
+        data::prepare(&a.out, &spec)?;
+        println!(
+            "wrote {} and {} (the neutral drape): seed each shard's folder with them",
+            a.out.join("meta.json").display(),
+            a.out.join("mesh").display()
+        );
+        return Ok(());
     }
     println!(
         "generating {} / {} / {} samples of the {} shirt (shard {} of {}) into {}; the neutral drape first",

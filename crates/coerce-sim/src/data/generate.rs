@@ -46,6 +46,21 @@ pub struct GenerateReport {
     pub seconds: f64,
 }
 
+/// Writes `meta.json` and `mesh/` of `spec` into `dir` (the neutral drape computed, or reused
+/// when `dir` has it) and simulates nothing: a folder to seed shard folders with, so that no
+/// shard computes the drape again (shards on other machines copy it before they start).
+pub fn prepare(dir: &Path, spec: &DataSpec) -> Result<()> {
+    spec.validate()?;
+    let _lock = coerce_mesh::files::FolderLock::acquire(
+        dir,
+        "prepare",
+        "coerce data generate --prepare-only",
+    )
+    .map_err(|e| SimError::Input(e.to_string()))?;
+    let scene = scene(dir, spec)?;
+    write_mesh(dir, spec, &scene)
+}
+
 /// Generates the samples of shard `opts.shard` of `opts.shards` (train then val then test)
 /// into `dir`, skipping finished ones, in parallel over samples. `progress(done, total)` is
 /// called after each sample. Same spec, same files, whatever the sharding or the

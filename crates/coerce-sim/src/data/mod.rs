@@ -43,7 +43,7 @@ mod spec;
 mod verify;
 
 pub use gather::{finished_shards, gather, GatherReport, ShardMark};
-pub use generate::{generate, GenerateOptions, GenerateReport};
+pub use generate::{generate, prepare, GenerateOptions, GenerateReport};
 pub use load::{DataSet, Split};
 pub use merge::merge;
 pub use mesh_files::write_mesh;
