@@ -136,9 +136,8 @@ pub fn parse_sample(s: &str) -> Result<(SplitName, usize)> {
     Ok((split, i.parse().map_err(|_| bad())?))
 }
 
-/// The ground truth of sample `index` of `split` in the data set at `data`, on its body in
-/// the sample's pose.
-pub fn from_sample(data: &Path, split: SplitName, index: usize) -> Result<Scene> {
+/// Sample `index` of `split` in the data set at `data`: the data set, its pose and its r_T.
+fn load_sample(data: &Path, split: SplitName, index: usize) -> Result<(DataSet, Pose, Vec<f64>)> {
     let ds = DataSet::load(data)?;
     let sp = &ds.splits[split.index()];
     if index >= sp.len {
@@ -151,14 +150,23 @@ pub fn from_sample(data: &Path, split: SplitName, index: usize) -> Result<Scene>
     }
     let n = ds.meta.n_vertices;
     let dofs = ds.meta.dof_names.len();
+    let pose = Pose(sp.theta[index * dofs..(index + 1) * dofs].to_vec());
+    let r_t = sp.r_t[index * 3 * n..(index + 1) * 3 * n].to_vec();
+    Ok((ds, pose, r_t))
+}
+
+/// The ground truth of sample `index` of `split` in the data set at `data`, on its body in
+/// the sample's pose.
+pub fn from_sample(data: &Path, split: SplitName, index: usize) -> Result<Scene> {
+    let (ds, pose, r_t) = load_sample(data, split, index)?;
     let spec = &ds.meta.spec;
     let body = Body::new(spec.body, spec.body_resolution)?;
-    let bx = body.skin(&Pose(sp.theta[index * dofs..(index + 1) * dofs].to_vec()))?;
+    let bx = body.skin(&pose)?;
     let g = coerce_sim::data::garment(&spec.garment, spec.body)?;
     let topo = g.topology()?;
     let rest = g.rest_state(&topo)?;
     Ok(Scene {
-        cloth: g.obj_data(&sp.r_t[index * 3 * n..(index + 1) * 3 * n]),
+        cloth: g.obj_data(&r_t),
         cloth_frames: Vec::new(),
         rest: Some((topo.edges, rest.edge_lengths)),
         body: Some(BodyFrames {
@@ -173,20 +181,8 @@ pub fn from_sample(data: &Path, split: SplitName, index: usize) -> Result<Scene>
 /// with the body in each frame's pose. Also returns the largest difference (m) between the
 /// last frame and the sample's stored r_T (0 with the simulator that made the data set).
 pub fn from_sample_simulation(data: &Path, split: SplitName, index: usize) -> Result<(Scene, f64)> {
-    let ds = DataSet::load(data)?;
-    let sp = &ds.splits[split.index()];
-    if index >= sp.len {
-        return Err(ExperimentError::Input(format!(
-            "--sample {}:{index}: the {} split has {} samples",
-            split.as_str(),
-            split.as_str(),
-            sp.len
-        )));
-    }
-    let n = ds.meta.n_vertices;
-    let dofs = ds.meta.dof_names.len();
+    let (ds, pose, r_t) = load_sample(data, split, index)?;
     let scene = coerce_sim::data::scene(data, &ds.meta.spec)?;
-    let pose = Pose(sp.theta[index * dofs..(index + 1) * dofs].to_vec());
     let mut cloth: Vec<Vec<f64>> = Vec::new();
     let mut poses: Vec<Pose> = Vec::new();
     scene.simulate_observed(&pose, &mut |x, p| {
@@ -197,7 +193,7 @@ pub fn from_sample_simulation(data: &Path, split: SplitName, index: usize) -> Re
         .iter()
         .map(|p| scene.body.skin(p))
         .collect::<std::result::Result<Vec<_>, _>>()?;
-    let stored = &sp.r_t[index * 3 * n..(index + 1) * 3 * n];
+    let stored = &r_t;
     let last = cloth.last().expect("a simulation has frames");
     let diff = last
         .iter()
