@@ -164,15 +164,9 @@ def _tar_folder(p: Path) -> bytes:
     return buf.getvalue()
 
 
-def _shard_total(coerce: str, spec: list[str], shards: int) -> dict[int, int]:
-    """Samples of each shard: sample g of the whole set belongs to shard g mod N."""
-    counts = {"train": None, "val": None, "test": None}
-    for k in counts:
-        if f"--{k}" in spec:
-            counts[k] = int(spec[spec.index(f"--{k}") + 1])
-    preset = spec[spec.index("--preset") + 1] if "--preset" in spec else "paper"
-    defaults = {"paper": (1000, 200, 200), "demo": (40, 10, 10)}.get(preset, (0, 0, 0))
-    total = sum(c if c is not None else d for c, d in zip(counts.values(), defaults))
+def _shard_totals(meta: dict, shards: int) -> dict[int, int]:
+    """Samples of each shard from a meta.json: sample g of the whole set belongs to shard g mod N."""
+    total = sum(meta["spec"][k] for k in ("train", "val", "test"))
     return {s: len(range(s, total, shards)) for s in range(shards)}
 
 
@@ -190,7 +184,6 @@ def generate(a) -> int:
     stamp.write_text(json.dumps({"spec": spec, "shards": a.shards}))
     done = {s for s in range(a.shards) if (shard_root / f"{s:04d}" / ".complete").exists()}
     todo = [s for s in range(a.shards) if s not in done]
-    totals = _shard_total(a.coerce, spec, a.shards)
     print(f"{a.shards} shards, {len(done)} already in {shard_root}, {len(todo)} to run", flush=True)
     _connect(a.address, a.num_cpus)
     progress = Progress.remote()
@@ -204,9 +197,13 @@ def generate(a) -> int:
             tmp.write_bytes(data)
             os.replace(tmp, seed_file)
             print(f"the neutral drape: {time.time() - t0:.1f} s", flush=True)
-        seed = ray.put(seed_file.read_bytes())
+        seed_bytes = seed_file.read_bytes()
+        with tarfile.open(fileobj=io.BytesIO(seed_bytes)) as tar:
+            totals = _shard_totals(json.load(tar.extractfile("meta.json")), a.shards)
+        seed = ray.put(seed_bytes)
     else:
         seed = None
+        totals = {s: None for s in range(a.shards)}  # known once the shards report
     pending = {}
     tries = {s: 0 for s in todo}
     failures = []
@@ -248,15 +245,18 @@ def generate(a) -> int:
             last_print = time.time()
             d, _ = ray.get(progress.read.remote())
             running = sorted(pending.values())
-            n_done = sum(totals[s] for s in done) + sum(d.get(s, (0, 0, 0))[0] for s in running)
+            n_done = sum(v[0] for v in d.values())
             rate = n_done / max(time.time() - t0, 1e-9)
+            everything = sum(totals.values()) if None not in totals.values() else "?"
+
             def line(s):
-                done_s, total_s, since, at = d.get(s, (0, totals[s], time.time(), 0))
+                done_s, _, since, at = d.get(s, (0, None, time.time(), 0))
+                total_s = totals[s] if totals[s] is not None else "?"
                 r = (done_s - at) / max(time.time() - since, 1e-9)
                 return f"{s}: {done_s}/{total_s} ({r:.2f}/s)"
 
             per = ", ".join(line(s) for s in running)
-            print(f"{n_done}/{sum(totals.values())} samples, {rate:.2f}/s; shards in flight {per or '-'}; {len(failures)} failures", flush=True)
+            print(f"{n_done}/{everything} samples, {rate:.2f}/s; shards in flight {per or '-'}; {len(failures)} failures", flush=True)
     if len(done) < a.shards:
         missing = sorted(set(range(a.shards)) - done)
         print(f"shards {missing} did not finish; run the same command again to retry them", file=sys.stderr)
@@ -266,7 +266,7 @@ def generate(a) -> int:
     if r.returncode != 0:
         return r.returncode
     elapsed = time.time() - t0
-    n = sum(totals.values())
+    n = sum(_shard_totals(json.loads((out / "meta.json").read_text()), a.shards).values())
     summary = {"shards": a.shards, "samples": n, "seconds": elapsed, "samples_per_second": n / elapsed if elapsed > 0 else None, "failures": len(failures)}
     print(json.dumps(summary), flush=True)
     if a.summary:
