@@ -232,6 +232,9 @@ pub struct Predictor<'a> {
     pub topology: coerce_mesh::Topology,
     /// Its rest state.
     pub rest: coerce_mesh::RestState,
+    /// The postprocesses, built on first use and kept for every later pose.
+    inextensible: std::cell::OnceCell<Prior>,
+    quasistatic: std::cell::OnceCell<Prior>,
 }
 
 impl<'a> Predictor<'a> {
@@ -253,6 +256,8 @@ impl<'a> Predictor<'a> {
             garment,
             topology,
             rest,
+            inextensible: std::cell::OnceCell::new(),
+            quasistatic: std::cell::OnceCell::new(),
         })
     }
 
@@ -281,15 +286,18 @@ impl<'a> Predictor<'a> {
         );
         let r_hat = t.predict_pose(&pose.0, &rt, &frames)?;
         let (topo, rest, masses) = (&self.topology, &self.rest, &t.data.masses);
-        let x = match post {
+        let prior = match post {
+            None => None,
+            Some(Postprocess::Inextensible) => Some(get_or_build(&self.inextensible, || {
+                Prior::inextensible(topo, rest, masses, t.cfg.eps)
+            })?),
+            Some(Postprocess::Quasistatic) => Some(get_or_build(&self.quasistatic, || {
+                Prior::quasistatic(topo, rest, masses, LinearSolver::default())
+            })?),
+        };
+        let x = match prior {
             None => r_hat,
-            Some(Postprocess::Inextensible) => {
-                Prior::inextensible(topo, rest, masses, t.cfg.eps)?.apply(&r_hat, &t.mu())?
-            }
-            Some(Postprocess::Quasistatic) => {
-                Prior::quasistatic(topo, rest, masses, LinearSolver::default())?
-                    .apply(&r_hat, &t.mu())?
-            }
+            Some(p) => p.apply(&r_hat, &t.mu())?,
         };
         if let Some(k) = x.iter().position(|v| !v.is_finite()) {
             return Err(ExperimentError::Input(format!(
@@ -299,4 +307,16 @@ impl<'a> Predictor<'a> {
         }
         Ok((x, bv))
     }
+}
+
+/// The value in `cell`, built by `build` the first time.
+fn get_or_build<T, E>(
+    cell: &std::cell::OnceCell<T>,
+    build: impl FnOnce() -> std::result::Result<T, E>,
+) -> std::result::Result<&T, E> {
+    if let Some(v) = cell.get() {
+        return Ok(v);
+    }
+    let v = build()?;
+    Ok(cell.get_or_init(|| v))
 }

@@ -29,9 +29,6 @@ pub const VIEWER_JS: &str = include_str!("../../assets/viewer.js");
 /// How many test samples the 3D view offers.
 pub const SAMPLES: usize = 3;
 
-/// The side of a checkerboard square in the 3D view (metres), as in the close-ups.
-const CHECKER_SQUARE: f64 = 0.03;
-
 /// Writes `OUT/report.html` from the report's markdown `md` and 3D views of the first
 /// [`SAMPLES`] test samples; returns its path.
 pub fn write(opts: &PipelineOptions, ds: &DataSet, ev: &Evaluated, md: &str) -> Result<PathBuf> {
@@ -162,7 +159,7 @@ fn scene_data(
             "uvs": b64(split.uv.iter().flatten().copied(), f32::to_le_bytes),
         },
         "bodyFaces": b64(body.faces().iter().flatten().map(|&v| v as u32), u32::to_le_bytes),
-        "checker": { "squareMetres": CHECKER_SQUARE },
+        "checker": { "squareMetres": crate::export::CHECKER_SQUARE },
         "samples": samples,
     })))
 }
