@@ -184,19 +184,22 @@ impl InextensibilityLayer {
             let edges: Vec<usize> = active.iter().map(|a| a.0).collect();
             // A tighter interior point with the same active set gives the polish the same
             // problem from a nearer start, and it fails the same way (seen on degenerate
-            // active sets: the same rounds, to the digit): skip it.
-            let polished = if failed.as_ref() == Some(&edges) {
-                None
-            } else {
+            // active sets: the same rounds, to the digit): skip it. (After a polish that did
+            // not converge, a tighter interior point's polish can still certify: seen on the
+            // foreign garment under a uniform stretch.)
+            if failed.as_ref() != Some(&edges) {
                 let t_pol = Instant::now();
-                let p = self.polish_checked(xh, &st.x, active, work);
-                tracing::debug!("polish {:.1} ms", t_pol.elapsed().as_secs_f64() * 1e3);
-                p
-            };
-            failed = Some(edges);
-            if let Some(p) = polished {
-                return Ok(Core::polished(p, st, work));
+                let polished = self.polish_checked(xh, &st.x, active, work);
+                let ms = t_pol.elapsed().as_secs_f64() * 1e3;
+                match polished {
+                    Ok(p) => {
+                        tracing::debug!("polish {ms:.1} ms: certified");
+                        return Ok(Core::polished(p, st, work));
+                    }
+                    Err(f) => tracing::debug!("polish {ms:.1} ms: {f:?}"),
+                }
             }
+            failed = Some(edges);
             if tol <= p.tightest_tolerance {
                 return Ok(Core::interior(st));
             }

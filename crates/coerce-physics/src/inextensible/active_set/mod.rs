@@ -43,6 +43,8 @@ use std::time::Instant;
 /// An inactive edge longer than this times its bound is violated (round-off of lengths at
 /// their bound).
 const VIOLATION_SLACK: f64 = 1.0 + 1e-13;
+/// See [`InextensibilityLayer::derivative_pattern`].
+const DERIVATIVE_PATTERN_SLACK: f64 = 1.5;
 /// A multiplier below minus this leaves the set.
 const NEGATIVE_MULTIPLIER: f64 = 1e-12;
 
@@ -237,15 +239,26 @@ impl InextensibilityLayer {
             dual_residual: pol.stationarity,
             gap: 0.0,
         };
+        let pattern = self.derivative_pattern(&pol.active, pol.pattern);
         Some(Core {
             x: pol.x.clone(),
             polish: Some((0, pol.constraint_residual.max(pol.stationarity))),
             deriv: Derivative::Active {
                 x: pol.x,
                 active: pol.active,
-                pattern: pol.pattern,
+                pattern,
             },
             st,
         })
+    }
+
+    /// The pattern the backward pass factors on: the active edges' own where the Newton
+    /// pattern `ap` holds more than [`DERIVATIVE_PATTERN_SLACK`] times as many edges (it holds
+    /// every edge that was near its bound), else `ap`.
+    fn derivative_pattern(&self, active: &[(usize, f64)], ap: ActivePattern) -> ActivePattern {
+        if (ap.pattern_edges() as f64) <= DERIVATIVE_PATTERN_SLACK * active.len() as f64 {
+            return ap;
+        }
+        self.active_pattern(active).unwrap_or(ap)
     }
 }

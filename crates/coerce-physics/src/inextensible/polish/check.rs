@@ -12,23 +12,36 @@ const VIOLATION_SLACK: f64 = 1.0 + 1e-13;
 /// A multiplier below minus this fails the check.
 const NEGATIVE_MULTIPLIER: f64 = 1e-12;
 
+/// Why a checked polish gave no answer.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum PolishFailure {
+    /// A polish did not converge on its set (the augmented Lagrangian stalled, ran out of
+    /// rounds or its values were not finite).
+    NotConverged,
+    /// Every polish converged, but the KKT check of the full problem failed after the last
+    /// adjustment of the set.
+    Rejected,
+}
+
 impl InextensibilityLayer {
     /// Polishes and checks the KKT conditions of the full problem, adjusting the active set
     /// after a converged polish that fails (dropping negative multipliers, adding violated
-    /// edges), up to [`super::super::PolishParams::attempts`] polishes in all. `None` when the
-    /// check does not pass, or when a polish does not converge.
+    /// edges), up to [`super::super::PolishParams::attempts`] polishes in all; why not, when
+    /// the check does not pass or a polish does not converge.
     pub(crate) fn polish_checked(
         &self,
         xh: &[f64],
         x0: &[f64],
         mut active: Vec<(usize, f64)>,
         work: &mut Work,
-    ) -> Option<Polished> {
+    ) -> Result<Polished, PolishFailure> {
         let p = &self.params.polish;
         // each adjustment restarts from the previous polish, which is nearer than x0
         let mut start = x0.to_vec();
         for _ in 0..p.attempts {
-            let mut pol = self.polish(xh, &start, active.clone(), work).ok()?;
+            let Ok(mut pol) = self.polish(xh, &start, active.clone(), work) else {
+                return Err(PolishFailure::NotConverged);
+            };
             self.refit_if_short(xh, &mut pol);
             let lam_min = pol.active.iter().map(|a| a.1).fold(f64::INFINITY, f64::min);
             let violated = self.inactive_violated(&pol);
@@ -43,19 +56,19 @@ impl InextensibilityLayer {
                 violated.len()
             );
             if converged && violated.is_empty() && !(lam_min < -NEGATIVE_MULTIPLIER) {
-                return Some(pol);
+                return Ok(pol);
             }
             // An unconverged polish's multipliers and constraint values say little about
             // which edges to drop or add: on 136 strongly stretched instances no adjustment
             // after one ever led to a polish that passed, and each cost up to 30 rounds.
             if !converged {
-                return None;
+                return Err(PolishFailure::NotConverged);
             }
             active = pol.active.iter().copied().filter(|a| a.1 >= 0.0).collect();
             active.extend(violated.into_iter().map(|e| (e, 0.0)));
             start = pol.x;
         }
-        None
+        Err(PolishFailure::Rejected)
     }
 
     /// Constraints that hold with multipliers that do not (yet) make the point stationary:

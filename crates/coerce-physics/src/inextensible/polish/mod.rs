@@ -115,23 +115,45 @@ pub(crate) struct Polished {
 /// wandering once the constraints hold: on a strongly stretched shirt |c| reached 1e-12 in
 /// 10 rounds and the merit its best, 20, in 12, and then it rose for the remaining 18 rounds.
 /// Once |c| has reached the tolerance, [`PolishParams::stall_rounds`] rounds without a new
-/// best end the polish. Before that the merit is not monotone: it rises while ρ is raised.
+/// best end the polish. Before that the merit is not monotone: it rises while ρ is raised
+/// (and at ρ_max the stationarity can stay far above its tolerance while |c| converges: a
+/// refit of the multipliers certifies such points, so the count is not started there).
+///
+/// At ρ_max the constraint residual of a dependent set shrinks linearly, often by only 10–20 %
+/// a round (seen from 2.9e-8 to 1.6e-9 in 25 rounds, 1.1–1.8 s, never reaching 1e-12): once
+/// two rounds at ρ_max project, at the rate of the last of them, more than
+/// [`LATE_MARGIN`] times the rounds left to reach the tolerance, the polish ends too.
 struct Stall {
     best_merit: f64,
     since_best: usize,
     armed: bool,
+    /// `max |c_e|` of the previous round, when it ran at ρ_max.
+    prev_at_max: Option<f64>,
 }
+
+/// See [`Stall`]: a polish whose projected rounds exceed this many times the rounds it has
+/// left ends.
+const LATE_MARGIN: f64 = 2.0;
 
 impl Stall {
     /// Records a round; whether the polish should stop.
-    fn stalled(&mut self, cres: f64, stat: f64, p: &PolishParams) -> bool {
+    fn stalled(&mut self, cres: f64, stat: f64, rho: f64, left: usize, p: &PolishParams) -> bool {
         let mr = (cres / p.constraint_tolerance).max(stat / p.stationarity_tolerance);
         let mut stop = false;
+        let at_max = rho >= p.rho_max;
+        if let (true, Some(prev)) = (at_max, self.prev_at_max) {
+            let rate = cres / prev;
+            if cres > p.constraint_tolerance && rate > 0.0 && rate < 1.0 {
+                let needed = (p.constraint_tolerance / cres).ln() / rate.ln();
+                stop = needed > LATE_MARGIN * left as f64;
+            }
+        }
+        self.prev_at_max = at_max.then_some(cres);
         if mr < self.best_merit {
             (self.best_merit, self.since_best) = (mr, 0);
         } else if self.armed {
             self.since_best += 1;
-            stop = self.since_best >= p.stall_rounds;
+            stop |= self.since_best >= p.stall_rounds;
         }
         self.armed |= cres <= p.constraint_tolerance;
         stop
@@ -173,6 +195,7 @@ impl InextensibilityLayer {
             best_merit: f64::INFINITY,
             since_best: 0,
             armed: false,
+            prev_at_max: None,
         };
         for round in 0..p.max_rounds {
             rounds = round + 1;
@@ -183,7 +206,9 @@ impl InextensibilityLayer {
                 "polish {round}: |c| {cres:.2e} stationarity {stat:.2e} active {}",
                 st.active.len()
             );
-            if !(cres.is_finite() && stat.is_finite()) || stall.stalled(cres, stat, p) {
+            if !(cres.is_finite() && stat.is_finite())
+                || stall.stalled(cres, stat, st.rho, p.max_rounds - rounds, p)
+            {
                 break;
             }
             let done = cres <= DONE_CONSTRAINT && stat <= DONE_STATIONARITY;
@@ -235,5 +260,75 @@ impl InextensibilityLayer {
         } else {
             rho
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn fresh() -> Stall {
+        Stall {
+            best_merit: f64::INFINITY,
+            since_best: 0,
+            armed: false,
+            prev_at_max: None,
+        }
+    }
+
+    /// Feeds rounds of `max |c|` shrinking by `rate` from `c0` at penalty `rho` with the
+    /// stationarity met, until `max |c|` meets the tolerance (where the polish is done); the
+    /// round at which the polish stops early, if any.
+    fn stops_at(rate: f64, c0: f64, rho: f64, p: &PolishParams) -> Option<usize> {
+        let mut s = fresh();
+        let mut c = c0;
+        for round in 0..p.max_rounds {
+            if c <= p.constraint_tolerance {
+                return None;
+            }
+            if s.stalled(c, 1e-12, rho, p.max_rounds - round - 1, p) {
+                return Some(round);
+            }
+            c *= rate;
+        }
+        None
+    }
+
+    #[test]
+    fn a_slow_linear_residual_at_the_largest_penalty_ends_the_polish_early() {
+        let p = PolishParams::default();
+        // 10 % a round from 3e-8 needs ~100 rounds to reach 1e-12: it stops at once
+        let at = stops_at(0.9, 3e-8, p.rho_max, &p).expect("stops");
+        assert!(at <= 2, "stopped at round {at}");
+    }
+
+    #[test]
+    fn a_residual_that_will_reach_the_tolerance_in_time_is_left_alone() {
+        let p = PolishParams::default();
+        // tenfold a round from 1e-6 reaches 1e-12 in 6 rounds
+        assert_eq!(stops_at(0.1, 1e-6, p.rho_max, &p), None);
+    }
+
+    #[test]
+    fn below_the_largest_penalty_the_rate_does_not_end_the_polish() {
+        let p = PolishParams::default();
+        // ρ is still raised there, which changes the rate; only the stall count applies
+        assert_eq!(stops_at(0.9, 3e-8, p.rho, &p), None);
+    }
+
+    #[test]
+    fn once_the_constraints_hold_the_stall_rounds_without_a_new_best_end_the_polish() {
+        let p = PolishParams::default();
+        let mut s = fresh();
+        let stopped = (0..10).find(|_| s.stalled(1e-13, 5e-8, p.rho_max, 100, &p));
+        assert_eq!(stopped, Some(p.stall_rounds));
+    }
+
+    #[test]
+    fn short_of_the_constraints_a_residual_that_does_not_move_is_not_cut() {
+        // the stationarity can be far off while |c| converges; a refit certifies such points
+        let p = PolishParams::default();
+        let mut s = fresh();
+        assert!(!(0..20).any(|_| s.stalled(1e-6, 5e-8, p.rho_max, 100, &p)));
     }
 }
