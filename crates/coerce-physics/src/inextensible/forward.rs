@@ -4,6 +4,7 @@
 use super::cone;
 use super::ipm::{IpmState, Work};
 use super::layer::InextensibilityLayer;
+use super::polish::check::PolishFailure;
 use super::polish::Polished;
 use super::solution::{Derivative, InextensibleSolution, InextensibleStats};
 use crate::error::check_input;
@@ -162,6 +163,8 @@ impl InextensibilityLayer {
     /// certify the KKT conditions, the interior point resumes tighter
     /// ([`super::IpmParams::tightening`]) and retries, down to
     /// [`super::IpmParams::tightest_tolerance`], whose interior point is then the answer.
+    /// After a polish that did not converge (a degenerate active set), the polish is tried
+    /// again only at the tightest tolerance.
     pub(crate) fn solve_core(
         &self,
         xh: &[f64],
@@ -177,8 +180,9 @@ impl InextensibilityLayer {
             self.edges.len(),
             t_ipm.elapsed().as_secs_f64() * 1e3
         );
-        // the active set of the last polish that failed
+        // the active set of the last polish that failed, and whether one did not converge
         let mut failed: Option<Vec<usize>> = None;
+        let mut unconverged = false;
         loop {
             let active = st.active_set();
             let edges: Vec<usize> = active.iter().map(|a| a.0).collect();
@@ -186,8 +190,10 @@ impl InextensibilityLayer {
             // problem from a nearer start, and it fails the same way (seen on degenerate
             // active sets: the same rounds, to the digit): skip it. (After a polish that did
             // not converge, a tighter interior point's polish can still certify: seen on the
-            // foreign garment under a uniform stretch.)
-            if failed.as_ref() != Some(&edges) {
+            // foreign garment under a uniform stretch: after one, the polish waits for the
+            // tightest interior point.)
+            let tightest = tol <= p.tightest_tolerance;
+            if failed.as_ref() != Some(&edges) && (!unconverged || tightest) {
                 let t_pol = Instant::now();
                 let polished = self.polish_checked(xh, &st.x, active, work);
                 let ms = t_pol.elapsed().as_secs_f64() * 1e3;
@@ -196,11 +202,14 @@ impl InextensibilityLayer {
                         tracing::debug!("polish {ms:.1} ms: certified");
                         return Ok(Core::polished(p, st, work));
                     }
-                    Err(f) => tracing::debug!("polish {ms:.1} ms: {f:?}"),
+                    Err(f) => {
+                        tracing::debug!("polish {ms:.1} ms: {f:?}");
+                        unconverged |= f == PolishFailure::NotConverged;
+                    }
                 }
+                failed = Some(edges);
             }
-            failed = Some(edges);
-            if tol <= p.tightest_tolerance {
+            if tightest {
                 return Ok(Core::interior(st));
             }
             tol *= p.tightening;
