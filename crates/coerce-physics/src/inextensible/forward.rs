@@ -188,10 +188,9 @@ impl InextensibilityLayer {
             let edges: Vec<usize> = active.iter().map(|a| a.0).collect();
             // A tighter interior point with the same active set gives the polish the same
             // problem from a nearer start, and it fails the same way (seen on degenerate
-            // active sets: the same rounds, to the digit): skip it. (After a polish that did
-            // not converge, a tighter interior point's polish can still certify: seen on the
-            // foreign garment under a uniform stretch: after one, the polish waits for the
-            // tightest interior point.)
+            // active sets: the same rounds, to the digit): skip it. After a polish that did
+            // not converge, the next waits for the tightest interior point (a tighter one can
+            // still certify, as on the foreign garment under a uniform stretch).
             let tightest = tol <= p.tightest_tolerance;
             if failed.as_ref() != Some(&edges) && (!unconverged || tightest) {
                 let t_pol = Instant::now();

@@ -254,7 +254,7 @@ impl InextensibilityLayer {
 
     /// The pattern the backward pass factors on: the active edges' own where the Newton
     /// pattern `ap` holds more than [`DERIVATIVE_PATTERN_SLACK`] times as many edges (it holds
-    /// every edge that was near its bound), else `ap`.
+    /// every edge that was near its bound), else (or where that analysis fails) `ap`.
     fn derivative_pattern(&self, active: &[(usize, f64)], ap: ActivePattern) -> ActivePattern {
         if (ap.pattern_edges() as f64) <= DERIVATIVE_PATTERN_SLACK * active.len() as f64 {
             return ap;

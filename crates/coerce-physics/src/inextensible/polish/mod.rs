@@ -136,6 +136,16 @@ struct Stall {
 const LATE_MARGIN: f64 = 2.0;
 
 impl Stall {
+    /// Before the first round.
+    fn new() -> Self {
+        Stall {
+            best_merit: f64::INFINITY,
+            since_best: 0,
+            armed: false,
+            prev_at_max: None,
+        }
+    }
+
     /// Records a round; whether the polish should stop.
     fn stalled(&mut self, cres: f64, stat: f64, rho: f64, left: usize, p: &PolishParams) -> bool {
         let mr = (cres / p.constraint_tolerance).max(stat / p.stationarity_tolerance);
@@ -191,12 +201,7 @@ impl InextensibilityLayer {
         };
         let (mut prev_cres, mut finishing, mut rounds) = (f64::INFINITY, false, 0);
         let mut best = (f64::INFINITY, f64::INFINITY);
-        let mut stall = Stall {
-            best_merit: f64::INFINITY,
-            since_best: 0,
-            armed: false,
-            prev_at_max: None,
-        };
+        let mut stall = Stall::new();
         for round in 0..p.max_rounds {
             rounds = round + 1;
             self.minimize_al(xh, &mut st, &ap, work)?;
@@ -267,20 +272,11 @@ impl InextensibilityLayer {
 mod tests {
     use super::*;
 
-    fn fresh() -> Stall {
-        Stall {
-            best_merit: f64::INFINITY,
-            since_best: 0,
-            armed: false,
-            prev_at_max: None,
-        }
-    }
-
     /// Feeds rounds of `max |c|` shrinking by `rate` from `c0` at penalty `rho` with the
     /// stationarity met, until `max |c|` meets the tolerance (where the polish is done); the
     /// round at which the polish stops early, if any.
     fn stops_at(rate: f64, c0: f64, rho: f64, p: &PolishParams) -> Option<usize> {
-        let mut s = fresh();
+        let mut s = Stall::new();
         let mut c = c0;
         for round in 0..p.max_rounds {
             if c <= p.constraint_tolerance {
@@ -319,7 +315,7 @@ mod tests {
     #[test]
     fn once_the_constraints_hold_the_stall_rounds_without_a_new_best_end_the_polish() {
         let p = PolishParams::default();
-        let mut s = fresh();
+        let mut s = Stall::new();
         let stopped = (0..10).find(|_| s.stalled(1e-13, 5e-8, p.rho_max, 100, &p));
         assert_eq!(stopped, Some(p.stall_rounds));
     }
@@ -328,7 +324,7 @@ mod tests {
     fn short_of_the_constraints_a_residual_that_does_not_move_is_not_cut() {
         // the stationarity can be far off while |c| converges; a refit certifies such points
         let p = PolishParams::default();
-        let mut s = fresh();
+        let mut s = Stall::new();
         assert!(!(0..20).any(|_| s.stalled(1e-6, 5e-8, p.rho_max, 100, &p)));
     }
 }
