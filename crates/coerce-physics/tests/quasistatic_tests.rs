@@ -3,7 +3,9 @@
 //! differences, robustness to what networks output, and the exact use of uniform constants.
 mod common;
 use coerce_mesh::garment::{tshirt, TShirtPreset};
-use coerce_physics::quasistatic::{Curvature, LinearSolver, Material, Start, Stiffness};
+use coerce_physics::quasistatic::{
+    AdjointSolve, Curvature, LinearSolver, Material, Start, Stiffness,
+};
 use coerce_physics::{Mu, QuasistaticLayer, QuasistaticParams, SolverStatus};
 
 /// A solve's start at `init`, with the linear-solver hint `cholesky_below`.
@@ -257,6 +259,55 @@ fn regression_adjoint_solved_with_the_last_newton_iterates_hessian() {
             assert!(res <= 1e-10, "{solver:?}, μ = {mu}: {res:.2e}");
         }
     }
+}
+
+#[test]
+fn adjoint_by_block_jacobi_pcg_where_the_forward_pass_left_no_factor_matches_the_factored_one() {
+    // a large μ: Auto stays on block-Jacobi PCG to the end, so no factorization is left for
+    // the adjoint; the last step's CG rate predicts a PCG adjoint within its budget, which must
+    // give the factored adjoint's gradients (forced with adjoint_flop_ratio = 0)
+    let (layer, x) = shirt_layer(QuasistaticParams::default());
+    let (factored, _) = shirt_layer(QuasistaticParams {
+        adjoint_flop_ratio: 0.0,
+        ..Default::default()
+    });
+    assert_eq!(factored.adjoint_cg_budget(), 0);
+    let rh = prediction(&x, 6);
+    let mu = Mu::Global(10.0);
+    let a = layer.forward(&rh, &mu).unwrap();
+    let b = factored.forward(&rh, &mu).unwrap();
+    assert_eq!(a.stats.factorizations, 0, "{:?}", a.stats);
+    assert_eq!(max_abs_diff(&a.r_star, &b.r_star), 0.0);
+    let g: Vec<f64> = a.r_star.iter().zip(&x).map(|(p, q)| p - q).collect();
+    let ga = a.vjp(&g).unwrap();
+    let gb = b.vjp(&g).unwrap();
+    println!(
+        "adjoint {:?} (budget {}) against {:?}",
+        ga.adjoint,
+        layer.adjoint_cg_budget(),
+        gb.adjoint
+    );
+    let AdjointSolve::BlockJacobi(k) = ga.adjoint else {
+        panic!(
+            "expected the adjoint by block-Jacobi PCG, got {:?}",
+            ga.adjoint
+        );
+    };
+    assert!(k <= layer.adjoint_cg_budget() * 5 / 4);
+    assert_eq!(gb.adjoint, AdjointSolve::Factorization);
+    assert!(ga.exact_hessian && gb.exact_hessian);
+    let rel = max_abs_diff(&ga.r_hat, &gb.r_hat) / max_abs(&gb.r_hat);
+    let rel_mu = ((ga.mu - gb.mu) / gb.mu).abs();
+    println!("relative difference to the factored adjoint: r̂ {rel:.2e}, μ {rel_mu:.2e}");
+    assert!(rel <= 1e-8 && rel_mu <= 1e-8, "{rel:.2e} {rel_mu:.2e}");
+    // a second product with the same solution takes the same path
+    assert_eq!(a.vjp(&g).unwrap().adjoint, ga.adjoint);
+    // where the forward pass ended on a factorization, that factor serves the adjoint
+    let c = layer.forward(&rh, &Mu::Global(1e-3)).unwrap();
+    assert!(matches!(
+        c.vjp(&g).unwrap().adjoint,
+        AdjointSolve::KeptFactor(_)
+    ));
 }
 
 #[test]
@@ -762,12 +813,22 @@ fn every_setting_is_validated_by_name() {
             acceleration_tolerance: Some(f64::NAN),
             ..Default::default()
         },
+        QuasistaticParams {
+            adjoint_pcg_tolerance: 0.0,
+            ..Default::default()
+        },
+        QuasistaticParams {
+            adjoint_flop_ratio: -1.0,
+            ..Default::default()
+        },
     ];
     for (p, name) in bad.into_iter().zip([
         "armijo",
         "shift_tries",
         "auto_budget_range",
         "acceleration_tolerance",
+        "adjoint_pcg_tolerance",
+        "adjoint_flop_ratio",
     ]) {
         let e = QuasistaticLayer::new(&topo, &rest, &m, p)
             .err()

@@ -52,11 +52,23 @@ pub enum Bench {
         /// Write the figures as JSON.
         #[arg(long)]
         json: Option<PathBuf>,
-        /// A prediction of the `paper` shirt (OBJ, vertex order of `coerce garment --preset
-        /// paper`) to use as r̂ instead of the synthetic distortion, e.g.
+        /// A prediction (OBJ, in the vertex order of the rest mesh, by default of `coerce
+        /// garment --preset paper`) to use as r̂ instead of the synthetic distortion, e.g.
         /// docs/bench_inputs/paper_baseline_prediction.obj (a trained network's output).
+        /// Repeatable: with several, the table ends with the median and worst times per
+        /// solver and μ.
         #[arg(long)]
-        input: Option<PathBuf>,
+        input: Vec<PathBuf>,
+        /// The rest mesh of the predictions (OBJ, pressed flat, e.g. a data set's
+        /// mesh/rest.obj or docs/bench_inputs/paper_mh_rest.obj); default the built-in `paper`
+        /// shirt.
+        #[arg(long)]
+        rest: Option<PathBuf>,
+        /// QuasistaticParams::adjoint_flop_ratio: the budget of the adjoint by block-Jacobi
+        /// PCG where the forward pass kept no factorization (0: always factor); default the
+        /// library's.
+        #[arg(long)]
+        adjoint_flop_ratio: Option<f64>,
         /// Turn off the extrapolation of full Newton steps (QuasistaticParams::extrapolate).
         #[arg(long)]
         no_extrapolate: bool,
@@ -167,16 +179,24 @@ pub fn run(b: Bench) -> anyhow::Result<()> {
             repeat,
             json,
             input,
+            rest,
+            adjoint_flop_ratio,
             no_extrapolate,
             shifted,
             lump_bending,
             solver,
             mu,
         } => {
+            let mut params =
+                bench::quasistatic::Options::params(!no_extrapolate, shifted, lump_bending);
+            if let Some(k) = adjoint_flop_ratio {
+                params.adjoint_flop_ratio = k;
+            }
             let o = bench::quasistatic::Options {
                 repeat,
-                input,
-                params: bench::quasistatic::Options::params(!no_extrapolate, shifted, lump_bending),
+                rest,
+                inputs: input,
+                params,
                 solvers: solver,
                 mus: mu,
             };

@@ -16,7 +16,6 @@
 use super::{grid, median, paper_shirt, Instance};
 use crate::{ExperimentError, Progress, Result};
 use coerce_mesh::obj::read_obj;
-use coerce_mesh::RestState;
 use coerce_physics::bench::{random_vec, smooth_displacement, stretch_ratios, uniform_stretch};
 use coerce_physics::inextensible::reference::{ClarabelAccuracy, ConicForm};
 use coerce_physics::{InextensibilityLayer, InextensibleParams, InextensibleStats};
@@ -276,14 +275,14 @@ fn network_cases(paths: &[PathBuf]) -> Result<Vec<Case>> {
 fn foreign_cases(path: &std::path::Path) -> Result<Vec<Case>> {
     let name = path.file_stem().map(|s| s.to_string_lossy().into_owned());
     let name = name.unwrap_or_default();
-    let m = foreign(path)?;
+    let m = super::from_obj(path)?;
     let strong = smooth_displacement(&m.x, m.size, 0.5, 7);
     let uniform = uniform_stretch(&m.x, 1.15, 0.05, m.size, 7);
     let case = |name: String, r_hat: Vec<f64>| -> Result<Case> {
         Ok(Case {
             family: Family::Foreign,
             name,
-            mesh: foreign(path)?,
+            mesh: super::from_obj(path)?,
             r_hat,
         })
     };
@@ -291,32 +290,6 @@ fn foreign_cases(path: &std::path::Path) -> Result<Vec<Case>> {
         case(format!("{name}, 50 %"), strong)?,
         case(format!("{name}, ×1.15 + wave"), uniform)?,
     ])
-}
-
-/// A garment mesh from an OBJ file, its positions as the rest state (density 0.15 kg/m²),
-/// its displacements scaled to its largest extent.
-fn foreign(path: &std::path::Path) -> Result<Instance> {
-    let obj = read_obj(path)?;
-    let mesh = obj.mesh()?;
-    let (topo, rest, masses) = RestState::from_mesh(&mesh.positions, &mesh.faces, 0.15)?;
-    let size = (0..3)
-        .map(|a| {
-            let c = mesh.positions.iter().skip(a).step_by(3);
-            let (lo, hi) = c.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &v| {
-                (lo.min(v), hi.max(v))
-            });
-            hi - lo
-        })
-        .fold(0.0, f64::max);
-    Ok(Instance {
-        name: path.display().to_string(),
-        topo,
-        rest,
-        masses,
-        x: mesh.positions,
-        size,
-        amp: 0.5,
-    })
 }
 
 /// One instance: ours `repeat` times (medians), a JVP against central differences, Clarabel

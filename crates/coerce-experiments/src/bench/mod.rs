@@ -18,6 +18,7 @@ pub mod train;
 
 use crate::Result;
 use coerce_mesh::garment::{tshirt, TShirtPreset};
+use coerce_mesh::obj::read_obj;
 use coerce_mesh::{RestState, Topology};
 use coerce_physics::bench::grid_sheet;
 
@@ -61,6 +62,32 @@ pub fn paper_shirt() -> Result<Instance> {
         x: g.pressed_flat_positions(),
         size: 0.6,
         amp: 0.25,
+    })
+}
+
+/// A garment mesh from an OBJ file, its positions as the rest state (density 0.15 kg/m²),
+/// its displacements scaled to its largest extent.
+pub fn from_obj(path: &std::path::Path) -> Result<Instance> {
+    let obj = read_obj(path)?;
+    let mesh = obj.mesh()?;
+    let (topo, rest, masses) = RestState::from_mesh(&mesh.positions, &mesh.faces, 0.15)?;
+    let size = (0..3)
+        .map(|a| {
+            let c = mesh.positions.iter().skip(a).step_by(3);
+            let (lo, hi) = c.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &v| {
+                (lo.min(v), hi.max(v))
+            });
+            hi - lo
+        })
+        .fold(0.0, f64::max);
+    Ok(Instance {
+        name: path.display().to_string(),
+        topo,
+        rest,
+        masses,
+        x: mesh.positions,
+        size,
+        amp: 0.5,
     })
 }
 

@@ -1,12 +1,13 @@
-//! `coerce bench quasistatic`: the quasistatic layer on the `paper` shirt with each linear
-//! solver and μ, in units of one numeric factorization of the same Hessian measured in the
-//! same run.
+//! `coerce bench quasistatic`: the quasistatic layer on the `paper` shirt (or any rest mesh)
+//! with each linear solver and μ, on one or many predictions, in units of one numeric
+//! factorization of the same Hessian measured in the same run; with several predictions, the
+//! median and worst forward and backward times per solver and μ.
 
-use super::{median, paper_shirt};
+use super::{from_obj, median, paper_shirt, Instance};
 use crate::{ExperimentError, Progress, Result};
 use coerce_mesh::garment::{tshirt, TShirtPreset};
 use coerce_physics::bench::smooth_displacement;
-use coerce_physics::quasistatic::{LinearSolver, NewtonMatrix, QuasistaticStats};
+use coerce_physics::quasistatic::{AdjointSolve, LinearSolver, NewtonMatrix, QuasistaticStats};
 use coerce_physics::{Mu, QuasistaticLayer, QuasistaticParams};
 use serde::Serialize;
 use std::path::PathBuf;
@@ -17,9 +18,12 @@ use std::time::Instant;
 pub struct Options {
     /// Repetitions (the median is reported).
     pub repeat: usize,
-    /// A prediction of the `paper` shirt (OBJ, vertex order of `coerce garment --preset
-    /// paper`) to use as r̂ instead of the synthetic distortion.
-    pub input: Option<PathBuf>,
+    /// The rest mesh of the predictions (OBJ, pressed flat; masses at 0.15 kg/m²); `None`:
+    /// the built-in `paper` shirt.
+    pub rest: Option<PathBuf>,
+    /// Predictions of that mesh (OBJ, its vertex order) to use as r̂; empty: the synthetic
+    /// distortion of the inflated `paper` shirt.
+    pub inputs: Vec<PathBuf>,
     /// The layer's parameters (their `solver` is replaced by each of `solvers`).
     pub params: QuasistaticParams,
     /// The linear solvers (all when empty).
@@ -48,6 +52,8 @@ impl Options {
 /// One solver and μ: its figures, or its error.
 #[derive(Clone, Debug, Serialize)]
 pub struct Row {
+    /// The prediction: its file name, or `synthetic`.
+    pub input: String,
     /// The linear solver.
     pub solver: LinearSolver,
     /// μ.
@@ -59,6 +65,9 @@ pub struct Row {
     pub auto_cg_budget: usize,
     /// Median backward time (s).
     pub backward_seconds: f64,
+    /// How the last repetition's backward pass solved its adjoint system.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub adjoint: Option<AdjointSolve>,
     /// Median time of one numeric factorization of the exact Hessian at r* (s).
     pub factorization_seconds: f64,
     /// The error, when the solve failed.
@@ -66,27 +75,38 @@ pub struct Row {
     pub error: Option<String>,
 }
 
-const HEADER: &str = "| solver | μ | Newton its | factorizations | forward ms | backward ms | one factorization ms | forward / factorization | backward / factorization |\n|---|---|---|---|---|---|---|---|---|";
+const HEADER: &str = "| input | solver | μ | Newton its | factorizations | CG its | forward ms | backward ms | adjoint | one factorization ms | forward / factorization | backward / factorization |\n|---|---|---|---|---|---|---|---|---|---|---|---|";
 
-/// The prediction r̂: the input file, or the inflated shirt with a smooth distortion.
-fn prediction(input: &Option<PathBuf>, n: usize) -> Result<Vec<f64>> {
-    match input {
-        Some(path) => {
+/// The predictions r̂ with their names: the input files (each with the rest mesh's vertex
+/// count), or the inflated `paper` shirt with a smooth distortion.
+fn predictions(inputs: &[PathBuf], mesh: &Instance) -> Result<Vec<(String, Vec<f64>)>> {
+    let n = mesh.topo.n_vertices;
+    if inputs.is_empty() {
+        let x = tshirt(TShirtPreset::Paper)?.pillow_positions(0.1);
+        return Ok(vec![(
+            "synthetic".into(),
+            smooth_displacement(&x, 0.6, 0.15, 3),
+        )]);
+    }
+    inputs
+        .iter()
+        .map(|path| {
             let m = coerce_mesh::obj::read_obj(path)?.mesh()?;
             if m.n_vertices() != n {
                 return Err(ExperimentError::Input(format!(
-                    "{} has {} vertices, the paper shirt {n}",
+                    "{} has {} vertices, the rest mesh ({}) {n}",
                     path.display(),
-                    m.n_vertices()
+                    m.n_vertices(),
+                    mesh.name
                 )));
             }
-            Ok(m.positions)
-        }
-        None => {
-            let x = tshirt(TShirtPreset::Paper)?.pillow_positions(0.1);
-            Ok(smooth_displacement(&x, 0.6, 0.15, 3))
-        }
-    }
+            let name = path.file_name().map_or_else(
+                || path.display().to_string(),
+                |f| f.to_string_lossy().into(),
+            );
+            Ok((name, m.positions))
+        })
+        .collect()
 }
 
 /// Runs the benchmark; notes the table.
@@ -106,8 +126,16 @@ pub fn run(o: &Options, progress: &dyn Progress) -> Result<Vec<Row>> {
             "--mu {mu}: must be positive"
         )));
     }
-    let inst = paper_shirt()?;
-    let rh = prediction(&o.input, inst.topo.n_vertices)?;
+    if !rest_has_inputs(o) {
+        return Err(ExperimentError::Input(
+            "--rest needs --input: the synthetic distortion is of the built-in shirt".into(),
+        ));
+    }
+    let inst = match &o.rest {
+        Some(path) => from_obj(path)?,
+        None => paper_shirt()?,
+    };
+    let inputs = predictions(&o.inputs, &inst)?;
     progress.note(HEADER);
     let mut rows = Vec::new();
     for solver in solvers {
@@ -116,13 +144,72 @@ pub fn run(o: &Options, progress: &dyn Progress) -> Result<Vec<Row>> {
             ..o.params.clone()
         };
         let layer = QuasistaticLayer::new(&inst.topo, &inst.rest, &inst.masses, params)?;
-        for &mu in &mus {
-            let row = one(&layer, &rh, mu, o.repeat)?;
-            progress.note(&line(&row, &layer));
-            rows.push(row);
+        for (name, rh) in &inputs {
+            for &mu in &mus {
+                let mut row = one(&layer, rh, mu, o.repeat)?;
+                row.input = name.clone();
+                progress.note(&line(&row, &layer));
+                rows.push(row);
+            }
         }
     }
+    if inputs.len() > 1 {
+        progress.note(&summary(&rows));
+    }
     Ok(rows)
+}
+
+/// The synthetic distortion belongs to the built-in shirt: a rest mesh needs predictions.
+fn rest_has_inputs(o: &Options) -> bool {
+    o.rest.is_none() || !o.inputs.is_empty()
+}
+
+/// Per solver and μ over the predictions: median and worst forward and backward ms, Newton
+/// iterations and factorizations summed (a failed solve counts as worst).
+fn summary(rows: &[Row]) -> String {
+    let mut out = String::from(
+        "| solver | μ | predictions | failed | forward ms: median / worst | backward ms: median / worst | Newton its (sum) | factorizations (sum) | CG its (sum) |\n|---|---|---|---|---|---|---|---|---|",
+    );
+    let mut keys: Vec<(LinearSolver, f64)> = Vec::new();
+    for r in rows {
+        if !keys.contains(&(r.solver, r.mu)) {
+            keys.push((r.solver, r.mu));
+        }
+    }
+    for (solver, mu) in keys {
+        let group: Vec<&Row> = rows
+            .iter()
+            .filter(|r| r.solver == solver && r.mu == mu)
+            .collect();
+        let ok: Vec<(&Row, &QuasistaticStats)> = group
+            .iter()
+            .filter_map(|r| r.stats.as_ref().map(|s| (*r, s)))
+            .collect();
+        let failed = group.len() - ok.len();
+        let fw: Vec<f64> = ok.iter().map(|(_, s)| s.forward_seconds * 1e3).collect();
+        let bw: Vec<f64> = ok.iter().map(|(r, _)| r.backward_seconds * 1e3).collect();
+        let worst = |v: &[f64]| v.iter().copied().fold(0.0, f64::max);
+        let med = |v: &[f64]| {
+            if v.is_empty() {
+                f64::NAN
+            } else {
+                median(v.to_vec())
+            }
+        };
+        let sum = |f: fn(&QuasistaticStats) -> usize| ok.iter().map(|(_, s)| f(s)).sum::<usize>();
+        out.push_str(&format!(
+            "\n| {solver:?} | {mu} | {} | {failed} | {:.1} / {:.1} | {:.2} / {:.2} | {} | {} | {} |",
+            group.len(),
+            med(&fw),
+            worst(&fw),
+            med(&bw),
+            worst(&bw),
+            sum(|s| s.newton_iterations),
+            sum(|s| s.factorizations),
+            sum(|s| s.cg_iterations),
+        ));
+    }
+    out
 }
 
 /// One solver and μ, `repeat` times; a failure is a result of the benchmark, not its end.
@@ -131,11 +218,13 @@ fn one(layer: &QuasistaticLayer, rh: &[f64], mu: f64, repeat: usize) -> Result<R
     let (mut f, mut bw, mut fac) = (vec![], vec![], vec![]);
     let mut last = None;
     let mut row = Row {
+        input: String::new(),
         solver,
         mu,
         stats: None,
         auto_cg_budget: layer.auto_cg_budget(),
         backward_seconds: 0.0,
+        adjoint: None,
         factorization_seconds: 0.0,
         error: None,
     };
@@ -150,7 +239,7 @@ fn one(layer: &QuasistaticLayer, rh: &[f64], mu: f64, repeat: usize) -> Result<R
         };
         f.push(t.elapsed().as_secs_f64());
         let t = Instant::now();
-        sol.vjp(rh)?;
+        row.adjoint = Some(sol.vjp(rh)?.adjoint);
         bw.push(t.elapsed().as_secs_f64());
         // one numeric factorization of the same matrix, same run
         let t = Instant::now();
@@ -170,10 +259,10 @@ fn one(layer: &QuasistaticLayer, rh: &[f64], mu: f64, repeat: usize) -> Result<R
 /// The table line(s) of a row.
 fn line(r: &Row, layer: &QuasistaticLayer) -> String {
     let solver = format!("{:?}", r.solver);
-    let mu = r.mu;
+    let (mu, input) = (r.mu, &r.input);
     let Some(s) = &r.stats else {
         let e = r.error.as_deref().unwrap_or("no repetition");
-        return format!("| {solver} | {mu} | failed: {e} | | | | | | |");
+        return format!("| {input} | {solver} | {mu} | failed: {e} | | | | | | | | |");
     };
     let (fm, bm, cm) = (
         s.forward_seconds,
@@ -181,22 +270,33 @@ fn line(r: &Row, layer: &QuasistaticLayer) -> String {
         r.factorization_seconds,
     );
     let mut out = format!(
-        "| {solver} | {mu} | {} | {} | {:.1} | {:.2} | {:.1} | {:.1} | {:.2} |",
+        "| {input} | {solver} | {mu} | {} | {} | {} | {:.1} | {:.2} | {} | {:.1} | {:.1} | {:.2} |",
         s.newton_iterations,
         s.factorizations,
+        s.cg_iterations,
         fm * 1e3,
         bm * 1e3,
+        adjoint_name(r.adjoint),
         cm * 1e3,
         fm / cm,
         bm / cm
     );
     if r.solver == LinearSolver::Auto {
         out.push_str(&format!(
-            "\n|  | (auto: CG budget {} per solve, PCG until Newton iteration {}, {} CG iterations) | | | | | | | |",
+            "\n|  | | (auto: CG budget {} per solve, PCG until Newton iteration {}) | | | | | | | | | |",
             layer.auto_cg_budget(),
             s.switched_to_cholesky.map_or("end".to_string(), |k| k.to_string()),
-            s.cg_iterations
         ));
     }
     out
+}
+
+/// The adjoint column: how `H(r*) η = g` was solved, with its CG iterations.
+fn adjoint_name(a: Option<AdjointSolve>) -> String {
+    match a {
+        Some(AdjointSolve::KeptFactor(k)) => format!("kept factor + {k} CG"),
+        Some(AdjointSolve::BlockJacobi(k)) => format!("block-Jacobi PCG, {k} its"),
+        Some(AdjointSolve::Factorization) => "factorization".into(),
+        None => String::new(),
+    }
 }

@@ -11,6 +11,7 @@ use crate::springs::{Curvature, EnergyTerms, SpringModel};
 use crate::{PhysicsError, Result};
 use coerce_mesh::{RestState, Topology};
 use rayon::prelude::*;
+use std::sync::atomic::AtomicBool;
 use std::sync::OnceLock;
 
 /// An optional external potential (the simulator's collisions).
@@ -46,17 +47,20 @@ pub struct QuasistaticLayer {
     pub(crate) vertex_stiffness: Vec<f64>,
     /// CG iterations one PCG solve of [`super::LinearSolver::Auto`] may take.
     pub(crate) auto_cg_budget: usize,
+    /// CG iterations the adjoint by block-Jacobi PCG may be predicted to take.
+    pub(crate) adjoint_cg_budget: usize,
 }
 
-/// The CG budget of one [`super::LinearSolver::Auto`] solve: `κ · flops(L) / nnz(A)`, with
+/// A CG budget in units of one factorization: `κ · flops(L) / nnz(A)`, with
 /// `flops(L) = Σ_j c_j²` ([`SymbolicLlt::factor_flops`]), `nnz(A)` the scalar nonzeros of
 /// the full matrix (one sparse product per CG iteration) and κ =
-/// [`QuasistaticParams::auto_flop_ratio`]; clamped to
+/// [`QuasistaticParams::auto_flop_ratio`] (one [`super::LinearSolver::Auto`] solve) or
+/// [`QuasistaticParams::adjoint_flop_ratio`] (the adjoint); clamped to
 /// [`QuasistaticParams::auto_budget_range`].
-fn auto_cg_budget(factor_flops: f64, p: &BlockPattern, params: &QuasistaticParams) -> usize {
+fn cg_budget(kappa: f64, factor_flops: f64, p: &BlockPattern, params: &QuasistaticParams) -> usize {
     let full = (2 * p.nnz()).saturating_sub(3 * p.n_vertices()).max(1) as f64;
     let (lo, hi) = params.auto_budget_range;
-    (params.auto_flop_ratio * factor_flops / full)
+    (kappa * factor_flops / full)
         .round()
         .clamp(lo as f64, hi as f64) as usize
 }
@@ -114,7 +118,13 @@ impl QuasistaticLayer {
                 vertex_stiffness[s.v[q]] += s.k * s.w[q].abs();
             }
         }
-        let auto_cg_budget = auto_cg_budget(symbolic.factor_flops(), &model.pattern, &params);
+        let flops = symbolic.factor_flops();
+        let auto_cg_budget = cg_budget(params.auto_flop_ratio, flops, &model.pattern, &params);
+        let adjoint_cg_budget = if params.adjoint_flop_ratio > 0.0 {
+            cg_budget(params.adjoint_flop_ratio, flops, &model.pattern, &params)
+        } else {
+            0
+        };
         Ok(QuasistaticLayer {
             model,
             masses,
@@ -124,6 +134,7 @@ impl QuasistaticLayer {
             length_scale,
             vertex_stiffness,
             auto_cg_budget,
+            adjoint_cg_budget,
         })
     }
 
@@ -139,9 +150,18 @@ impl QuasistaticLayer {
     }
 
     /// CG iterations one PCG solve of [`super::LinearSolver::Auto`] may take before Cholesky
-    /// takes over (see [`auto_cg_budget`]).
+    /// takes over (see [`cg_budget`]).
     pub fn auto_cg_budget(&self) -> usize {
         self.auto_cg_budget
+    }
+
+    /// The most CG iterations the adjoint by block-Jacobi PCG may be predicted to take
+    /// (from the convergence rate of the forward pass's last PCG solve) for it to be tried
+    /// instead of a factorization (see [`cg_budget`] and
+    /// [`QuasistaticParams::adjoint_pcg_tolerance`]); 0 with
+    /// [`QuasistaticParams::adjoint_flop_ratio`] 0.
+    pub fn adjoint_cg_budget(&self) -> usize {
+        self.adjoint_cg_budget
     }
 
     /// Number of vertices.
@@ -200,6 +220,8 @@ impl QuasistaticLayer {
             r_hat: r_hat.to_vec(),
             mu,
             last_exact: out.last_exact,
+            pcg_rate: out.pcg_rate,
+            pcg_failed: AtomicBool::new(false),
             hessian_at_solution: OnceLock::new(),
             factor: OnceLock::new(),
         })

@@ -30,7 +30,7 @@ pub use crate::springs::{Curvature, EnergyTerms, Material, Stiffness};
 pub use external::{Both, ExternalPotential};
 pub use layer::{QuasistaticLayer, Start};
 pub use params::{LinearSolver, NewtonMatrix, OnIterationLimit, QuasistaticParams};
-pub use solution::{QuasistaticGrad, QuasistaticSolution, QuasistaticStats};
+pub use solution::{AdjointSolve, QuasistaticGrad, QuasistaticSolution, QuasistaticStats};
 
 /// The zero-length spring scalings.
 #[derive(Clone, Debug, PartialEq)]

@@ -5,7 +5,7 @@
 //! `coerce bench qs-sweep`; docs/BENCHMARKS.md holds the tables.
 
 use crate::springs::Material;
-use crate::validate::{at_least_one, positive, unit_open};
+use crate::validate::{at_least_one, nonnegative, positive, unit_open};
 use crate::{PhysicsError, Result};
 use serde::{Deserialize, Serialize};
 
@@ -193,6 +193,22 @@ pub struct QuasistaticParams {
     /// CG iterations allowed for it before a fresh factorization at r* is used instead.
     /// Default 20.
     pub adjoint_cg_iterations: usize,
+    /// Relative residual of the adjoint solve `H(r*) η = g` by block-Jacobi PCG, tried where
+    /// the forward pass left no exact-Hessian factorization (its last Newton step was a PCG
+    /// step) and the convergence rate of that step predicts at most
+    /// [`super::QuasistaticLayer::adjoint_cg_budget`] iterations; otherwise, or when PCG does
+    /// not get there, `H(r*)` is factored. Default 1e-11: on ten trained-network outputs of
+    /// the `paper` shirt at μ = 1, 1e-10 left gradients within 8e-10 (relative, max norm) of
+    /// the factored solve's, and 1e-11 took 136–220 iterations (25–45 ms against 35–60 ms
+    /// for the factorization and its solve).
+    pub adjoint_pcg_tolerance: f64,
+    /// Scale κ of the adjoint's block-Jacobi PCG budget, `κ · flops(L) / nnz(A)` like
+    /// [`QuasistaticParams::auto_flop_ratio`]'s (see
+    /// [`super::QuasistaticLayer::adjoint_cg_budget`]); `0` never tries PCG (the adjoint then
+    /// factors `H(r*)` wherever the forward pass kept no factorization). Default 0.16: 255
+    /// iterations on the `paper` shirt, where one CG iteration took 0.19 ms and one
+    /// factorization 35–60 ms.
+    pub adjoint_flop_ratio: f64,
 }
 
 impl Default for QuasistaticParams {
@@ -223,6 +239,8 @@ impl Default for QuasistaticParams {
             armijo: 1e-4,
             adjoint_tolerance: 1e-13,
             adjoint_cg_iterations: 20,
+            adjoint_pcg_tolerance: 1e-11,
+            adjoint_flop_ratio: 0.16,
         }
     }
 }
@@ -247,6 +265,8 @@ impl QuasistaticParams {
         }
         unit_open("armijo", self.armijo)?;
         unit_open("adjoint_tolerance", self.adjoint_tolerance)?;
+        unit_open("adjoint_pcg_tolerance", self.adjoint_pcg_tolerance)?;
+        nonnegative("adjoint_flop_ratio", self.adjoint_flop_ratio)?;
         for (name, v) in [
             ("max_iterations", self.max_iterations),
             ("shift_tries", self.shift_tries),

@@ -2,10 +2,11 @@
 
 use super::layer::QuasistaticLayer;
 use crate::error::check_input;
-use crate::linalg::{pcg_with, Llt};
+use crate::linalg::{pcg, pcg_with, Llt};
 use crate::springs::{Curvature, EnergyTerms};
 use crate::{PhysicsError, Result, SolverStatus};
 use serde::Serialize;
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::OnceLock;
 
 /// Figures of one solve.
@@ -59,6 +60,22 @@ pub struct QuasistaticGrad {
     pub mu_i: Vec<f64>,
     /// True when the exact Hessian at r* was used (exact gradients).
     pub exact_hessian: bool,
+    /// How `H(r*) η = g` was solved.
+    pub adjoint: AdjointSolve,
+}
+
+/// How the adjoint system `H(r*) η = g` was solved ([`QuasistaticSolution::vjp`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+pub enum AdjointSolve {
+    /// CG preconditioned with the last Newton step's exact-Hessian factorization, in this many
+    /// iterations.
+    KeptFactor(usize),
+    /// Block-Jacobi PCG, without a factorization, in this many iterations
+    /// ([`super::QuasistaticParams::adjoint_pcg_tolerance`]).
+    BlockJacobi(usize),
+    /// A factorization of `H(r*)` (exact, or definiteness-fixed when the exact one is not
+    /// positive definite: see [`QuasistaticGrad::exact_hessian`]).
+    Factorization,
 }
 
 /// The result of [`QuasistaticLayer::forward`]; keeps what the adjoint needs.
@@ -73,6 +90,11 @@ pub struct QuasistaticSolution<'a> {
     /// Exact-Hessian factorization from the last Newton step, when it was taken close enough
     /// to r* to precondition the adjoint solve.
     pub(crate) last_exact: Option<Llt>,
+    /// The residual reduction per CG iteration of the last Newton step's block-Jacobi PCG
+    /// solve, when it was one: predicts the cost of the adjoint by PCG.
+    pub(crate) pcg_rate: Option<f64>,
+    /// The adjoint by block-Jacobi PCG did not converge once: factor from then on.
+    pub(crate) pcg_failed: AtomicBool,
     /// The exact Hessian at r* (values), for the preconditioned adjoint solve.
     pub(crate) hessian_at_solution: OnceLock<Vec<f64>>,
     /// A fresh factorization at r* (exact, or definiteness-fixed when the exact one is not
@@ -102,21 +124,29 @@ impl QuasistaticSolution<'_> {
             .map_err(|e| PhysicsError::Factorization(e.to_string()))
     }
 
-    /// Solves `H(r*) x = b`; returns `x` and whether H was the exact Hessian. With the last
-    /// Newton iterate's exact-Hessian factorization at hand (a matrix close to, but not equal
-    /// to, H(r*): using it directly left gradient errors of order 1e-5), CG on the exact
-    /// H(r*) preconditioned with it converges in a few iterations; otherwise, or if CG does
-    /// not get there, a fresh factorization at r* is used.
-    fn hessian_solve(&self, b: &[f64]) -> Result<(Vec<f64>, bool)> {
+    /// The exact Hessian at r* (values), assembled once.
+    fn hessian_values(&self) -> &[f64] {
+        let l = self.layer;
+        self.hessian_at_solution
+            .get_or_init(|| l.hessian_values(&self.r_star, &self.mu, Curvature::Exact, None))
+    }
+
+    /// Solves `H(r*) x = b`; returns `x`, whether H was the exact Hessian, and how. In order:
+    /// - with the last Newton iterate's exact-Hessian factorization at hand (a matrix close to,
+    ///   but not equal to, H(r*): using it directly left gradient errors of order 1e-5), CG on
+    ///   the exact H(r*) preconditioned with it, which converges in a few iterations;
+    /// - where the last Newton step was a block-Jacobi PCG solve whose convergence rate
+    ///   predicts at most [`QuasistaticLayer::adjoint_cg_budget`] iterations, block-Jacobi
+    ///   PCG on H(r*) to [`super::QuasistaticParams::adjoint_pcg_tolerance`], within 5/4 of
+    ///   that budget;
+    /// - otherwise, or if CG does not get there, a fresh factorization at r*.
+    fn hessian_solve(&self, b: &[f64]) -> Result<(Vec<f64>, bool, AdjointSolve)> {
         let l = self.layer;
         let p = &l.params;
         if let Some(f) = &self.last_exact {
-            let vals = self
-                .hessian_at_solution
-                .get_or_init(|| l.hessian_values(&self.r_star, &self.mu, Curvature::Exact, None));
             let (x, info) = pcg_with(
                 &l.model.pattern,
-                vals,
+                self.hessian_values(),
                 b,
                 p.adjoint_tolerance,
                 p.adjoint_cg_iterations,
@@ -126,13 +156,36 @@ impl QuasistaticSolution<'_> {
                 },
             );
             if !info.breakdown && info.residual <= p.adjoint_tolerance {
-                return Ok((x, true));
+                return Ok((x, true, AdjointSolve::KeptFactor(info.iterations)));
             }
+        } else if let Some(x) = self.block_jacobi_solve(b) {
+            return Ok(x);
         }
         let (f, exact) = self.hessian_factor()?;
         let mut x = b.to_vec();
         l.symbolic.solve_in_place(f, &mut x);
-        Ok((x, *exact))
+        Ok((x, *exact, AdjointSolve::Factorization))
+    }
+
+    /// The adjoint by block-Jacobi PCG when the forward pass's last PCG solve predicts that it
+    /// converges within the budget (`None`: not tried, or it did not converge).
+    fn block_jacobi_solve(&self, b: &[f64]) -> Option<(Vec<f64>, bool, AdjointSolve)> {
+        let l = self.layer;
+        let tol = l.params.adjoint_pcg_tolerance;
+        let budget = l.adjoint_cg_budget;
+        let rate = self.pcg_rate?;
+        let predicted = tol.ln() / rate.ln();
+        if !(predicted <= budget as f64) || self.pcg_failed.load(Ordering::Relaxed) {
+            return None;
+        }
+        // the prediction is good to about ±20 % (ten network outputs of the `paper` shirt)
+        let limit = budget + budget / 4;
+        let (x, info) = pcg(&l.model.pattern, self.hessian_values(), b, tol, limit);
+        if info.breakdown || !(info.residual <= tol) {
+            self.pcg_failed.store(true, Ordering::Relaxed);
+            return None;
+        }
+        Some((x, true, AdjointSolve::BlockJacobi(info.iterations)))
     }
 
     /// The adjoint (Eq. 14–16): one solve `H η = g` with the Hessian at r*, then the
@@ -140,7 +193,7 @@ impl QuasistaticSolution<'_> {
     pub fn vjp(&self, g: &[f64]) -> Result<QuasistaticGrad> {
         let l = self.layer;
         check_input("dE/dr*", g, 3 * l.model.n)?;
-        let (eta, exact) = self.hessian_solve(g)?;
+        let (eta, exact, adjoint) = self.hessian_solve(g)?;
         let mut r_hat = vec![0.0; eta.len()];
         let mut mu_i = vec![0.0; l.model.n];
         for i in 0..l.model.n {
@@ -158,6 +211,7 @@ impl QuasistaticSolution<'_> {
             r_hat,
             mu_i,
             exact_hessian: exact,
+            adjoint,
         })
     }
 

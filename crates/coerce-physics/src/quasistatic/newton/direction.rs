@@ -48,6 +48,7 @@ impl QuasistaticLayer {
         };
         let rhs: Vec<f64> = g.iter().map(|v| -v).collect();
         let cg_tol = CG_FORCING_MAX.min(res.sqrt()).max(CG_FORCING_MIN);
+        s.last_pcg = None;
         if let Some(d) = self.pcg_direction(pb, s, &rhs, cg_tol, (res, it), tries.exact_cg) {
             s.last_exact = None;
             return Ok(Step {
@@ -90,6 +91,7 @@ impl QuasistaticLayer {
         let (sol, info) = pcg(&self.model.pattern, &vals, rhs, cg_tol, cap);
         s.stats.cg_iterations += info.iterations;
         if p.solver == LinearSolver::Pcg || info.breakdown || info.residual <= cg_tol {
+            s.last_pcg = (!info.breakdown).then_some((info.iterations, info.residual));
             return Some(sol);
         }
         s.auto_pcg = false;

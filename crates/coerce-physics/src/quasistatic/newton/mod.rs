@@ -52,6 +52,9 @@ pub(crate) struct Iterate {
     pub tau: f64,
     /// [`super::LinearSolver::Auto`]: still on PCG.
     pub auto_pcg: bool,
+    /// The last step's block-Jacobi PCG solve, `(iterations, relative residual)`; `None`
+    /// when it was solved by a factorization.
+    pub last_pcg: Option<(usize, f64)>,
 }
 
 /// The result of the iterations.
@@ -59,12 +62,20 @@ pub(crate) struct NewtonOutcome {
     pub x: Vec<f64>,
     pub stats: QuasistaticStats,
     pub last_exact: Option<Llt>,
+    /// The residual reduction per CG iteration of the last step's block-Jacobi PCG solve.
+    pub pcg_rate: Option<f64>,
 }
 
 /// Whether the force `f` on a vertex of mass `m` is within the acceleration tolerance `a`
 /// ([`super::QuasistaticParams::acceleration_tolerance`]) in every component; false for NaN.
 fn within_acceleration(f: &[f64], m: f64, a: f64) -> bool {
     f.iter().all(|v| v.abs() <= a * m)
+}
+
+/// The residual reduction per iteration of a CG solve that reached relative residual `r` in
+/// `k` iterations; `None` when that says nothing (no iteration, or no reduction).
+fn rate(k: usize, r: f64) -> Option<f64> {
+    (k > 0 && r > 0.0 && r < 1.0).then(|| r.powf(1.0 / k as f64))
 }
 
 fn failure(status: SolverStatus, iterations: usize, residual: f64) -> PhysicsError {
@@ -167,6 +178,7 @@ impl QuasistaticLayer {
             reused: None,
             tau: self.params.shift_initial,
             auto_pcg: true,
+            last_pcg: None,
         }
     }
 
@@ -188,6 +200,7 @@ impl QuasistaticLayer {
             x: s.x,
             stats,
             last_exact: s.last_exact,
+            pcg_rate: s.last_pcg.and_then(|(k, r)| rate(k, r)),
         }
     }
 
