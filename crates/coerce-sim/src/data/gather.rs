@@ -6,7 +6,7 @@
 
 use super::merge::merge;
 use super::record::{read_record, sample_paths};
-use super::spec::read_meta;
+use super::spec::{read_meta, Meta};
 use super::{io_err, SplitName};
 use crate::{Result, SimError};
 use serde::{Deserialize, Serialize};
@@ -89,18 +89,48 @@ fn copy(from: &Path, to: &Path) -> Result<()> {
 /// shard in exactly one folder, and every sample's record (checked: hash, size, values) in
 /// exactly one folder, its shard's. The merged arrays are those of an unsharded run.
 pub fn gather(out: &Path, folders: &[PathBuf]) -> Result<GatherReport> {
+    let dirs = distinct_folders(folders)?;
+    let meta = same_meta(&dirs)?;
+    let owner = shard_owners(&dirs)?;
+    let records = sample_owners(&dirs, &meta, &owner)?;
+    std::fs::create_dir_all(out).map_err(|e| io_err(out, e))?;
+    let out_c = canonical(out)?;
+    let lock = coerce_mesh::files::FolderLock::acquire(&out_c, "gather", "coerce data merge")
+        .map_err(|e| SimError::Input(e.to_string()))?;
+    let copied = copy_into(&out_c, &dirs, &meta, &owner, &records)?;
+    drop(lock);
+    merge(&out_c)?;
+    Ok(GatherReport {
+        shards: owner.len(),
+        folders: dirs.len(),
+        copied,
+        samples: records.len(),
+    })
+}
+
+/// `p` made absolute, links resolved.
+fn canonical(p: &Path) -> Result<PathBuf> {
+    std::fs::canonicalize(p).map_err(|e| io_err(p, e))
+}
+
+/// The folders, canonical; none given twice, at least one.
+fn distinct_folders(folders: &[PathBuf]) -> Result<Vec<PathBuf>> {
     if folders.is_empty() {
         return Err(SimError::Input("no shard folders given".into()));
     }
-    let canon = |p: &Path| std::fs::canonicalize(p).map_err(|e| io_err(p, e));
     let mut dirs: Vec<PathBuf> = Vec::new();
     for f in folders {
-        let c = canon(f)?;
+        let c = canonical(f)?;
         if dirs.contains(&c) {
             return Err(SimError::Input(format!("{} is given twice", f.display())));
         }
         dirs.push(c);
     }
+    Ok(dirs)
+}
+
+/// The folders' common `meta.json`; the first difference is named.
+fn same_meta(dirs: &[PathBuf]) -> Result<Meta> {
     let metas = dirs
         .iter()
         .map(|d| {
@@ -131,7 +161,12 @@ pub fn gather(out: &Path, folders: &[PathBuf]) -> Result<GatherReport> {
             )));
         }
     }
-    // shards: one count, each in exactly one folder
+    Ok(metas.into_iter().next().expect("at least one folder"))
+}
+
+/// For every shard (one shard count across the folders), the index of the one folder that
+/// holds it finished.
+fn shard_owners(dirs: &[PathBuf]) -> Result<Vec<usize>> {
     let mut owner: Vec<Option<usize>> = Vec::new();
     let mut shards = 0;
     for (k, d) in dirs.iter().enumerate() {
@@ -172,15 +207,22 @@ pub fn gather(out: &Path, folders: &[PathBuf]) -> Result<GatherReport> {
             "shards {missing:?} of {shards} are in none of the folders (not generated, or not finished)"
         )));
     }
-    // every sample: in its shard's folder, nowhere else
-    let n = meta.n_vertices;
-    let dofs = meta.dof_names.len();
-    let spec = &meta.spec;
-    let mut records: Vec<(SplitName, usize, usize)> = Vec::new();
+    Ok(owner.into_iter().flatten().collect())
+}
+
+/// Every sample `(split, index, folder)`: its record valid in its shard's folder, and in no
+/// other folder.
+fn sample_owners(
+    dirs: &[PathBuf],
+    meta: &Meta,
+    owner: &[usize],
+) -> Result<Vec<(SplitName, usize, usize)>> {
+    let (n, dofs, spec) = (meta.n_vertices, meta.dof_names.len(), &meta.spec);
+    let mut records = Vec::new();
     for split in SplitName::ALL {
         for i in 0..spec.count(split) {
-            let s = spec.global_index(split, i) % shards;
-            let k = owner[s].expect("every shard has a folder");
+            let s = spec.global_index(split, i) % owner.len();
+            let k = owner[s];
             if read_record(&dirs[k], split, i, n, dofs)?.is_none() {
                 return Err(SimError::Input(format!(
                     "{split} sample {i} (shard {s}) is missing from {}, which marks its shard finished",
@@ -199,54 +241,52 @@ pub fn gather(out: &Path, folders: &[PathBuf]) -> Result<GatherReport> {
             records.push((split, i, k));
         }
     }
-    std::fs::create_dir_all(out).map_err(|e| io_err(out, e))?;
-    let out_c = canon(out)?;
-    let _lock = coerce_mesh::files::FolderLock::acquire(&out_c, "gather", "coerce data merge")
-        .map_err(|e| SimError::Input(e.to_string()))?;
-    if !dirs.contains(&out_c) {
-        if out_c.join("meta.json").exists() && read_meta(&out_c)? != *meta {
+    Ok(records)
+}
+
+/// Copies meta, mesh, records and shard marks into `out` (canonical) from the folders that are
+/// not `out` itself; refuses an `out` that holds another data set. Returns the records copied.
+fn copy_into(
+    out: &Path,
+    dirs: &[PathBuf],
+    meta: &Meta,
+    owner: &[usize],
+    records: &[(SplitName, usize, usize)],
+) -> Result<usize> {
+    if !dirs.iter().any(|d| d == out) {
+        if out.join("meta.json").exists() && read_meta(out)? != *meta {
             return Err(SimError::Input(format!(
                 "{} holds another data set",
                 out.display()
             )));
         }
         let src = &dirs[0];
-        copy(&src.join("meta.json"), &out_c.join("meta.json"))?;
+        copy(&src.join("meta.json"), &out.join("meta.json"))?;
         let mesh = src.join("mesh");
         for e in std::fs::read_dir(&mesh).map_err(|e| io_err(&mesh, e))? {
             let p = e.map_err(|e| io_err(&mesh, e))?.path();
             if p.is_file() {
                 let name = p.file_name().expect("a file has a name");
-                copy(&p, &out_c.join("mesh").join(name))?;
+                copy(&p, &out.join("mesh").join(name))?;
             }
         }
     }
     let mut copied = 0;
-    for &(split, i, k) in &records {
-        if dirs[k] == out_c {
+    for &(split, i, k) in records {
+        if dirs[k] == out {
             continue;
         }
         let (np, js) = sample_paths(&dirs[k], split, i);
-        let (onp, ojs) = sample_paths(&out_c, split, i);
+        let (onp, ojs) = sample_paths(out, split, i);
         copy(&np, &onp)?;
         copy(&js, &ojs)?;
         copied += 1;
     }
+    let shards = owner.len();
     for (s, &k) in owner.iter().enumerate() {
-        let k = k.expect("every shard has a folder");
-        if dirs[k] != out_c {
-            copy(
-                &mark_path(&dirs[k], s, shards),
-                &mark_path(&out_c, s, shards),
-            )?;
+        if dirs[k] != out {
+            copy(&mark_path(&dirs[k], s, shards), &mark_path(out, s, shards))?;
         }
     }
-    drop(_lock);
-    merge(&out_c)?;
-    Ok(GatherReport {
-        shards,
-        folders: dirs.len(),
-        copied,
-        samples: records.len(),
-    })
+    Ok(copied)
 }
