@@ -174,6 +174,55 @@ fn auto_solver_keeps_pcg_while_it_is_cheap_and_hands_over_to_cholesky() {
 }
 
 #[test]
+fn auto_solver_redoes_a_step_far_from_the_solution_by_cholesky_and_returns_to_pcg() {
+    // A PCG solve that runs out of budget far from r* (relative residual above
+    // auto_final_below) is redone by Cholesky for that step only; with auto_retries = 0 Auto
+    // hands over for good at the first such solve (the behaviour before the rule). Both must
+    // reach the same r*; on long solves the retrying one factors far less often (ten network
+    // outputs of the `paper` shirt: 67 → 13 factorizations at μ = 0.1, docs/BENCHMARKS.md).
+    let params = |retries: usize, final_below: f64| QuasistaticParams {
+        auto_retries: retries,
+        auto_final_below: final_below,
+        ..Default::default()
+    };
+    let (at_once, x) = shirt_layer(params(0, 1e-5));
+    let (retrying, _) = shirt_layer(params(3, 1e-5));
+    let rh = prediction(&x, 3);
+    let mu = Mu::Global(1e-2);
+    let a = at_once.forward(&rh, &mu).unwrap();
+    let b = retrying.forward(&rh, &mu).unwrap();
+    println!(
+        "budget {}\nat once: {:?}\nretrying: {:?}",
+        at_once.auto_cg_budget(),
+        a.stats,
+        b.stats
+    );
+    let k = a.stats.switched_to_cholesky.expect("a switch");
+    let at = a.stats.switched_at_residual.expect("its residual");
+    assert!(
+        at > 1e-5,
+        "the first failure must be far from r* for this test: {at:.1e}"
+    );
+    assert!(a.stats.factorizations >= a.stats.newton_iterations - k);
+    // the retrying solve went back to PCG and gave it up for good later, close to r*
+    let j = b.stats.switched_to_cholesky.expect("a final switch");
+    assert!(j > k);
+    assert!(b.stats.switched_at_residual.is_some_and(|r| r <= 1e-5));
+    assert!(b.stats.cg_iterations > a.stats.cg_iterations);
+    assert!(b.stats.factorizations >= 1);
+    assert!(b.stats.factorizations <= a.stats.factorizations);
+    let d = max_abs_diff(&a.r_star, &b.r_star);
+    println!("max |Δr*| {d:.2e} m");
+    assert!(d < 1e-8, "{d:.2e}");
+    assert!(b.stats.residual <= 1e-10);
+    // a threshold above every residual: the first failure is final, as with no retries
+    let (final_at_once, _) = shirt_layer(params(3, 1.0));
+    let c = final_at_once.forward(&rh, &mu).unwrap();
+    assert_eq!(c.stats.switched_to_cholesky, Some(k));
+    assert_eq!(c.stats.factorizations, a.stats.factorizations);
+}
+
+#[test]
 fn auto_solver_hint_skips_the_pcg_attempt_that_ran_out_of_budget_before() {
     // a warm start at small μ begins at a residual where PCG already failed once: with the
     // first solve's `switched_at_residual` as the hint, the warm solve goes straight to
@@ -821,6 +870,10 @@ fn every_setting_is_validated_by_name() {
             adjoint_flop_ratio: -1.0,
             ..Default::default()
         },
+        QuasistaticParams {
+            auto_final_below: 0.0,
+            ..Default::default()
+        },
     ];
     for (p, name) in bad.into_iter().zip([
         "armijo",
@@ -829,6 +882,7 @@ fn every_setting_is_validated_by_name() {
         "acceleration_tolerance",
         "adjoint_pcg_tolerance",
         "adjoint_flop_ratio",
+        "auto_final_below",
     ]) {
         let e = QuasistaticLayer::new(&topo, &rest, &m, p)
             .err()

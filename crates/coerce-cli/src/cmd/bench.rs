@@ -69,6 +69,11 @@ pub enum Bench {
         /// library's.
         #[arg(long)]
         adjoint_flop_ratio: Option<f64>,
+        /// QuasistaticParams::auto_retries: steps far from r* that Auto may redo by Cholesky
+        /// before Cholesky serves every remaining step (0: the first budget failure is final);
+        /// default the library's.
+        #[arg(long)]
+        auto_retries: Option<usize>,
         /// Turn off the extrapolation of full Newton steps (QuasistaticParams::extrapolate).
         #[arg(long)]
         no_extrapolate: bool,
@@ -181,6 +186,7 @@ pub fn run(b: Bench) -> anyhow::Result<()> {
             input,
             rest,
             adjoint_flop_ratio,
+            auto_retries,
             no_extrapolate,
             shifted,
             lump_bending,
@@ -191,6 +197,9 @@ pub fn run(b: Bench) -> anyhow::Result<()> {
                 bench::quasistatic::Options::params(!no_extrapolate, shifted, lump_bending);
             if let Some(k) = adjoint_flop_ratio {
                 params.adjoint_flop_ratio = k;
+            }
+            if let Some(k) = auto_retries {
+                params.auto_retries = k;
             }
             let o = bench::quasistatic::Options {
                 repeat,

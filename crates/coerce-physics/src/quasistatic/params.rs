@@ -28,7 +28,9 @@ pub enum LinearSolver {
     /// not: each PCG solve (truncated at negative curvature, as with [`LinearSolver::Pcg`])
     /// may take at most [`super::QuasistaticLayer::auto_cg_budget`] CG iterations (about 1.3
     /// factorizations' worth on the `paper` shirt); a solve that needs more is redone by
-    /// Cholesky, and the remaining Newton steps use Cholesky too. Deterministic: the switch
+    /// Cholesky, and the remaining Newton steps use Cholesky too when that happens close to
+    /// r* ([`QuasistaticParams::auto_final_below`]) or after
+    /// [`QuasistaticParams::auto_retries`] such steps far from it. Deterministic: the switch
     /// depends on iteration counts, never on timings. PCG wins where the zero-length springs
     /// dominate the Newton matrix (large μ) and in the loose-tolerance early steps; Cholesky
     /// where CG needs hundreds of iterations (small μ, the tight final steps), and its last
@@ -183,6 +185,15 @@ pub struct QuasistaticParams {
     pub auto_flop_ratio: f64,
     /// Bounds of that budget. Default (10, 2000).
     pub auto_budget_range: (usize, usize),
+    /// [`LinearSolver::Auto`]: a PCG solve that runs out of its budget at a relative force
+    /// residual at or below this hands over to Cholesky for every remaining Newton step (the
+    /// last, tight steps, whose factor then serves the adjoint); above it, far from r*, only
+    /// that step is redone by Cholesky and the next one tries PCG again, up to
+    /// [`QuasistaticParams::auto_retries`] times. Default 1e-5.
+    pub auto_final_below: f64,
+    /// [`LinearSolver::Auto`]: how many steps far from r* may be redone by Cholesky before
+    /// Cholesky serves every remaining step. Default 3.
+    pub auto_retries: usize,
     /// Halvings of the Armijo line search. Default 40.
     pub line_search_halvings: usize,
     /// Sufficient decrease of the Armijo test, `E(x + αd) ≤ E(x) + c α gᵀd`. Default 1e-4.
@@ -235,6 +246,8 @@ impl Default for QuasistaticParams {
             pcg_max_iterations: 2000,
             auto_flop_ratio: 0.12,
             auto_budget_range: (10, 2000),
+            auto_final_below: 1e-5,
+            auto_retries: 3,
             line_search_halvings: 40,
             armijo: 1e-4,
             adjoint_tolerance: 1e-13,
@@ -260,6 +273,7 @@ impl QuasistaticParams {
             ("shift_initial", self.shift_initial),
             ("shift_min", self.shift_min),
             ("auto_flop_ratio", self.auto_flop_ratio),
+            ("auto_final_below", self.auto_final_below),
         ] {
             positive(name, v)?;
         }

@@ -71,7 +71,8 @@ impl QuasistaticLayer {
     }
 
     /// PCG: [`LinearSolver::Pcg`] with up to its iteration limit; [`LinearSolver::Auto`]
-    /// within its budget, and when that is not enough, Cholesky for good (`None`).
+    /// within its budget, and when that is not enough (`None`), Cholesky for this step, and
+    /// for good close to r* ([`super::super::QuasistaticParams::auto_final_below`]).
     fn pcg_direction(
         &self,
         pb: &Problem,
@@ -94,9 +95,15 @@ impl QuasistaticLayer {
             s.last_pcg = (!info.breakdown).then_some((info.iterations, info.residual));
             return Some(sol);
         }
-        s.auto_pcg = false;
-        s.stats.switched_to_cholesky = Some(it);
-        s.stats.switched_at_residual = Some(res);
+        // out of budget: this step by Cholesky; the remaining ones too close to r* (or after
+        // too many such steps)
+        if res <= p.auto_final_below || s.auto_retried >= p.auto_retries {
+            s.auto_pcg = false;
+            s.stats.switched_to_cholesky = Some(it);
+            s.stats.switched_at_residual = Some(res);
+        } else {
+            s.auto_retried += 1;
+        }
         None
     }
 

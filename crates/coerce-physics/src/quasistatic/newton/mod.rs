@@ -52,6 +52,8 @@ pub(crate) struct Iterate {
     pub tau: f64,
     /// [`super::LinearSolver::Auto`]: still on PCG.
     pub auto_pcg: bool,
+    /// [`super::LinearSolver::Auto`]: steps far from r* redone by Cholesky so far.
+    pub auto_retried: usize,
     /// The last step's block-Jacobi PCG solve, `(iterations, relative residual)`; `None`
     /// when it was solved by a factorization.
     pub last_pcg: Option<(usize, f64)>,
@@ -178,6 +180,7 @@ impl QuasistaticLayer {
             reused: None,
             tau: self.params.shift_initial,
             auto_pcg: true,
+            auto_retried: 0,
             last_pcg: None,
         }
     }
