@@ -126,7 +126,8 @@ pub fn run(o: &Options, progress: &dyn Progress) -> Result<Vec<Row>> {
             "--mu {mu}: must be positive"
         )));
     }
-    if !rest_has_inputs(o) {
+    // the synthetic distortion belongs to the built-in shirt: a rest mesh needs predictions
+    if o.rest.is_some() && o.inputs.is_empty() {
         return Err(ExperimentError::Input(
             "--rest needs --input: the synthetic distortion is of the built-in shirt".into(),
         ));
@@ -159,13 +160,9 @@ pub fn run(o: &Options, progress: &dyn Progress) -> Result<Vec<Row>> {
     Ok(rows)
 }
 
-/// The synthetic distortion belongs to the built-in shirt: a rest mesh needs predictions.
-fn rest_has_inputs(o: &Options) -> bool {
-    o.rest.is_none() || !o.inputs.is_empty()
-}
-
-/// Per solver and μ over the predictions: median and worst forward and backward ms, Newton
-/// iterations and factorizations summed (a failed solve counts as worst).
+/// Per solver and μ over the predictions: median and worst forward and backward ms of the
+/// solves that succeeded, the failed ones counted apart, and Newton iterations,
+/// factorizations and CG iterations summed.
 fn summary(rows: &[Row]) -> String {
     let mut out = String::from(
         "| solver | μ | predictions | failed | forward ms: median / worst | backward ms: median / worst | Newton its (sum) | factorizations (sum) | CG its (sum) |\n|---|---|---|---|---|---|---|---|---|",

@@ -158,8 +158,8 @@ impl QuasistaticSolution<'_> {
             if !info.breakdown && info.residual <= p.adjoint_tolerance {
                 return Ok((x, true, AdjointSolve::KeptFactor(info.iterations)));
             }
-        } else if let Some(x) = self.block_jacobi_solve(b) {
-            return Ok(x);
+        } else if let Some((x, k)) = self.block_jacobi_solve(b) {
+            return Ok((x, true, AdjointSolve::BlockJacobi(k)));
         }
         let (f, exact) = self.hessian_factor()?;
         let mut x = b.to_vec();
@@ -167,9 +167,10 @@ impl QuasistaticSolution<'_> {
         Ok((x, *exact, AdjointSolve::Factorization))
     }
 
-    /// The adjoint by block-Jacobi PCG when the forward pass's last PCG solve predicts that it
-    /// converges within the budget (`None`: not tried, or it did not converge).
-    fn block_jacobi_solve(&self, b: &[f64]) -> Option<(Vec<f64>, bool, AdjointSolve)> {
+    /// The adjoint by block-Jacobi PCG on the exact H(r*), and its iterations, when the
+    /// forward pass's last PCG solve predicts that it converges within the budget (`None`:
+    /// not tried, or it did not converge).
+    fn block_jacobi_solve(&self, b: &[f64]) -> Option<(Vec<f64>, usize)> {
         let l = self.layer;
         let tol = l.params.adjoint_pcg_tolerance;
         let budget = l.adjoint_cg_budget;
@@ -185,7 +186,7 @@ impl QuasistaticSolution<'_> {
             self.pcg_failed.store(true, Ordering::Relaxed);
             return None;
         }
-        Some((x, true, AdjointSolve::BlockJacobi(info.iterations)))
+        Some((x, info.iterations))
     }
 
     /// The adjoint (Eq. 14–16): one solve `H η = g` with the Hessian at r*, then the
