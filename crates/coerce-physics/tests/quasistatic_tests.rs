@@ -348,7 +348,12 @@ fn adjoint_by_block_jacobi_pcg_where_the_forward_pass_left_no_factor_matches_the
     let rel = max_abs_diff(&ga.r_hat, &gb.r_hat) / max_abs(&gb.r_hat);
     let rel_mu = ((ga.mu - gb.mu) / gb.mu).abs();
     println!("relative difference to the factored adjoint: r̂ {rel:.2e}, μ {rel_mu:.2e}");
-    assert!(rel <= 1e-8 && rel_mu <= 1e-8, "{rel:.2e} {rel_mu:.2e}");
+    // the gradient's error is about 5 × the PCG tolerance (QuasistaticParams docs)
+    let bound = 20.0 * layer.params().adjoint_pcg_tolerance;
+    assert!(
+        rel <= bound && rel_mu <= bound,
+        "{rel:.2e} {rel_mu:.2e} > {bound:.1e}"
+    );
     // a second product with the same solution takes the same path
     assert_eq!(a.vjp(&g).unwrap().adjoint, ga.adjoint);
     // where the forward pass ended on a factorization, that factor serves the adjoint

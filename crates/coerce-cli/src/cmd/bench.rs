@@ -74,6 +74,14 @@ pub enum Bench {
         /// default the library's.
         #[arg(long)]
         auto_retries: Option<usize>,
+        /// QuasistaticParams::tolerance: the forward pass's relative force residual; default
+        /// the library's.
+        #[arg(long)]
+        tolerance: Option<f64>,
+        /// QuasistaticParams::adjoint_pcg_tolerance: the relative residual of the adjoint by
+        /// block-Jacobi PCG; default the library's.
+        #[arg(long)]
+        adjoint_pcg_tolerance: Option<f64>,
         /// Turn off the extrapolation of full Newton steps (QuasistaticParams::extrapolate).
         #[arg(long)]
         no_extrapolate: bool,
@@ -91,6 +99,14 @@ pub enum Bench {
         /// Only these μ (repeatable; default 1, 0.1 and 0.01).
         #[arg(long)]
         mu: Vec<f64>,
+        /// Write each solve's r* into this folder (`.npy`, float64, one file per input,
+        /// solver and μ), for `--against` of another build or setting.
+        #[arg(long)]
+        solutions: Option<PathBuf>,
+        /// Compare each solve's r* with the one a `--solutions` run wrote into this folder:
+        /// each row gains `max |r* − r*(against)|` (JSON `delta_r_star`, m).
+        #[arg(long)]
+        against: Option<PathBuf>,
     },
     /// The inextensibility layer's forward pass over many smooth random displacements: one
     /// line per case (status, factorizations, working-set rounds, objective), the totals.
@@ -187,11 +203,15 @@ pub fn run(b: Bench) -> anyhow::Result<()> {
             rest,
             adjoint_flop_ratio,
             auto_retries,
+            tolerance,
+            adjoint_pcg_tolerance,
             no_extrapolate,
             shifted,
             lump_bending,
             solver,
             mu,
+            solutions,
+            against,
         } => {
             let mut params =
                 bench::quasistatic::Options::params(!no_extrapolate, shifted, lump_bending);
@@ -201,6 +221,12 @@ pub fn run(b: Bench) -> anyhow::Result<()> {
             if let Some(k) = auto_retries {
                 params.auto_retries = k;
             }
+            if let Some(t) = tolerance {
+                params.tolerance = t;
+            }
+            if let Some(t) = adjoint_pcg_tolerance {
+                params.adjoint_pcg_tolerance = t;
+            }
             let o = bench::quasistatic::Options {
                 repeat,
                 rest,
@@ -208,6 +234,8 @@ pub fn run(b: Bench) -> anyhow::Result<()> {
                 params,
                 solvers: solver,
                 mus: mu,
+                solutions,
+                against,
             };
             let rows = bench::quasistatic::run(&o, &p)?;
             save(json, &rows)

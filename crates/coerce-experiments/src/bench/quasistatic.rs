@@ -30,6 +30,11 @@ pub struct Options {
     pub solvers: Vec<LinearSolver>,
     /// The μ (1, 0.1 and 0.01 when empty).
     pub mus: Vec<f64>,
+    /// Where to write each solve's r* (`.npy`, `3n` float64 values, named by
+    /// [`solution_name`]), to compare another build's equilibria with `against`.
+    pub solutions: Option<PathBuf>,
+    /// A folder of r* written by `solutions`: each row reports `max |r* − r*(against)|`.
+    pub against: Option<PathBuf>,
 }
 
 impl Options {
@@ -73,6 +78,46 @@ pub struct Row {
     /// The error, when the solve failed.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub error: Option<String>,
+    /// `max_i |r*_i − r*_i(against)|` (m, over all coordinates) against [`Options::against`].
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub delta_r_star: Option<f64>,
+    /// The backward pass's `∂L/∂r̂` (for the cotangent `∂L/∂r* = r̂`) against
+    /// [`Options::against`]'s: `‖Δ‖∞ / ‖∂L/∂r̂(against)‖∞`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub delta_gradient: Option<f64>,
+}
+
+/// The file name of one solve's r* in [`Options::solutions`] (input, solver and μ); its
+/// backward pass's `∂L/∂r̂` has `_grad` before the extension.
+pub fn solution_name(input: &str, solver: LinearSolver, mu: f64) -> String {
+    let stem = input.strip_suffix(".obj").unwrap_or(input);
+    format!("{stem}_{solver:?}_mu{mu}.npy").to_lowercase()
+}
+
+/// `max |a − b|` and `max |b|` over the values of a saved array `path` (`b`) and `a`.
+fn max_difference(path: &std::path::Path, a: &[f64]) -> Result<(f64, f64)> {
+    let bytes = std::fs::read(path).map_err(|e| ExperimentError::io(path, e))?;
+    let old = coerce_mesh::npy::parse_npy(&bytes, &path.display().to_string())?;
+    if old.data.len() != a.len() {
+        return Err(ExperimentError::Input(format!(
+            "{}: {} values, this solve {}",
+            path.display(),
+            old.data.len(),
+            a.len()
+        )));
+    }
+    Ok(a.iter()
+        .zip(&old.data)
+        .fold((0.0f64, 0.0f64), |(m, s), (x, y)| {
+            (m.max((x - y).abs()), s.max(y.abs()))
+        }))
+}
+
+/// Writes `values` as a float64 `.npy` file, atomically.
+fn save_npy(path: &std::path::Path, values: &[f64]) -> Result<()> {
+    let data: Vec<u8> = values.iter().flat_map(|v| v.to_le_bytes()).collect();
+    let bytes = coerce_mesh::npy::npy_bytes("<f8", &[values.len()], &data);
+    Ok(coerce_mesh::files::write_atomic(path, &bytes)?)
 }
 
 const HEADER: &str = "| input | solver | μ | Newton its | factorizations | CG its | forward ms | backward ms | adjoint | one factorization ms | forward / factorization | backward / factorization |\n|---|---|---|---|---|---|---|---|---|---|---|---|";
@@ -147,8 +192,11 @@ pub fn run(o: &Options, progress: &dyn Progress) -> Result<Vec<Row>> {
         let layer = QuasistaticLayer::new(&inst.topo, &inst.rest, &inst.masses, params)?;
         for (name, rh) in &inputs {
             for &mu in &mus {
-                let mut row = one(&layer, rh, mu, o.repeat)?;
+                let (mut row, r_star) = one(&layer, rh, mu, o.repeat)?;
                 row.input = name.clone();
+                if let Some(r) = &r_star {
+                    compare_and_save(o, &mut row, r)?;
+                }
                 progress.note(&line(&row, &layer));
                 rows.push(row);
             }
@@ -209,8 +257,39 @@ fn summary(rows: &[Row]) -> String {
     out
 }
 
-/// One solver and μ, `repeat` times; a failure is a result of the benchmark, not its end.
-fn one(layer: &QuasistaticLayer, rh: &[f64], mu: f64, repeat: usize) -> Result<Row> {
+/// One solve's r* and its backward pass's `∂L/∂r̂` (for the cotangent r̂).
+type Solved = (Vec<f64>, Vec<f64>);
+
+/// Writes r* and `∂L/∂r̂` into [`Options::solutions`] and compares them with
+/// [`Options::against`].
+fn compare_and_save(
+    o: &Options,
+    row: &mut Row,
+    (r_star, grad): &(Vec<f64>, Vec<f64>),
+) -> Result<()> {
+    let name = solution_name(&row.input, row.solver, row.mu);
+    let grad_name = name.replace(".npy", "_grad.npy");
+    if let Some(dir) = &o.against {
+        row.delta_r_star = Some(max_difference(&dir.join(&name), r_star)?.0);
+        let (d, scale) = max_difference(&dir.join(&grad_name), grad)?;
+        row.delta_gradient = Some(d / scale.max(f64::MIN_POSITIVE));
+    }
+    if let Some(dir) = &o.solutions {
+        std::fs::create_dir_all(dir).map_err(|e| ExperimentError::io(dir, e))?;
+        save_npy(&dir.join(&name), r_star)?;
+        save_npy(&dir.join(&grad_name), grad)?;
+    }
+    Ok(())
+}
+
+/// One solver and μ, `repeat` times, with the last repetition's r*; a failure is a result of
+/// the benchmark, not its end.
+fn one(
+    layer: &QuasistaticLayer,
+    rh: &[f64],
+    mu: f64,
+    repeat: usize,
+) -> Result<(Row, Option<Solved>)> {
     let solver = layer.params().solver;
     let (mut f, mut bw, mut fac) = (vec![], vec![], vec![]);
     let mut last = None;
@@ -224,25 +303,30 @@ fn one(layer: &QuasistaticLayer, rh: &[f64], mu: f64, repeat: usize) -> Result<R
         adjoint: None,
         factorization_seconds: 0.0,
         error: None,
+        delta_r_star: None,
+        delta_gradient: None,
     };
+    let mut r_star = None;
     for _ in 0..repeat {
         let t = Instant::now();
         let sol = match layer.forward(rh, &Mu::Global(mu)) {
             Ok(s) => s,
             Err(e) => {
                 row.error = Some(e.to_string());
-                return Ok(row);
+                return Ok((row, None));
             }
         };
         f.push(t.elapsed().as_secs_f64());
         let t = Instant::now();
-        row.adjoint = Some(sol.vjp(rh)?.adjoint);
+        let grad = sol.vjp(rh)?;
         bw.push(t.elapsed().as_secs_f64());
+        row.adjoint = Some(grad.adjoint);
         // one numeric factorization of the same matrix, same run
         let t = Instant::now();
         layer.factor_hessian_at(&sol.r_star, &vec![mu; layer.n_vertices()])?;
         fac.push(t.elapsed().as_secs_f64());
         last = Some(sol.stats.clone());
+        r_star = Some((sol.r_star.clone(), grad.r_hat));
     }
     if let Some(mut s) = last {
         s.forward_seconds = median(f);
@@ -250,7 +334,7 @@ fn one(layer: &QuasistaticLayer, rh: &[f64], mu: f64, repeat: usize) -> Result<R
         row.backward_seconds = median(bw);
         row.factorization_seconds = median(fac);
     }
-    Ok(row)
+    Ok((row, r_star))
 }
 
 /// The table line(s) of a row.
@@ -278,6 +362,11 @@ fn line(r: &Row, layer: &QuasistaticLayer) -> String {
         fm / cm,
         bm / cm
     );
+    if let (Some(d), Some(dg)) = (r.delta_r_star, r.delta_gradient) {
+        out.push_str(&format!(
+            "\n|  | | (against: max |Δr*| = {d:.2e} m, gradient {dg:.2e} relative) | | | | | | | | | |"
+        ));
+    }
     if r.solver == LinearSolver::Auto {
         out.push_str(&format!(
             "\n|  | | (auto: CG budget {} per solve, PCG until Newton iteration {}) | | | | | | | | | |",
@@ -295,5 +384,62 @@ fn adjoint_name(a: Option<AdjointSolve>) -> String {
         Some(AdjointSolve::BlockJacobi(k)) => format!("block-Jacobi PCG, {k} its"),
         Some(AdjointSolve::Factorization) => "factorization".into(),
         None => String::new(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::Silent;
+
+    /// `--solutions` writes what `--against` reads back: the same settings give zero
+    /// differences, a looser forward tolerance gives small positive ones, and a folder of
+    /// another mesh's solutions is an error naming the file.
+    #[test]
+    fn solutions_written_by_one_run_are_compared_by_the_next() {
+        let dir = std::env::temp_dir().join(format!("coerce_qs_against_{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let (x, f) = coerce_physics::bench::grid_sheet(9, 8, 0.05);
+        let rest = dir.join("rest.obj");
+        let pred = dir.join("pred.obj");
+        coerce_mesh::obj::write_mesh_obj(&rest, &x, &f).unwrap();
+        let rh = smooth_displacement(&x, 0.4, 0.2, 1);
+        coerce_mesh::obj::write_mesh_obj(&pred, &rh, &f).unwrap();
+        let opts = |tolerance: f64, solutions: Option<PathBuf>, against: Option<PathBuf>| Options {
+            repeat: 1,
+            rest: Some(rest.clone()),
+            inputs: vec![pred.clone()],
+            params: QuasistaticParams {
+                tolerance,
+                ..Default::default()
+            },
+            solvers: vec![LinearSolver::Cholesky],
+            mus: vec![0.1],
+            solutions,
+            against,
+        };
+        let reference = dir.join("ref");
+        let rows = run(&opts(1e-12, Some(reference.clone()), None), &Silent).unwrap();
+        assert!(rows[0].delta_r_star.is_none());
+        let name = solution_name("pred.obj", LinearSolver::Cholesky, 0.1);
+        assert!(reference.join(&name).exists());
+        assert!(reference.join(name.replace(".npy", "_grad.npy")).exists());
+        let same = run(&opts(1e-12, None, Some(reference.clone())), &Silent).unwrap();
+        assert_eq!(same[0].delta_r_star, Some(0.0));
+        assert_eq!(same[0].delta_gradient, Some(0.0));
+        let loose = run(&opts(1e-3, None, Some(reference.clone())), &Silent).unwrap();
+        let (d, g) = (
+            loose[0].delta_r_star.unwrap(),
+            loose[0].delta_gradient.unwrap(),
+        );
+        println!("tolerance 1e-3 against 1e-12: |Δr*| {d:.2e} m, gradient {g:.2e}");
+        assert!(d > 0.0 && d < 1e-2 && g > 0.0, "{d} {g}");
+        // solutions of a mesh with other vertex counts
+        let other = dir.join("other");
+        std::fs::create_dir_all(&other).unwrap();
+        save_npy(&other.join(&name), &[0.0; 6]).unwrap();
+        let err = run(&opts(1e-12, None, Some(other)), &Silent).unwrap_err();
+        assert!(err.to_string().contains(&name), "{err}");
+        std::fs::remove_dir_all(&dir).unwrap();
     }
 }

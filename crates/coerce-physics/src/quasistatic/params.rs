@@ -208,10 +208,11 @@ pub struct QuasistaticParams {
     /// the forward pass left no exact-Hessian factorization (its last Newton step was a PCG
     /// step) and the convergence rate of that step predicts at most
     /// [`super::QuasistaticLayer::adjoint_cg_budget`] iterations; otherwise, or when PCG does
-    /// not get there, `H(r*)` is factored. Default 1e-11: on ten trained-network outputs of
-    /// the `paper` shirt at μ = 1, 1e-10 left gradients within 8e-10 (relative, max norm) of
-    /// the factored solve's, and 1e-11 took 136–220 iterations (25–45 ms against 35–60 ms
-    /// for the factorization and its solve).
+    /// not get there, `H(r*)` is factored. Default 1e-8: on ten trained-network outputs of
+    /// the `paper` shirt at μ = 1 the gradient's error (relative, max norm, against a solve to
+    /// 1e-13) was about 5 × the tolerance (6.5e-9 at 1e-9, 4.9e-8 at 1e-8, 6.1e-7 at 1e-7),
+    /// below the 1.8e-7 that the forward pass's own tolerance of 1e-10 leaves; 1e-8 took
+    /// 99–170 iterations (median backward 22 ms) where 1e-11 took 136–215 (31 ms).
     pub adjoint_pcg_tolerance: f64,
     /// Scale κ of the adjoint's block-Jacobi PCG budget, `κ · flops(L) / nnz(A)` like
     /// [`QuasistaticParams::auto_flop_ratio`]'s (see
@@ -252,7 +253,7 @@ impl Default for QuasistaticParams {
             armijo: 1e-4,
             adjoint_tolerance: 1e-13,
             adjoint_cg_iterations: 20,
-            adjoint_pcg_tolerance: 1e-11,
+            adjoint_pcg_tolerance: 1e-8,
             adjoint_flop_ratio: 0.16,
         }
     }
