@@ -159,91 +159,75 @@ pub fn run(o: &Options, progress: &dyn Progress) -> Result<Vec<Row>> {
     Ok(rows)
 }
 
+/// How a case's prediction is made from its mesh's positions (seed 7).
+#[derive(Clone, Copy, Debug)]
+enum Stretch {
+    /// Smooth random displacements with this strain amplitude (a fraction).
+    Smooth(f64),
+    /// A uniform stretch by 1.15 plus a wave of 5 %.
+    Uniform,
+}
+
+impl Stretch {
+    fn apply(self, m: &Instance) -> Vec<f64> {
+        match self {
+            Stretch::Smooth(amp) => smooth_displacement(&m.x, m.size, amp, 7),
+            Stretch::Uniform => uniform_stretch(&m.x, 1.15, 0.05, m.size, 7),
+        }
+    }
+
+    fn label(self) -> String {
+        match self {
+            Stretch::Smooth(amp) => format!("{:.0} %", 100.0 * amp),
+            Stretch::Uniform => "×1.15 + wave".into(),
+        }
+    }
+}
+
+/// The case `"{name}, {stretch}"` of `mesh`.
+fn stretched(family: Family, name: &str, mesh: Instance, stretch: Stretch) -> Case {
+    Case {
+        family,
+        name: format!("{name}, {}", stretch.label()),
+        r_hat: stretch.apply(&mesh),
+        mesh,
+    }
+}
+
 /// The instances of a family.
 fn cases(family: Family, o: &Options) -> Result<Vec<Case>> {
-    let case = |name: String, mesh: Instance, r_hat: Vec<f64>| Case {
-        family,
-        name,
-        mesh,
-        r_hat,
+    use Stretch::{Smooth, Uniform};
+    type MeshFn = fn() -> Result<Instance>;
+    let (grid_55, grid_110, grid_220): (MeshFn, MeshFn, MeshFn) =
+        (|| grid(55, 54), || grid(110, 108), || grid(220, 216));
+    let plan: Vec<(MeshFn, Stretch)> = match family {
+        Family::Network => return network_cases(&o.network),
+        Family::Foreign => return o.foreign.as_deref().map_or(Ok(Vec::new()), foreign_cases),
+        Family::Size if o.small => return Ok(Vec::new()),
+        Family::Smooth => vec![
+            (paper_shirt, Smooth(0.15)),
+            (paper_shirt, Smooth(0.25)),
+            (grid_55, Smooth(0.3)),
+        ],
+        Family::Strong => vec![
+            (paper_shirt, Smooth(0.5)),
+            (paper_shirt, Smooth(0.7)),
+            (grid_55, Smooth(0.6)),
+        ],
+        Family::Uniform => vec![(paper_shirt, Uniform), (grid_55, Uniform)],
+        Family::Size => vec![
+            (grid_110, Smooth(0.3)),
+            (grid_110, Smooth(0.6)),
+            (grid_220, Smooth(0.6)),
+        ],
     };
-    let smooth = |m: &Instance, amp: f64| smooth_displacement(&m.x, m.size, amp, 7);
-    let uniform = |m: &Instance| uniform_stretch(&m.x, 1.15, 0.05, m.size, 7);
-    Ok(match family {
-        Family::Network => network_cases(&o.network)?,
-        Family::Smooth => {
-            let (shirt, g) = (paper_shirt()?, grid(55, 54)?);
-            vec![
-                case(
-                    "paper shirt, 15 %".into(),
-                    paper_shirt()?,
-                    smooth(&shirt, 0.15),
-                ),
-                case(
-                    "paper shirt, 25 %".into(),
-                    paper_shirt()?,
-                    smooth(&shirt, 0.25),
-                ),
-                case(format!("{}, 30 %", g.name), grid(55, 54)?, smooth(&g, 0.3)),
-            ]
-        }
-        Family::Strong => {
-            let (shirt, g) = (paper_shirt()?, grid(55, 54)?);
-            vec![
-                case(
-                    "paper shirt, 50 %".into(),
-                    paper_shirt()?,
-                    smooth(&shirt, 0.5),
-                ),
-                case(
-                    "paper shirt, 70 %".into(),
-                    paper_shirt()?,
-                    smooth(&shirt, 0.7),
-                ),
-                case(format!("{}, 60 %", g.name), grid(55, 54)?, smooth(&g, 0.6)),
-            ]
-        }
-        Family::Uniform => {
-            let (shirt, g) = (paper_shirt()?, grid(55, 54)?);
-            vec![
-                case(
-                    "paper shirt, ×1.15 + wave".into(),
-                    paper_shirt()?,
-                    uniform(&shirt),
-                ),
-                case(
-                    format!("{}, ×1.15 + wave", g.name),
-                    grid(55, 54)?,
-                    uniform(&g),
-                ),
-            ]
-        }
-        Family::Foreign => match &o.foreign {
-            None => Vec::new(),
-            Some(path) => foreign_cases(path)?,
-        },
-        Family::Size if o.small => Vec::new(),
-        Family::Size => {
-            let (g4, g16) = (grid(110, 108)?, grid(220, 216)?);
-            vec![
-                case(
-                    format!("{}, 30 %", g4.name),
-                    grid(110, 108)?,
-                    smooth(&g4, 0.3),
-                ),
-                case(
-                    format!("{}, 60 %", g4.name),
-                    grid(110, 108)?,
-                    smooth(&g4, 0.6),
-                ),
-                case(
-                    format!("{}, 60 %", g16.name),
-                    grid(220, 216)?,
-                    smooth(&g16, 0.6),
-                ),
-            ]
-        }
-    })
+    plan.into_iter()
+        .map(|(mesh, stretch)| {
+            let m = mesh()?;
+            let name = m.name.clone();
+            Ok(stretched(family, &name, m, stretch))
+        })
+        .collect()
 }
 
 /// The network family: each OBJ a prediction of the `paper` shirt.
@@ -275,21 +259,17 @@ fn network_cases(paths: &[PathBuf]) -> Result<Vec<Case>> {
 fn foreign_cases(path: &std::path::Path) -> Result<Vec<Case>> {
     let name = path.file_stem().map(|s| s.to_string_lossy().into_owned());
     let name = name.unwrap_or_default();
-    let m = super::from_obj(path)?;
-    let strong = smooth_displacement(&m.x, m.size, 0.5, 7);
-    let uniform = uniform_stretch(&m.x, 1.15, 0.05, m.size, 7);
-    let case = |name: String, r_hat: Vec<f64>| -> Result<Case> {
-        Ok(Case {
-            family: Family::Foreign,
-            name,
-            mesh: super::from_obj(path)?,
-            r_hat,
+    [Stretch::Smooth(0.5), Stretch::Uniform]
+        .into_iter()
+        .map(|stretch| {
+            Ok(stretched(
+                Family::Foreign,
+                &name,
+                super::from_obj(path)?,
+                stretch,
+            ))
         })
-    };
-    Ok(vec![
-        case(format!("{name}, 50 %"), strong)?,
-        case(format!("{name}, ×1.15 + wave"), uniform)?,
-    ])
+        .collect()
 }
 
 /// One instance: ours `repeat` times (medians), a JVP against central differences, Clarabel
