@@ -161,6 +161,33 @@ pub fn split_at_seams(
     Ok(out)
 }
 
+/// A mesh primitive's vertex attributes, by semantic.
+type Attributes = std::collections::BTreeMap<
+    json::validation::Checked<json::mesh::Semantic>,
+    json::Index<json::Accessor>,
+>;
+
+/// One frame's positions and vertex normals on the split vertices.
+struct Frame {
+    positions: Vec<[f32; 3]>,
+    normals: Vec<[f32; 3]>,
+}
+
+impl SeamSplit {
+    /// Frame `x` (flat positions of the original vertices of `faces`) on the split vertices.
+    fn frame(&self, x: &[f64], faces: &[[usize; 3]]) -> Frame {
+        let nv = normals(x, faces);
+        Frame {
+            positions: self
+                .vertex_of
+                .iter()
+                .map(|&v| [x[3 * v] as f32, x[3 * v + 1] as f32, x[3 * v + 2] as f32])
+                .collect(),
+            normals: self.vertex_of.iter().map(|&v| nv[v]).collect(),
+        }
+    }
+}
+
 /// Checks the frames and colours of `m` and splits it at its seams.
 fn split(m: &GltfMesh) -> Result<SeamSplit, RenderError> {
     let n = m.frames[0].len() / 3;
@@ -385,19 +412,45 @@ impl Writer {
             )));
         }
         let s = split(m)?;
-        let per = |x: &[f64]| -> Vec<[f32; 3]> {
-            s.vertex_of
-                .iter()
-                .map(|&v| [x[3 * v] as f32, x[3 * v + 1] as f32, x[3 * v + 2] as f32])
-                .collect()
-        };
-        let per_n =
-            |nv: &[[f32; 3]]| -> Vec<[f32; 3]> { s.vertex_of.iter().map(|&v| nv[v]).collect() };
-        let p0 = per(m.frames[0]);
-        let n0 = per_n(&normals(m.frames[0], m.faces));
-        let mut attributes = std::collections::BTreeMap::new();
-        attributes.insert(Valid(json::mesh::Semantic::Positions), self.vec3(&p0, true));
-        attributes.insert(Valid(json::mesh::Semantic::Normals), self.vec3(&n0, false));
+        let first = s.frame(m.frames[0], m.faces);
+        let attributes = self.attributes(m, &s, &first);
+        let indices = self.indices(&s);
+        let targets: Vec<json::mesh::MorphTarget> = m.frames[1..]
+            .iter()
+            .map(|x| self.morph_target(&s.frame(x, m.faces), &first))
+            .collect();
+        let material = self.material(m.paint, m.name);
+        let n_targets = targets.len();
+        let mesh = self.root.push(json::Mesh {
+            extensions: None,
+            extras: Default::default(),
+            name: Some(m.name.to_string()),
+            primitives: vec![json::mesh::Primitive {
+                attributes,
+                extensions: None,
+                extras: Default::default(),
+                indices: Some(indices),
+                material: Some(material),
+                mode: Valid(json::mesh::Mode::Triangles),
+                targets: (n_targets > 0).then_some(targets),
+            }],
+            weights: (n_targets > 0).then(|| vec![0.0; n_targets]),
+        });
+        Ok(self.root.push(json::Node {
+            mesh: Some(mesh),
+            name: Some(m.name.to_string()),
+            ..Default::default()
+        }))
+    }
+
+    /// The vertex attributes of the first frame: positions, normals, and colours and
+    /// pattern-space coordinates where `m` has them.
+    fn attributes(&mut self, m: &GltfMesh, s: &SeamSplit, first: &Frame) -> Attributes {
+        let mut attributes = Attributes::new();
+        let positions = self.vec3(&first.positions, true);
+        attributes.insert(Valid(json::mesh::Semantic::Positions), positions);
+        let normals = self.vec3(&first.normals, false);
+        attributes.insert(Valid(json::mesh::Semantic::Normals), normals);
         if let Some(c) = m.colors {
             let lin: Vec<[f32; 3]> = s
                 .vertex_of
@@ -431,8 +484,13 @@ impl Writer {
             );
             attributes.insert(Valid(json::mesh::Semantic::TexCoords(0)), a);
         }
+        attributes
+    }
+
+    /// The triangles' index accessor.
+    fn indices(&mut self, s: &SeamSplit) -> json::Index<json::Accessor> {
         let idx: Vec<u8> = s.faces.iter().flat_map(|i| i.to_le_bytes()).collect();
-        let indices = self.accessor(
+        self.accessor(
             &idx,
             s.faces.len(),
             (
@@ -441,49 +499,22 @@ impl Writer {
             ),
             Some(json::buffer::Target::ElementArrayBuffer),
             None,
-        );
-        let mut targets = Vec::new();
-        for x in &m.frames[1..] {
-            let p = per(x);
-            let n = per_n(&normals(x, m.faces));
-            let dp: Vec<[f32; 3]> = p
-                .iter()
-                .zip(&p0)
+        )
+    }
+
+    /// A later frame as a morph target: its positions and normals less the first frame's.
+    fn morph_target(&mut self, frame: &Frame, first: &Frame) -> json::mesh::MorphTarget {
+        let minus = |a: &[[f32; 3]], b: &[[f32; 3]]| -> Vec<[f32; 3]> {
+            a.iter()
+                .zip(b)
                 .map(|(a, b)| [a[0] - b[0], a[1] - b[1], a[2] - b[2]])
-                .collect();
-            let dn: Vec<[f32; 3]> = n
-                .iter()
-                .zip(&n0)
-                .map(|(a, b)| [a[0] - b[0], a[1] - b[1], a[2] - b[2]])
-                .collect();
-            targets.push(json::mesh::MorphTarget {
-                positions: Some(self.vec3(&dp, true)),
-                normals: Some(self.vec3(&dn, false)),
-                tangents: None,
-            });
+                .collect()
+        };
+        json::mesh::MorphTarget {
+            positions: Some(self.vec3(&minus(&frame.positions, &first.positions), true)),
+            normals: Some(self.vec3(&minus(&frame.normals, &first.normals), false)),
+            tangents: None,
         }
-        let material = self.material(m.paint, m.name);
-        let n_targets = targets.len();
-        let mesh = self.root.push(json::Mesh {
-            extensions: None,
-            extras: Default::default(),
-            name: Some(m.name.to_string()),
-            primitives: vec![json::mesh::Primitive {
-                attributes,
-                extensions: None,
-                extras: Default::default(),
-                indices: Some(indices),
-                material: Some(material),
-                mode: Valid(json::mesh::Mode::Triangles),
-                targets: (n_targets > 0).then_some(targets),
-            }],
-            weights: (n_targets > 0).then(|| vec![0.0; n_targets]),
-        });
-        Ok(self.root.push(json::Node {
-            mesh: Some(mesh),
-            name: Some(m.name.to_string()),
-            ..Default::default()
-        }))
     }
 
     /// Animates the morph weights of `node` (a mesh of `frames` frames): frame `k` at time
