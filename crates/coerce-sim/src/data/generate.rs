@@ -4,7 +4,7 @@ use super::mesh_files::write_mesh;
 use super::record::{read_record, simulate_one};
 use super::spec::{scene, DataSpec};
 use super::SplitName;
-use crate::{Result, SimError};
+use crate::{Result, Scene, SimError};
 use coerce_body::BodyModel;
 use rayon::prelude::*;
 use std::path::Path;
@@ -87,6 +87,26 @@ pub fn generate(
     .map_err(|e| SimError::Input(e.to_string()))?;
     let scene = scene(dir, spec)?;
     write_mesh(dir, spec, &scene)?;
+    let (todo, skipped) = pending(dir, spec, &scene, (shard, shards));
+    let total = todo.len();
+    let rejected = simulate_all(dir, spec, &scene, &todo, opts.fail_fast, progress)?;
+    super::gather::mark_finished(dir, shard, shards, skipped + total)?;
+    Ok(GenerateReport {
+        simulated: total,
+        skipped,
+        rejected,
+        seconds: t.elapsed().as_secs_f64(),
+    })
+}
+
+/// The samples of this shard still to simulate (absent, truncated or corrupt records, see
+/// `read_record`), and how many are already written.
+fn pending(
+    dir: &Path,
+    spec: &DataSpec,
+    scene: &Scene,
+    (shard, shards): (usize, usize),
+) -> (Vec<(SplitName, usize)>, usize) {
     let n = scene.garment.n_vertices;
     let dofs = scene.body.skeleton().dofs.len();
     let mut todo = Vec::new();
@@ -98,25 +118,39 @@ pub fn generate(
             }
             match read_record(dir, split, i, n, dofs) {
                 Ok(Some(_)) => skipped += 1,
-                // absent, truncated or corrupt (see `read_record`): (re)simulate
                 _ => todo.push((split, i)),
             }
         }
     }
+    (todo, skipped)
+}
+
+/// Simulates `todo` in parallel, reporting each finished sample to `progress`; returns the
+/// rejected simulations redone with another pose, summed. Stops trying once the first
+/// `fail_fast` samples all failed; any failure is an error naming up to five (the others are
+/// written).
+fn simulate_all(
+    dir: &Path,
+    spec: &DataSpec,
+    scene: &Scene,
+    todo: &[(SplitName, usize)],
+    fail_fast: usize,
+    progress: &(dyn Fn(usize, usize) + Sync),
+) -> Result<usize> {
     let total = todo.len();
     let (done, ok, bad) = (
         AtomicUsize::new(0),
         AtomicUsize::new(0),
         AtomicUsize::new(0),
     );
-    let hopeless = || ok.load(Relaxed) == 0 && bad.load(Relaxed) >= opts.fail_fast;
+    let hopeless = || ok.load(Relaxed) == 0 && bad.load(Relaxed) >= fail_fast;
     let results: Vec<Result<usize>> = todo
         .par_iter()
         .map(|&(split, i)| {
             if hopeless() {
                 return Err(SimError::Input(format!("{split} sample {i}: not tried")));
             }
-            let r = simulate_one(dir, spec, &scene, split, i);
+            let r = simulate_one(dir, spec, scene, split, i);
             if r.is_ok() { &ok } else { &bad }.fetch_add(1, Relaxed);
             progress(done.fetch_add(1, Relaxed) + 1, total);
             r
@@ -144,11 +178,5 @@ pub fn generate(
             failures[..failures.len().min(5)].join("; ")
         )));
     }
-    super::gather::mark_finished(dir, shard, shards, skipped + total)?;
-    Ok(GenerateReport {
-        simulated: total,
-        skipped,
-        rejected: results.into_iter().map(|r| r.unwrap_or(0)).sum(),
-        seconds: t.elapsed().as_secs_f64(),
-    })
+    Ok(results.into_iter().map(|r| r.unwrap_or(0)).sum())
 }
