@@ -212,9 +212,15 @@ pub fn run(o: &Options, progress: &dyn Progress) -> Result<Vec<Row>> {
 /// solves that succeeded, the failed ones counted apart, and Newton iterations,
 /// factorizations and CG iterations summed.
 fn summary(rows: &[Row]) -> String {
+    let against = rows.iter().any(|r| r.delta_r_star.is_some());
     let mut out = String::from(
-        "| solver | μ | predictions | failed | forward ms: median / worst | backward ms: median / worst | Newton its (sum) | factorizations (sum) | CG its (sum) |\n|---|---|---|---|---|---|---|---|---|",
+        "| solver | μ | predictions | failed | forward ms: median / worst | backward ms: median / worst | Newton its (sum) | factorizations (sum) | CG its (sum) |",
     );
+    out.push_str(if against {
+        " against: ‖Δr*‖∞ > 0.01 mm | max ‖Δr*‖∞ (m) | max gradient Δ (relative) |\n|---|---|---|---|---|---|---|---|---|---|---|---|"
+    } else {
+        "\n|---|---|---|---|---|---|---|---|---|"
+    });
     let mut keys: Vec<(LinearSolver, f64)> = Vec::new();
     for r in rows {
         if !keys.contains(&(r.solver, r.mu)) {
@@ -253,8 +259,25 @@ fn summary(rows: &[Row]) -> String {
             sum(|s| s.factorizations),
             sum(|s| s.cg_iterations),
         ));
+        if against {
+            out.push_str(&against_columns(&group));
+        }
     }
     out
+}
+
+/// The summary's columns against [`Options::against`]: how many solves moved by more than
+/// 0.01 mm (another local minimum, or the same one less accurately), the largest |Δr*| and
+/// gradient difference.
+fn against_columns(group: &[&Row]) -> String {
+    let d: Vec<f64> = group.iter().filter_map(|r| r.delta_r_star).collect();
+    let g = group
+        .iter()
+        .filter_map(|r| r.delta_gradient)
+        .fold(0.0, f64::max);
+    let moved = d.iter().filter(|&&v| v > 1e-5).count();
+    let max = d.iter().copied().fold(0.0, f64::max);
+    format!(" {moved} of {} | {max:.2e} | {g:.2e} |", d.len())
 }
 
 /// One solve's r* and its backward pass's `∂L/∂r̂` (for the cotangent r̂).
@@ -262,11 +285,7 @@ type Solved = (Vec<f64>, Vec<f64>);
 
 /// Writes r* and `∂L/∂r̂` into [`Options::solutions`] and compares them with
 /// [`Options::against`].
-fn compare_and_save(
-    o: &Options,
-    row: &mut Row,
-    (r_star, grad): &(Vec<f64>, Vec<f64>),
-) -> Result<()> {
+fn compare_and_save(o: &Options, row: &mut Row, (r_star, grad): &Solved) -> Result<()> {
     let name = solution_name(&row.input, row.solver, row.mu);
     let grad_name = name.replace(".npy", "_grad.npy");
     if let Some(dir) = &o.against {
@@ -364,7 +383,7 @@ fn line(r: &Row, layer: &QuasistaticLayer) -> String {
     );
     if let (Some(d), Some(dg)) = (r.delta_r_star, r.delta_gradient) {
         out.push_str(&format!(
-            "\n|  | | (against: max |Δr*| = {d:.2e} m, gradient {dg:.2e} relative) | | | | | | | | | |"
+            "\n|  | | (against: ‖Δr*‖∞ = {d:.2e} m, gradient {dg:.2e} relative) | | | | | | | | | |"
         ));
     }
     if r.solver == LinearSolver::Auto {
@@ -427,6 +446,8 @@ mod tests {
         let same = run(&opts(1e-12, None, Some(reference.clone())), &Silent).unwrap();
         assert_eq!(same[0].delta_r_star, Some(0.0));
         assert_eq!(same[0].delta_gradient, Some(0.0));
+        let table = summary(&same);
+        assert!(table.contains("| 0 of 1 | 0.00e0 | 0.00e0 |"), "{table}");
         let loose = run(&opts(1e-3, None, Some(reference.clone())), &Silent).unwrap();
         let (d, g) = (
             loose[0].delta_r_star.unwrap(),
