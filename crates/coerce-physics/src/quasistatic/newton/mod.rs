@@ -14,6 +14,7 @@
 //! direction, line search, extrapolation. Every iteration is logged at trace level.
 
 mod direction;
+mod line_energy;
 mod line_search;
 
 use super::layer::{Ext, QuasistaticLayer};
@@ -138,14 +139,16 @@ impl QuasistaticLayer {
                 }
                 return Err(failure(SolverStatus::NoDescentDirection, it, res));
             }
-            let Some(mut alpha) = self.line_search(&pb, &mut s, &step.d, slope, res) else {
+            let line = self.line_energy(&pb, &s.x, &step.d);
+            let found = self.line_search(&pb, &mut s, &step.d, (slope, res), line.as_ref());
+            let Some(mut alpha) = found else {
                 if res <= ROUNDOFF_ACCEPT * p.tolerance {
                     return Ok(self.finish(&pb, s, it + 1, t0, SolverStatus::Solved));
                 }
                 return Err(failure(SolverStatus::LineSearchFailed, it, res));
             };
             if alpha == 1.0 && p.extrapolate && !step.exact {
-                alpha = self.extrapolate(&pb, &mut s, &step.d);
+                alpha = self.extrapolate(&pb, &mut s, &step.d, line.as_ref());
             }
             self.trace_iteration(&g, it, res, alpha, step.exact, &s);
             if alpha < 1.0 {
