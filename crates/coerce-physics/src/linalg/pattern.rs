@@ -19,6 +19,10 @@ pub struct BlockPattern {
     /// `(3j, 3i + a)`; entry `(3j + b, 3i + a)` is at `pair[p][a] + b`.
     pair: Vec<[usize; 3]>,
     pairs: Vec<[usize; 2]>,
+    /// The lower neighbours `j > i` of every vertex `i`, `nbr[nbr_ptr[i]..nbr_ptr[i + 1]]`, in
+    /// storage order: [`BlockPattern::mul`] reads these instead of the scalar row indices.
+    nbr: Vec<u32>,
+    nbr_ptr: Vec<usize>,
 }
 
 impl BlockPattern {
@@ -64,6 +68,14 @@ impl BlockPattern {
                 [0, 1, 2].map(|a| col_ptr[3 * lo + a] + (3 - a) + 3 * k)
             })
             .collect();
+        let mut nbr_ptr = Vec::with_capacity(n + 1);
+        nbr_ptr.push(0);
+        let mut flat = Vec::new();
+        for l in &nbr {
+            // vertex counts fit in u32: 2³² vertices would need 96 GiB for their positions alone
+            flat.extend(l.iter().map(|&j| j as u32));
+            nbr_ptr.push(flat.len());
+        }
         BlockPattern {
             n,
             col_ptr,
@@ -71,6 +83,8 @@ impl BlockPattern {
             diag,
             pair,
             pairs: pairs.to_vec(),
+            nbr: flat,
+            nbr_ptr,
         }
     }
 
@@ -179,14 +193,14 @@ impl BlockPattern {
                 d20 * xi[0] + d21 * xi[1] + d22 * xi[2],
             ];
             // neighbour block k of column a starts at col_ptr[3i + a] + (3 − a) + 3k
-            let rows = &self.row_idx[c0 + 3..c1];
+            let rows = &self.nbr[self.nbr_ptr[i]..self.nbr_ptr[i + 1]];
             let (v0, v1, v2) = (
                 &values[c0 + 3..c1],
                 &values[c1 + 2..c2],
                 &values[c2 + 1..self.col_ptr[3 * i + 3]],
             );
-            for k in 0..rows.len() / 3 {
-                let j = rows[3 * k] / 3;
+            for (k, &j) in rows.iter().enumerate() {
+                let j = j as usize;
                 // B[b][a] = entry (3j + b, 3i + a)
                 let (b0, b1, b2) = (
                     &v0[3 * k..3 * k + 3],

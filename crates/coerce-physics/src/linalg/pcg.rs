@@ -106,11 +106,14 @@ pub fn pcg_with(
             );
         }
         let alpha = rz / curvature;
-        for k in 0..x.len() {
-            x[k] += alpha * d[k];
-            r[k] -= alpha * q[k];
+        // the update and ‖r‖² in one pass (the same sum, in the same order, as a second pass)
+        let mut rr = 0.0;
+        for (((xk, rk), dk), qk) in x.iter_mut().zip(r.iter_mut()).zip(&d).zip(&q) {
+            *xk += alpha * dk;
+            *rk -= alpha * qk;
+            rr += *rk * *rk;
         }
-        res = dot(&r, &r).sqrt() / bnorm;
+        res = rr.sqrt() / bnorm;
         if res <= tol {
             return (
                 x,
