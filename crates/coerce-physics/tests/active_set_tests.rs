@@ -136,16 +136,24 @@ fn a_uniform_stretch_with_nearly_every_edge_active_matches_clarabel_and_differen
 
 #[test]
 fn the_active_set_newton_method_gives_up_to_the_interior_point_without_changing_the_answer() {
-    // too few steps to certify anything: the interior point answers, as without the method
-    let mut p = InextensibleParams::default();
+    // too few steps to certify anything: the interior point answers, started from the dual
+    // ascent's guess, with the answer of the interior point's cold start
+    // (on every edge: the working set's interior point starts cold)
+    let mut p = InextensibleParams::default().with_working_set(false);
     p.active_set.max_iterations = 1;
     p.active_set.correcting_steps = 1;
-    let (x, layer) = sheet(14, p);
-    let (_, ipm) = sheet(14, InextensibleParams::default().with_active_set(false));
+    let (x, layer) = sheet(14, p.clone());
+    let (_, ipm) = sheet(14, p.with_active_set(false));
     let rh = smooth_displacement(&x, 0.55, 0.4, 2);
     let (a, b) = (layer.forward(&rh).unwrap(), ipm.forward(&rh).unwrap());
     println!("{:?}\n{:?}", a.stats, b.stats);
     assert_eq!(a.stats.active_set_iterations, 1);
     assert!(a.stats.iterations > 0);
-    assert_eq!(a.r_star, b.r_star);
+    let dx = max_abs_diff(&a.r_star, &b.r_star);
+    println!(
+        "|Δr*| {dx:.1e}; interior-point iterations warm {} cold {}",
+        a.stats.iterations, b.stats.iterations
+    );
+    assert!(dx <= 1e-10 * max_abs(&rh), "{dx:e}");
+    assert!((a.stats.objective - b.stats.objective).abs() <= 1e-10 * b.stats.objective);
 }

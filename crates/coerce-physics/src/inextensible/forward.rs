@@ -1,6 +1,7 @@
 //! The forward solve: the driver over the named steps (scale, working set or every edge,
 //! interior point, polish, tighten, unscale, figures).
 
+use super::active_set::Outcome;
 use super::cone;
 use super::ipm::{IpmState, Work};
 use super::layer::InextensibilityLayer;
@@ -70,13 +71,14 @@ impl InextensibilityLayer {
         }
         let (xh, c) = self.scale(r_hat);
         let mut work = Work::default();
-        let core = match self.params.active_set.enabled {
-            true => self.solve_active_set(&xh, &mut work)?,
+        let outcome = match self.params.active_set.enabled {
+            true => Some(self.solve_active_set(&xh, &mut work)?),
             false => None,
         };
-        let (core, working_set_edges) = match core {
-            Some(core) => (core, 0),
-            None => self.solve_interior(&xh, &mut work)?,
+        let (core, working_set_edges) = match outcome {
+            Some(Outcome::Certified(core)) => (core, 0),
+            Some(Outcome::GaveUp(start)) => self.solve_interior(&xh, Some(start), &mut work)?,
+            None => self.solve_interior(&xh, None, &mut work)?,
         };
         let mut stats = self.solve_stats(&core, &work, working_set_edges);
         stats.input_max_violation = input_violation;
@@ -102,16 +104,21 @@ impl InextensibilityLayer {
         })
     }
 
-    /// The interior point and its polish, on a working set or every edge; the edges of the
-    /// last problem solved.
-    fn solve_interior(&self, xh: &[f64], work: &mut Work) -> Result<(Core, usize)> {
+    /// The interior point and its polish, on a working set or every edge (from `start` where
+    /// given, else its cold start); the edges of the last problem solved.
+    fn solve_interior(
+        &self,
+        xh: &[f64],
+        start: Option<IpmState>,
+        work: &mut Work,
+    ) -> Result<(Core, usize)> {
         let core = match self.params.working_set.enabled {
             true => self.solve_working_set(xh, work)?,
             false => None,
         };
         Ok(match core {
             Some(core) => (core, work.working_set_edges),
-            None => (self.solve_core(xh, None, work)?, self.edges.len()),
+            None => (self.solve_core(xh, start, work)?, self.edges.len()),
         })
     }
 

@@ -69,6 +69,12 @@ pub struct ActiveSetParams {
     /// A step that raises the KKT residual this many times gives up (to the interior point).
     /// Default 1e4.
     pub divergence: f64,
+    /// When the method gives up, the interior point on every edge starts from the
+    /// dual-ascent point and multipliers instead of its cold start: each slack
+    /// `(max(l, l^max), x_i − x_j)` and dual `λ_e (1, −d̂_e)`, both moved this far along `e₀`
+    /// into their cone (scaled units). Default 0.3: on the strong and uniform families 2–5
+    /// fewer interior-point iterations than the cold start (0.03 and 1.0 within one of it).
+    pub warm_shift: f64,
 }
 
 /// The interior-point method ([`super::ipm`]). Tolerances are in scaled units (lengths by
@@ -225,6 +231,7 @@ impl Default for ActiveSetParams {
             give_up_above: 1e-3,
             freeze_below: 1e-6,
             divergence: 1e4,
+            warm_shift: 0.3,
         }
     }
 }
@@ -381,6 +388,7 @@ impl ActiveSetParams {
         }
         positive("active_set.rho", self.rho)?;
         positive("active_set.divergence", self.divergence)?;
+        positive("active_set.warm_shift", self.warm_shift)?;
         positive("active_set.freeze_below", self.freeze_below)?;
         positive("active_set.give_up_above", self.give_up_above)?;
         at_least_one("active_set.max_iterations", self.max_iterations)?;

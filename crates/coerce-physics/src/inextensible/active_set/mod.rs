@@ -19,9 +19,10 @@
 //! first set. When the KKT conditions of the full problem (Eq. 2) hold to the polish's
 //! tolerances, the answer is certified as the polish's is, and the backward pass is the same.
 //! Otherwise (the residual still large after the correcting steps, a diverging step, a set
-//! seen before, the iterations run out) the answer is `None` and the interior point solves the
-//! problem: on strong stretches with most edges active the corrections cycle among dependent
-//! edges.
+//! seen before, the iterations run out) the method gives up and the interior point solves the
+//! problem, started from the dual ascent's point and multipliers
+//! ([`super::ActiveSetParams::warm_shift`]): on strong stretches with most edges active the
+//! corrections cycle among dependent edges.
 //!
 //! Unlike the interior point, whose every iteration factors the matrix of all the constrained
 //! edges, the method costs a few factorizations on the pattern of the edges near their bound:
@@ -73,6 +74,14 @@ struct Iterate {
     seen: Vec<Vec<usize>>,
 }
 
+/// What the method ends with.
+pub(crate) enum Outcome {
+    /// A certified solution.
+    Certified(Core),
+    /// It gave up: the interior point's start built from the dual-ascent guess.
+    GaveUp(IpmState),
+}
+
 /// What a correction of the set did.
 enum Correction {
     Kept,
@@ -82,8 +91,9 @@ enum Correction {
 }
 
 impl InextensibilityLayer {
-    /// The driver (see the module documentation): the certified solution, or `None`.
-    pub(crate) fn solve_active_set(&self, xh: &[f64], work: &mut Work) -> Result<Option<Core>> {
+    /// The driver (see the module documentation): the certified solution, or the interior
+    /// point's start.
+    pub(crate) fn solve_active_set(&self, xh: &[f64], work: &mut Work) -> Result<Outcome> {
         let p = &self.params.active_set;
         let t = Instant::now();
         let g = self.active_guess(xh);
@@ -94,6 +104,7 @@ impl InextensibilityLayer {
             g.active.len(),
             ap.pattern_edges()
         );
+        let gave_up = Outcome::GaveUp(self.warm_state(&g.x, &g.active, p.warm_shift));
         let mut it = Iterate {
             x: g.x,
             active: g.active,
@@ -124,7 +135,7 @@ impl InextensibilityLayer {
             let certified = self.certified(&kkt);
             if certified && violated.is_empty() {
                 if let Some(done) = self.accept(xh, &it, kkt) {
-                    return Ok(Some(done));
+                    return Ok(Outcome::Certified(done));
                 }
             }
             let diverged = !(kkt.merit() <= p.divergence * start.max(1e-300));
@@ -135,7 +146,7 @@ impl InextensibilityLayer {
                     kkt.merit(),
                     k + 1
                 );
-                return Ok(None);
+                return Ok(gave_up);
             }
             let correcting = k < p.correcting_steps && kkt.merit() > p.freeze_below;
             if certified || correcting {
@@ -144,7 +155,7 @@ impl InextensibilityLayer {
                     Correction::Changed => kkt = self.kkt(xh, &it.x, &it.active),
                     Correction::Cycles => {
                         tracing::debug!("active-set Newton: the set cycles");
-                        return Ok(None);
+                        return Ok(gave_up);
                     }
                 }
             }
@@ -153,7 +164,27 @@ impl InextensibilityLayer {
             "active-set Newton: iterations exhausted ({:.1e})",
             kkt.merit()
         );
-        Ok(None)
+        Ok(gave_up)
+    }
+
+    /// An interior-point start at the positions `x` with the multipliers of `active` (the
+    /// other edges' are zero): each slack `(max(l, l^max), x_i − x_j)` and dual `λ_e (1, −d̂_e)`
+    /// (stationary where the multipliers are), both moved `shift` along `e₀` into their cone.
+    pub(crate) fn warm_state(&self, x: &[f64], active: &[(usize, f64)], shift: f64) -> IpmState {
+        let mut lam = vec![0.0; self.edges.len()];
+        for &(e, l) in active {
+            lam[e] = l.max(0.0);
+        }
+        let (s, z) = (0..self.edges.len())
+            .map(|e| {
+                let (d, l) = self.edge_vector(x, e);
+                let s = [l.max(self.lmax[e]) + shift, d[0], d[1], d[2]];
+                let f = if l > 0.0 { lam[e] / l } else { 0.0 };
+                let z = [lam[e] + shift, -f * d[0], -f * d[1], -f * d[2]];
+                (s, z)
+            })
+            .unzip();
+        IpmState::resumed(x.to_vec(), s, z)
     }
 
     /// The primal–dual active-set correction: negative multipliers leave, the `violated`
