@@ -714,6 +714,12 @@ fn every_setting_is_validated_by_name() {
     let mut p = InextensibleParams::default();
     p.polish.attempts = 0;
     cases.push((p, "polish.attempts"));
+    let mut p = InextensibleParams::default();
+    p.polish.ambiguity_ratio = 0.5;
+    cases.push((p, "polish.ambiguity_ratio"));
+    let mut p = InextensibleParams::default();
+    p.active_set.warm_shift = 0.0;
+    cases.push((p, "active_set.warm_shift"));
     for (p, name) in cases {
         let e = InextensibilityLayer::from_rest_mesh(&x, &f, 1.0, p)
             .err()

@@ -171,7 +171,8 @@ impl InextensibilityLayer {
     /// ([`super::IpmParams::tightening`]) and retries, down to
     /// [`super::IpmParams::tightest_tolerance`], whose interior point is then the answer.
     /// After a polish that did not converge (a degenerate active set), the polish is tried
-    /// again only at the tightest tolerance.
+    /// again only at the tightest tolerance; above it, no polish is tried while the active
+    /// set is not identified ([`super::PolishParams::max_ambiguous_fraction`]).
     pub(crate) fn solve_core(
         &self,
         xh: &[f64],
@@ -199,7 +200,17 @@ impl InextensibilityLayer {
             // not converge, the next waits for the tightest interior point (a tighter one can
             // still certify, as on the foreign garment under a uniform stretch).
             let tightest = tol <= p.tightest_tolerance;
-            if failed.as_ref() != Some(&edges) && (!unconverged || tightest) {
+            // an active set that strict complementarity does not identify yet: tighter first
+            let pp = &self.params.polish;
+            let ambiguous = st.ambiguous_fraction(pp.ambiguity_ratio);
+            let identified = tightest || ambiguous <= pp.max_ambiguous_fraction;
+            if !identified {
+                tracing::debug!(
+                    "polish skipped: {:.1} % of the active edges ambiguous",
+                    100.0 * ambiguous
+                );
+            }
+            if identified && failed.as_ref() != Some(&edges) && (!unconverged || tightest) {
                 let t_pol = Instant::now();
                 let polished = self.polish_checked(xh, &st.x, active, work);
                 let ms = t_pol.elapsed().as_secs_f64() * 1e3;

@@ -153,6 +153,17 @@ pub struct PolishParams {
     /// augmented Lagrangian that ends far from stationary has not found the point). Default
     /// 1e-5.
     pub refit_below: f64,
+    /// An edge is ambiguous at an interior-point iterate when its dual `z_e₀` and its slack's
+    /// margin to the cone boundary are within this factor of each other: strict
+    /// complementarity does not tell yet whether it is active. Default 10.
+    pub ambiguity_ratio: f64,
+    /// Above the tightest tolerance, the polish is skipped (the interior point goes on
+    /// tighter) while the ambiguous edges are more than this fraction of the active ones: the
+    /// active set is not identified, and the polish fails. On the benchmark's families at the first
+    /// tolerance: 0.2–0.4 % where it certifies (strong stretches, the SNUG T-shirt stretched
+    /// by 50 %), 1.6 % on the SNUG T-shirt under the uniform stretch (certified after four
+    /// attempts), 6–9 % on the uniform shirt and grid (never certified). Default 0.03.
+    pub max_ambiguous_fraction: f64,
     /// Passes of the non-negative multiplier refit (each fixes the negative multipliers at
     /// zero and fits the others again). Default 6.
     pub refit_passes: usize,
@@ -269,6 +280,8 @@ impl Default for PolishParams {
             stall_rounds: 3,
             attempts: 4,
             refit_below: 1e-5,
+            ambiguity_ratio: 10.0,
+            max_ambiguous_fraction: 0.03,
             refit_passes: 6,
             cgls_max_iterations: 500,
             cgls_stall: 100,
@@ -354,6 +367,13 @@ impl PolishParams {
             positive(name, v)?;
         }
         nonnegative("polish.supernodal_threshold", self.supernodal_threshold)?;
+        nonnegative("polish.max_ambiguous_fraction", self.max_ambiguous_fraction)?;
+        if !(self.ambiguity_ratio >= 1.0) {
+            return Err(PhysicsError::Param(format!(
+                "polish.ambiguity_ratio = {} must be ≥ 1",
+                self.ambiguity_ratio
+            )));
+        }
         if self.rho_max < self.rho {
             return Err(PhysicsError::Param(format!(
                 "polish.rho_max = {} must be ≥ polish.rho = {}",

@@ -79,6 +79,19 @@ impl IpmState {
             .collect()
     }
 
+    /// The edges whose dual and slack margin are within `ratio` of each other (either side of
+    /// the classification of [`IpmState::active_set`]), as a fraction of the active edges
+    /// (see [`super::PolishParams::ambiguity_ratio`]).
+    pub fn ambiguous_fraction(&self, ratio: f64) -> f64 {
+        let (mut active, mut ambiguous) = (0usize, 0usize);
+        for (s, z) in self.s.iter().zip(&self.z) {
+            let q = z[0] / cone::margin(s);
+            active += usize::from(q > 1.0);
+            ambiguous += usize::from(q > 1.0 / ratio && q < ratio);
+        }
+        ambiguous as f64 / active.max(1) as f64
+    }
+
     /// `x += α Δx`, `s += α Δs`, `z += α Δz`.
     fn advance(&mut self, d: &Direction) {
         let alpha = d.alpha;
@@ -246,5 +259,37 @@ fn trace_iteration(it: usize, res: &Residuals, cur: &IpmState) {
             res.dres,
             res.mu
         );
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn edges_whose_dual_and_slack_margin_are_alike_are_ambiguous() {
+        // margins (s₀ − |s⃗|) 1, 1e-6, 1e-6, 1e-3 and duals 1e-9, 1, 6e-7, 5e-3: dual over
+        // margin 1e-9, 1e6 (clearly inactive and active), 0.6 (inactive, ambiguous) and 5
+        // (active, ambiguous within 10, not within 2)
+        let s = vec![
+            [1.0, 0.0, 0.0, 0.0],
+            [1.0 + 1e-6, 1.0, 0.0, 0.0],
+            [1.0 + 1e-6, 0.0, 1.0, 0.0],
+            [1.0 + 1e-3, 0.0, 0.0, 1.0],
+        ];
+        let z = vec![
+            [1e-9, 0.0, 0.0, 0.0],
+            [1.0, 0.0, 0.0, 0.0],
+            [6e-7, 0.0, 0.0, 0.0],
+            [5e-3, 0.0, 0.0, 0.0],
+        ];
+        let st = IpmState::resumed(vec![0.0; 3], s, z);
+        // active (z₀ > margin): the second and the fourth; ambiguous edges are counted on either
+        // side, as a fraction of the active ones
+        assert_eq!(st.active_set().len(), 2);
+        let within_ten = st.ambiguous_fraction(10.0);
+        assert!((within_ten - 1.0).abs() < 1e-12, "{within_ten}");
+        let within_two = st.ambiguous_fraction(2.0);
+        assert!((within_two - 0.5).abs() < 1e-12, "{within_two}");
     }
 }
