@@ -157,3 +157,42 @@ fn the_active_set_newton_method_gives_up_to_the_interior_point_without_changing_
     assert!(dx <= 1e-10 * max_abs(&rh), "{dx:e}");
     assert!((a.stats.objective - b.stats.objective).abs() <= 1e-10 * b.stats.objective);
 }
+
+#[test]
+fn an_answer_without_polish_has_the_interior_points_derivative_from_its_last_factorization() {
+    // a uniform stretch on a 20 × 19 sheet, every edge: the polish fails on its degenerate
+    // active set, and the backward pass solves with the factorization of the interior
+    // point's last step instead of factoring M at the answer
+    let (x, layer) = sheet(20, InextensibleParams::default().with_working_set(false));
+    let rh = uniform_stretch(&x, 1.15, 0.05, 0.55, 7);
+    let sol = layer.forward(&rh).unwrap();
+    println!("{:?}", sol.stats);
+    assert_eq!(sol.stats.status, SolverStatus::InteriorPointOnly);
+    let c = layer.solve_clarabel(&rh, ConicForm::Quadratic).unwrap();
+    let rel = (sol.stats.objective - c.objective) / c.objective;
+    assert!(rel.abs() <= 1e-8, "objective {rel:e} off Clarabel's");
+    // the derivative against central differences, as good as the interior point's at the
+    // answer: 2.3e-2 here, 2.1e-2 with M factored at the answer (at a degenerate active set
+    // the projection is barely differentiable, and the differences straddle its kinks)
+    let v = random_vec(rh.len(), 5);
+    let jv = sol.jvp(&v).unwrap();
+    let h = 1e-7 * max_abs(&rh);
+    let at = |t: f64| {
+        let r: Vec<f64> = rh.iter().zip(&v).map(|(a, b)| a + t * h * b).collect();
+        layer.forward(&r).unwrap().r_star
+    };
+    let (p, m) = (at(1.0), at(-1.0));
+    let fd: Vec<f64> = p.iter().zip(&m).map(|(a, b)| (a - b) / (2.0 * h)).collect();
+    let jerr = max_abs_diff(&jv, &fd) / max_abs(&fd);
+    // and the VJP is its adjoint: gᵀ (J v) = (Jᵀ g)ᵀ v
+    let g = random_vec(rh.len(), 6);
+    let jtg = sol.vjp(&g).unwrap();
+    let lhs: f64 = g.iter().zip(&jv).map(|(a, b)| a * b).sum();
+    let rhs: f64 = jtg.iter().zip(&v).map(|(a, b)| a * b).sum();
+    println!(
+        "JVP {jerr:.1e} off central differences; adjoint identity {:.1e}",
+        (lhs - rhs).abs() / lhs.abs()
+    );
+    assert!(jerr <= 5e-2, "JVP {jerr:e} off central differences");
+    assert!((lhs - rhs).abs() <= 1e-9 * lhs.abs(), "{lhs} vs {rhs}");
+}

@@ -83,8 +83,10 @@ pub(crate) enum Derivative {
         active: Vec<(usize, f64)>,
         pattern: ActivePattern,
     },
-    /// Interior-point solution only: the reduced Newton matrix at the final iterate, and the
-    /// duals `z_e₀` (scaled multipliers).
+    /// Interior-point solution only: the reduced Newton matrix `M` at the final iterate, and
+    /// the duals `z_e₀` (scaled multipliers). Where the interior point's last step left its
+    /// factorization (at the iterate before, a few times the gap), the backward pass uses
+    /// that one instead of factoring `M` again.
     Interior(Vec<Nt>, Vec<f64>),
 }
 

@@ -153,6 +153,7 @@ impl InextensibilityLayer {
             deriv,
             mut st,
             polish,
+            ..
         } = core;
         let deriv = match deriv {
             Derivative::Active {
@@ -176,11 +177,13 @@ impl InextensibilityLayer {
             Derivative::Identity => return None,
         };
         st.iterations += iterations;
+        // (a factorization of the working set's M is not one of this layer's)
         Some(Core {
             x,
             deriv,
             st,
             polish,
+            factor: None,
         })
     }
 

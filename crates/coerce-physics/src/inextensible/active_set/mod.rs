@@ -269,6 +269,7 @@ impl InextensibilityLayer {
             primal_residual: pol.constraint_residual,
             dual_residual: pol.stationarity,
             gap: 0.0,
+            factor: None,
         };
         let pattern = self.derivative_pattern(&pol.active, pol.pattern);
         Some(Core {
@@ -280,6 +281,7 @@ impl InextensibilityLayer {
                 pattern,
             },
             st,
+            factor: None,
         })
     }
 

@@ -30,8 +30,10 @@ pub(crate) mod step;
 
 use super::cone::{self, V4};
 use super::layer::InextensibilityLayer;
+use crate::linalg::Llt;
 use crate::{PhysicsError, Result, SolverStatus};
 use residuals::Residuals;
+use std::sync::Arc;
 use step::Direction;
 
 /// An interior-point iterate (scaled units), and when it is returned, its residuals.
@@ -45,6 +47,9 @@ pub(crate) struct IpmState {
     pub primal_residual: f64,
     pub dual_residual: f64,
     pub gap: f64,
+    /// The factorization of `M` of the step that led here (at the previous iterate), kept
+    /// for the backward pass of an answer without polish.
+    pub factor: Option<Arc<Llt>>,
 }
 
 impl IpmState {
@@ -58,6 +63,7 @@ impl IpmState {
             primal_residual: f64::NAN,
             dual_residual: f64::NAN,
             gap: f64::NAN,
+            factor: None,
         }
     }
 
@@ -158,7 +164,13 @@ impl Best {
             return self.kept.take().map(|b| b.1);
         }
         if merit < best {
-            self.kept = Some((merit, cur.clone().finished(it, res)));
+            // without the factorization: holding it would keep one more buffer of L alive
+            // through every iteration (a fresh allocation of megabytes each time)
+            let kept = IpmState {
+                factor: None,
+                ..cur.clone()
+            };
+            self.kept = Some((merit, kept.finished(it, res)));
         }
         None
     }
@@ -234,6 +246,7 @@ impl InextensibilityLayer {
                 return best.or(failure(SolverStatus::StepTooShort, it, residual));
             }
             cur.advance(&dir);
+            cur.factor = Some(Arc::new(dir.llt));
         }
         let residual = last.0.max(last.1);
         best.or(failure(

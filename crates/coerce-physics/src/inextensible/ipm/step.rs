@@ -5,6 +5,7 @@ use super::super::cone::{self, Nt, V4};
 use super::super::layer::InextensibilityLayer;
 use super::residuals::Residuals;
 use super::Work;
+use crate::linalg::Llt;
 use crate::Result;
 
 /// A search direction and the step length to take along it.
@@ -13,6 +14,8 @@ pub(crate) struct Direction {
     pub ds: Vec<V4>,
     pub dz: Vec<V4>,
     pub alpha: f64,
+    /// The factorization of `M` the direction was solved with.
+    pub llt: Llt,
 }
 
 /// The largest step `α ≤ cap` that keeps every `s + α Δs` and `z + α Δz` in its cone.
@@ -78,6 +81,12 @@ impl InextensibilityLayer {
         let fraction = self.params.ipm.step_fraction;
         let alpha = (fraction * max_step_all(s, z, &ds, &dz, 1.0 / fraction)).min(1.0);
         tracing::trace!("   alpha_aff {alpha_a:.3} sigma {sigma:.2e} alpha {alpha:.3}");
-        Ok(Direction { dx, ds, dz, alpha })
+        Ok(Direction {
+            dx,
+            ds,
+            dz,
+            alpha,
+            llt: sys.llt,
+        })
     }
 }
