@@ -41,16 +41,7 @@ fn check_accuracy(
     let c = layer.solve_clarabel(rh, ConicForm::Quadratic).unwrap();
     let rel = (sol.stats.objective - c.objective) / c.objective;
     let stat = stationarity(layer, rh, sol);
-    let v = random_vec(rh.len(), 17);
-    let jv = sol.jvp(&v).unwrap();
-    let h = 1e-7 * max_abs(rh);
-    let at = |s: f64| {
-        let r: Vec<f64> = rh.iter().zip(&v).map(|(a, b)| a + s * h * b).collect();
-        layer.forward(&r).unwrap().r_star
-    };
-    let (p, m) = (at(1.0), at(-1.0));
-    let fd: Vec<f64> = p.iter().zip(&m).map(|(a, b)| (a - b) / (2.0 * h)).collect();
-    let jerr = max_abs_diff(&jv, &fd) / max_abs(&fd);
+    let (_, _, jerr) = jvp_against_differences(layer, rh, sol, 17);
     println!(
         "{:?}: {} active of {}, objective {rel:.1e} off Clarabel's, violation {:.1e}, \
          stationarity {stat:.1e}, JVP {jerr:.1e} off central differences",
@@ -63,6 +54,27 @@ fn check_accuracy(
     assert!(sol.stats.max_violation <= 1e-12, "{:?}", sol.stats);
     assert!(stat <= 1e-9, "stationarity {stat:e}");
     assert!(jerr <= jvp_bound, "JVP {jerr:e} off central differences");
+}
+
+/// The JVP along a random direction (`seed`) and its relative distance to central
+/// differences of the forward pass at a step of 1e-7 of `max |r̂|`: `(v, J v, error)`.
+fn jvp_against_differences(
+    layer: &InextensibilityLayer,
+    rh: &[f64],
+    sol: &InextensibleSolution,
+    seed: u64,
+) -> (Vec<f64>, Vec<f64>, f64) {
+    let v = random_vec(rh.len(), seed);
+    let jv = sol.jvp(&v).unwrap();
+    let h = 1e-7 * max_abs(rh);
+    let at = |t: f64| {
+        let r: Vec<f64> = rh.iter().zip(&v).map(|(a, b)| a + t * h * b).collect();
+        layer.forward(&r).unwrap().r_star
+    };
+    let (p, m) = (at(1.0), at(-1.0));
+    let fd: Vec<f64> = p.iter().zip(&m).map(|(a, b)| (a - b) / (2.0 * h)).collect();
+    let err = max_abs_diff(&jv, &fd) / max_abs(&fd);
+    (v, jv, err)
 }
 
 /// `‖k ⊙ (r* − r̂) + Σ λ_e n_e‖∞ / (1 + ‖k ⊙ (r* − r̂)‖∞)` from the public outputs.
@@ -174,16 +186,7 @@ fn an_answer_without_polish_has_the_interior_points_derivative_from_its_last_fac
     // the derivative against central differences, as good as the interior point's at the
     // answer: 2.3e-2 here, 2.1e-2 with M factored at the answer (at a degenerate active set
     // the projection is barely differentiable, and the differences straddle its kinks)
-    let v = random_vec(rh.len(), 5);
-    let jv = sol.jvp(&v).unwrap();
-    let h = 1e-7 * max_abs(&rh);
-    let at = |t: f64| {
-        let r: Vec<f64> = rh.iter().zip(&v).map(|(a, b)| a + t * h * b).collect();
-        layer.forward(&r).unwrap().r_star
-    };
-    let (p, m) = (at(1.0), at(-1.0));
-    let fd: Vec<f64> = p.iter().zip(&m).map(|(a, b)| (a - b) / (2.0 * h)).collect();
-    let jerr = max_abs_diff(&jv, &fd) / max_abs(&fd);
+    let (v, jv, jerr) = jvp_against_differences(&layer, &rh, &sol, 5);
     // and the VJP is its adjoint: gᵀ (J v) = (Jᵀ g)ᵀ v
     let g = random_vec(rh.len(), 6);
     let jtg = sol.vjp(&g).unwrap();

@@ -701,25 +701,22 @@ fn an_interior_point_out_of_iterations_is_an_error_with_its_status() {
 #[test]
 fn every_setting_is_validated_by_name() {
     let (x, f) = grid(4, 4, 0.1);
-    let mut cases: Vec<(InextensibleParams, &str)> = Vec::new();
-    let mut p = InextensibleParams::default();
-    p.ipm.step_fraction = 1.0;
-    cases.push((p, "ipm.step_fraction"));
-    let mut p = InextensibleParams::default();
-    p.polish.rho_max = 1.0;
-    cases.push((p, "polish.rho_max"));
-    let mut p = InextensibleParams::default();
-    p.working_set.added_slack = 0.5;
-    cases.push((p, "working_set.added_slack"));
-    let mut p = InextensibleParams::default();
-    p.polish.attempts = 0;
-    cases.push((p, "polish.attempts"));
-    let mut p = InextensibleParams::default();
-    p.polish.ambiguity_ratio = 0.5;
-    cases.push((p, "polish.ambiguity_ratio"));
-    let mut p = InextensibleParams::default();
-    p.active_set.warm_shift = 0.0;
-    cases.push((p, "active_set.warm_shift"));
+    let case = |set: fn(&mut InextensibleParams), name: &'static str| {
+        let mut p = InextensibleParams::default();
+        set(&mut p);
+        (p, name)
+    };
+    let cases = [
+        case(|p| p.ipm.step_fraction = 1.0, "ipm.step_fraction"),
+        case(|p| p.polish.rho_max = 1.0, "polish.rho_max"),
+        case(
+            |p| p.working_set.added_slack = 0.5,
+            "working_set.added_slack",
+        ),
+        case(|p| p.polish.attempts = 0, "polish.attempts"),
+        case(|p| p.polish.ambiguity_ratio = 0.5, "polish.ambiguity_ratio"),
+        case(|p| p.active_set.warm_shift = 0.0, "active_set.warm_shift"),
+    ];
     for (p, name) in cases {
         let e = InextensibilityLayer::from_rest_mesh(&x, &f, 1.0, p)
             .err()
