@@ -25,10 +25,15 @@ pub enum Bench {
         /// Without the active-set Newton method (the interior point from the start).
         #[arg(long)]
         no_active_set: bool,
-        /// Trained-network outputs of the `paper` shirt (OBJ, repeatable; default
-        /// docs/bench_inputs/paper_baseline_prediction.obj where it exists).
+        /// Trained-network outputs of the `paper` shirt (OBJ, repeatable; default, where they
+        /// exist: docs/bench_inputs/paper_baseline_prediction.obj on the built-in shirt and
+        /// the ten docs/bench_inputs/paper_mh_*_pose*.obj on paper_mh_rest.obj).
         #[arg(long)]
         network: Vec<PathBuf>,
+        /// The rest mesh of the `--network` outputs (OBJ, pressed flat, with its faces;
+        /// default the built-in `paper` shirt).
+        #[arg(long)]
+        network_rest: Option<PathBuf>,
         /// A garment mesh that is not ours (OBJ; its positions are its rest state), for the
         /// `foreign` family: e.g. the SNUG T-shirt (see docs/BENCHMARKS.md).
         #[arg(long)]
@@ -164,6 +169,47 @@ pub enum Bench {
     },
 }
 
+/// The network family's inputs: the given outputs on their rest mesh, or the committed ones.
+fn network_inputs(
+    given: Vec<PathBuf>,
+    rest: Option<PathBuf>,
+) -> Vec<bench::inextensible::NetworkInput> {
+    use bench::inextensible::NetworkInput;
+    if !given.is_empty() {
+        return given
+            .into_iter()
+            .map(|prediction| NetworkInput {
+                prediction,
+                rest: rest.clone(),
+            })
+            .collect();
+    }
+    let dir = PathBuf::from("docs/bench_inputs");
+    let mut out = Vec::new();
+    let box_body = dir.join("paper_baseline_prediction.obj");
+    if box_body.exists() {
+        out.push(NetworkInput {
+            prediction: box_body,
+            rest: None,
+        });
+    }
+    let mh_rest = dir.join("paper_mh_rest.obj");
+    if mh_rest.exists() {
+        for run in ["baseline", "early"] {
+            for pose in 11..=15 {
+                let prediction = dir.join(format!("paper_mh_{run}_pose{pose}.obj"));
+                if prediction.exists() {
+                    out.push(NetworkInput {
+                        prediction,
+                        rest: Some(mh_rest.clone()),
+                    });
+                }
+            }
+        }
+    }
+    out
+}
+
 /// Runs the command.
 pub fn run(b: Bench) -> anyhow::Result<()> {
     let p = Terminal::default();
@@ -173,16 +219,14 @@ pub fn run(b: Bench) -> anyhow::Result<()> {
             small,
             no_working_set,
             no_active_set,
-            mut network,
+            network,
+            network_rest,
             foreign,
             family,
             compare_interior_point,
             json,
         } => {
-            let default_network = PathBuf::from("docs/bench_inputs/paper_baseline_prediction.obj");
-            if network.is_empty() && default_network.exists() {
-                network.push(default_network);
-            }
+            let network = network_inputs(network, network_rest);
             let o = bench::inextensible::Options {
                 repeat,
                 small,

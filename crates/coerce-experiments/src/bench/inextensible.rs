@@ -34,8 +34,8 @@ pub struct Options {
     pub working_set: bool,
     /// The active-set Newton method first (the default solver).
     pub active_set: bool,
-    /// Trained-network outputs of the `paper` shirt (its vertex order).
-    pub network: Vec<PathBuf>,
+    /// Trained-network outputs of the `paper` shirt.
+    pub network: Vec<NetworkInput>,
     /// A garment mesh that is not ours (OBJ; its positions are its rest state).
     pub foreign: Option<PathBuf>,
     /// Only these families (all when empty).
@@ -43,6 +43,16 @@ pub struct Options {
     /// Also time the interior point first (without the active-set Newton method), in the same
     /// run: the solver before it.
     pub compare_interior_point: bool,
+}
+
+/// One trained-network output of the network family.
+#[derive(Clone, Debug)]
+pub struct NetworkInput {
+    /// The prediction (OBJ, the rest mesh's vertex order).
+    pub prediction: PathBuf,
+    /// The rest mesh (OBJ, pressed flat, with its faces), e.g. docs/bench_inputs/paper_mh_rest.obj
+    /// for the `paper` shirt fitted to the MakeHuman body; `None`: the built-in `paper` shirt.
+    pub rest: Option<PathBuf>,
 }
 
 /// A family of inputs.
@@ -230,15 +240,22 @@ fn cases(family: Family, o: &Options) -> Result<Vec<Case>> {
         .collect()
 }
 
-/// The network family: each OBJ a prediction of the `paper` shirt.
-fn network_cases(paths: &[PathBuf]) -> Result<Vec<Case>> {
+/// The network family: each OBJ a prediction of the `paper` shirt, on its rest mesh.
+fn network_cases(inputs: &[NetworkInput]) -> Result<Vec<Case>> {
     let mut out = Vec::new();
-    for path in paths {
-        let shirt = paper_shirt()?;
+    for NetworkInput {
+        prediction: path,
+        rest,
+    } in inputs
+    {
+        let shirt = match rest {
+            Some(r) => super::from_obj(r)?,
+            None => paper_shirt()?,
+        };
         let r_hat = read_obj(path)?.positions;
         if r_hat.len() != shirt.x.len() {
             return Err(ExperimentError::Input(format!(
-                "{}: {} vertices, the paper shirt has {}",
+                "{}: {} vertices, its rest mesh has {}",
                 path.display(),
                 r_hat.len() / 3,
                 shirt.x.len() / 3
