@@ -9,9 +9,8 @@ use super::polish::check::PolishFailure;
 use super::polish::Polished;
 use super::solution::{Derivative, InextensibleSolution, InextensibleStats};
 use crate::error::check_input;
-use crate::linalg::Llt;
 use crate::{PhysicsError, Result, SolverStatus};
-use std::sync::{Arc, OnceLock};
+use std::sync::OnceLock;
 use std::time::Instant;
 
 /// An input whose largest relative violation is at most this is returned unchanged.
@@ -24,11 +23,6 @@ pub(crate) struct Core {
     pub st: IpmState,
     /// Polish rounds and the KKT residual, when polished.
     pub polish: Option<(usize, f64)>,
-    /// For [`Derivative::Interior`]: the factorization of `M` of the interior point's last
-    /// step, at the iterate before the answer, which the backward pass uses instead of
-    /// factoring `M` at the answer (whose gap is only a few times smaller): one solve
-    /// instead of a factorization.
-    pub factor: Option<Arc<Llt>>,
 }
 
 impl Core {
@@ -43,7 +37,6 @@ impl Core {
             },
             polish: Some((work.polish_rounds, kkt)),
             st,
-            factor: None,
         }
     }
 
@@ -58,10 +51,9 @@ impl Core {
         let factor = st.factor.take();
         Core {
             x,
-            deriv: Derivative::Interior(nt, z0),
+            deriv: Derivative::Interior(nt, z0, factor),
             polish: None,
             st,
-            factor,
         }
     }
 }
@@ -103,17 +95,13 @@ impl InextensibilityLayer {
         stats.max_violation = self.max_violation(&r_star);
         stats.active_constraints = self.count_active(&r_star);
         stats.objective = self.objective(&r_star, r_hat);
-        let factor = OnceLock::new();
-        if let Some(f) = core.factor {
-            let _ = factor.set(Ok(Arc::try_unwrap(f).unwrap_or_else(|f| (*f).clone())));
-        }
         stats.forward_seconds = t0.elapsed().as_secs_f64();
         Ok(InextensibleSolution {
             layer: self,
             r_star,
             stats,
             deriv: core.deriv,
-            factor,
+            factor: OnceLock::new(),
         })
     }
 

@@ -8,7 +8,7 @@ use crate::error::check_input;
 use crate::linalg::Llt;
 use crate::{PhysicsError, Result, SolverStatus};
 use serde::Serialize;
-use std::sync::OnceLock;
+use std::sync::{Arc, OnceLock};
 
 /// Figures of one forward (and backward) solve.
 #[derive(Clone, Debug, Default, Serialize)]
@@ -83,11 +83,11 @@ pub(crate) enum Derivative {
         active: Vec<(usize, f64)>,
         pattern: ActivePattern,
     },
-    /// Interior-point solution only: the reduced Newton matrix `M` at the final iterate, and
-    /// the duals `z_e₀` (scaled multipliers). Where the interior point's last step left its
-    /// factorization (at the iterate before, a few times the gap), the backward pass uses
-    /// that one instead of factoring `M` again.
-    Interior(Vec<Nt>, Vec<f64>),
+    /// Interior-point solution only: the reduced Newton matrix `M` at the final iterate, the
+    /// duals `z_e₀` (scaled multipliers), and the factorization of `M` of the interior point's
+    /// last step (at the iterate before, whose gap is only a few times larger) where it kept
+    /// one: the backward pass then solves with it instead of factoring `M` at the answer.
+    Interior(Vec<Nt>, Vec<f64>, Option<Arc<Llt>>),
 }
 
 /// The result of [`InextensibilityLayer::forward`]; keeps what the backward pass needs.
@@ -109,7 +109,7 @@ impl InextensibleSolution<'_> {
             Derivative::Active { x, active, pattern } => {
                 l.factor_active(x, active, l.params.polish.rho_tangent, pattern)
             }
-            Derivative::Interior(nt, _) => l.factor_reduced(nt),
+            Derivative::Interior(nt, _, _) => l.factor_reduced(nt),
         });
         f.as_ref()
             .map_err(|e| PhysicsError::Factorization(e.to_string()))
@@ -124,9 +124,13 @@ impl InextensibleSolution<'_> {
             Derivative::Active { x, active, pattern } => {
                 Ok(l.tangent_solve(x, active, pattern, self.factor()?, v))
             }
-            Derivative::Interior(..) => {
+            Derivative::Interior(_, _, kept) => {
+                let f = match kept {
+                    Some(f) => f,
+                    None => self.factor()?,
+                };
                 let mut y = v.to_vec();
-                l.symbolic.solve_in_place(self.factor()?, &mut y);
+                l.symbolic.solve_in_place(f, &mut y);
                 Ok(y)
             }
         }
@@ -144,7 +148,7 @@ impl InextensibleSolution<'_> {
                     lam[e] = v * l.kbar * l.length_scale;
                 }
             }
-            Derivative::Interior(_, z0) => {
+            Derivative::Interior(_, z0, _) => {
                 for (e, v) in z0.iter().enumerate() {
                     lam[e] = v * l.kbar * l.length_scale;
                 }

@@ -153,7 +153,6 @@ impl InextensibilityLayer {
             deriv,
             mut st,
             polish,
-            ..
         } = core;
         let deriv = match deriv {
             Derivative::Active {
@@ -170,20 +169,19 @@ impl InextensibilityLayer {
             // answer. Every omitted edge is strictly feasible there: its constraint is
             // inactive, with a zero multiplier, so solving again on every edge would repeat
             // the same interior point and the same failing polish, at about 20× the cost.
-            Derivative::Interior(nt, z0) => {
+            // (a factorization of the working set's M is not one of this layer's)
+            Derivative::Interior(nt, z0, _) => {
                 let (nt, z0) = self.interior_on_every_edge(&x, ws, nt, z0);
-                Derivative::Interior(nt, z0)
+                Derivative::Interior(nt, z0, None)
             }
             Derivative::Identity => return None,
         };
         st.iterations += iterations;
-        // (a factorization of the working set's M is not one of this layer's)
         Some(Core {
             x,
             deriv,
             st,
             polish,
-            factor: None,
         })
     }
 

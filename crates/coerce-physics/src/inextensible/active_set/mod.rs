@@ -281,7 +281,6 @@ impl InextensibilityLayer {
                 pattern,
             },
             st,
-            factor: None,
         })
     }
 
