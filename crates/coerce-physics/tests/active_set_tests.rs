@@ -199,3 +199,40 @@ fn an_answer_without_polish_has_the_interior_points_derivative_from_its_last_fac
     assert!(jerr <= 5e-2, "JVP {jerr:e} off central differences");
     assert!((lhs - rhs).abs() <= 1e-9 * lhs.abs(), "{lhs} vs {rhs}");
 }
+
+#[test]
+fn a_network_output_whose_set_settles_after_five_steps_is_certified_without_interior_point() {
+    // A trained network's output on the MakeHuman body (docs/bench_inputs, the benchmark's
+    // baseline pose 15): after the five correcting steps the KKT residual is 3e-3 and falls
+    // tenfold a step, so the correcting steps go on and the method certifies it. With only the
+    // five it gives up, and the interior point and its polish find the same projection.
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../docs/bench_inputs");
+    let rest = coerce_mesh::obj::read_obj(dir.join("paper_mh_rest.obj"))
+        .unwrap()
+        .mesh()
+        .unwrap();
+    let rh = coerce_mesh::obj::read_obj(dir.join("paper_mh_baseline_pose15.obj"))
+        .unwrap()
+        .positions;
+    let layer = |p: InextensibleParams| {
+        InextensibilityLayer::from_rest_mesh(&rest.positions, &rest.faces, 0.15, p).unwrap()
+    };
+    let newton = layer(InextensibleParams::default());
+    let sol = newton.forward(&rh).unwrap();
+    let mut five = InextensibleParams::default();
+    five.active_set.more_correcting_steps = 0;
+    let five = layer(five);
+    let ipm = five.forward(&rh).unwrap();
+    println!("{:?}\n{:?}", sol.stats, ipm.stats);
+    assert_eq!(sol.stats.status, SolverStatus::Polished);
+    assert_eq!(sol.stats.iterations, 0, "no interior-point iteration");
+    assert!(sol.stats.active_set_iterations > 5);
+    assert!(ipm.stats.iterations > 0, "with five steps it gives up");
+    assert_eq!(ipm.stats.status, SolverStatus::Polished);
+    let dx = max_abs_diff(&sol.r_star, &ipm.r_star);
+    let stat = stationarity(&newton, &rh, &sol);
+    println!("|Δr*| {dx:.1e}, stationarity {stat:.1e}");
+    assert!(dx <= 1e-9 * max_abs(&rh), "{dx:e}");
+    assert!(sol.stats.max_violation <= 1e-12, "{:?}", sol.stats);
+    assert!(stat <= 1e-9, "stationarity {stat:e}");
+}

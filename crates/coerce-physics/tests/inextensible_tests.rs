@@ -716,6 +716,10 @@ fn every_setting_is_validated_by_name() {
         case(|p| p.polish.attempts = 0, "polish.attempts"),
         case(|p| p.polish.ambiguity_ratio = 0.5, "polish.ambiguity_ratio"),
         case(|p| p.active_set.warm_shift = 0.0, "active_set.warm_shift"),
+        case(
+            |p| p.active_set.continue_below = -1.0,
+            "active_set.continue_below",
+        ),
     ];
     for (p, name) in cases {
         let e = InextensibilityLayer::from_rest_mesh(&x, &f, 1.0, p)

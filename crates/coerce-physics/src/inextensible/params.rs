@@ -49,6 +49,16 @@ pub struct ActiveSetParams {
     /// primal–dual active-set rule); afterwards it is kept until the point is certified on
     /// it, then corrected. Default 5.
     pub correcting_steps: usize,
+    /// After the [`ActiveSetParams::correcting_steps`], at most this many more correcting
+    /// steps, each taken only while the KKT residual is at most
+    /// [`ActiveSetParams::continue_below`] and the step before lowered it. Default 3: on the
+    /// MakeHuman body's network outputs the sets still settle there (residuals 3e-3–5e-2 after
+    /// five steps, falling tenfold a step), where on strong and uniform stretches the residual
+    /// after five steps is above 0.1 or rises.
+    pub more_correcting_steps: usize,
+    /// The largest KKT residual at which the correcting steps go on past
+    /// [`ActiveSetParams::correcting_steps`]. Default 0.1.
+    pub continue_below: f64,
     /// Penalty `ρ` of the inner iteration that solves each step's KKT system with one
     /// factorization of `H + ρ CᵀC` (as the backward pass does). Default 1e7.
     pub rho: f64,
@@ -58,7 +68,7 @@ pub struct ActiveSetParams {
     /// step's starting KKT residual (small enough to keep Newton's quadratic convergence).
     /// Default 1e-6.
     pub inner_tolerance: f64,
-    /// A KKT residual above this after the correcting steps gives up (to the interior point):
+    /// A KKT residual above this after the last correcting step gives up (to the interior point):
     /// the set is still far from right, as on strong stretches with most edges active, where
     /// the corrections cycle among dependent edges. Default 1e-3.
     pub give_up_above: f64,
@@ -236,6 +246,8 @@ impl Default for ActiveSetParams {
             full_pattern_fraction: 0.6,
             max_iterations: 12,
             correcting_steps: 5,
+            more_correcting_steps: 3,
+            continue_below: 0.1,
             rho: 1e7,
             inner_solves: 12,
             inner_tolerance: 1e-6,
@@ -411,6 +423,7 @@ impl ActiveSetParams {
         positive("active_set.warm_shift", self.warm_shift)?;
         positive("active_set.freeze_below", self.freeze_below)?;
         positive("active_set.give_up_above", self.give_up_above)?;
+        positive("active_set.continue_below", self.continue_below)?;
         at_least_one("active_set.max_iterations", self.max_iterations)?;
         at_least_one("active_set.inner_solves", self.inner_solves)
     }

@@ -82,6 +82,56 @@ pub(crate) enum Outcome {
     GaveUp(IpmState),
 }
 
+/// Which steps are followed by a correction of the set: the first
+/// [`super::ActiveSetParams::correcting_steps`], then up to
+/// [`super::ActiveSetParams::more_correcting_steps`] more while the KKT residual is small and
+/// falling.
+struct Window {
+    steps: usize,
+    min_steps: usize,
+    max_steps: usize,
+    continue_below: f64,
+    last: f64,
+    open: bool,
+    closed_now: bool,
+}
+
+impl Window {
+    fn new(p: &super::ActiveSetParams) -> Window {
+        Window {
+            steps: 0,
+            min_steps: p.correcting_steps,
+            max_steps: p.correcting_steps + p.more_correcting_steps,
+            continue_below: p.continue_below,
+            last: f64::INFINITY,
+            open: true,
+            closed_now: false,
+        }
+    }
+
+    /// Records a step ending at KKT residual `merit`; whether it is a correcting step.
+    fn after_step(&mut self, merit: f64) -> bool {
+        self.steps += 1;
+        self.closed_now = false;
+        let correcting = self.open;
+        if self.open && self.steps >= self.min_steps {
+            let falling = self.steps == self.min_steps || merit < self.last;
+            let more = self.steps < self.max_steps && merit <= self.continue_below && falling;
+            if !more {
+                self.open = false;
+                self.closed_now = true;
+            }
+        }
+        self.last = merit;
+        correcting
+    }
+
+    /// Whether the step just recorded was the last correcting one.
+    fn closed_now(&self) -> bool {
+        self.closed_now
+    }
+}
+
 /// What a correction of the set did.
 enum Correction {
     Kept,
@@ -113,6 +163,7 @@ impl InextensibilityLayer {
             seen: Vec::new(),
         };
         let mut kkt = self.kkt(xh, &it.x, &it.active);
+        let mut window = Window::new(p);
         for k in 0..p.max_iterations {
             work.active_set_iterations += 1;
             let start = kkt.merit();
@@ -139,7 +190,8 @@ impl InextensibilityLayer {
                 }
             }
             let diverged = !(kkt.merit() <= p.divergence * start.max(1e-300));
-            let far = k + 1 == p.correcting_steps && kkt.merit() > p.give_up_above;
+            let correcting = window.after_step(kkt.merit());
+            let far = window.closed_now() && kkt.merit() > p.give_up_above;
             if diverged || far {
                 tracing::debug!(
                     "active-set Newton: {:.1e} after {} steps",
@@ -148,7 +200,7 @@ impl InextensibilityLayer {
                 );
                 return Ok(gave_up);
             }
-            let correcting = k < p.correcting_steps && kkt.merit() > p.freeze_below;
+            let correcting = correcting && kkt.merit() > p.freeze_below;
             if certified || correcting {
                 match self.correct(&mut it, &violated)? {
                     Correction::Kept => {}
@@ -292,5 +344,71 @@ impl InextensibilityLayer {
             return ap;
         }
         self.active_pattern(active).unwrap_or(ap)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::inextensible::ActiveSetParams;
+
+    /// The steps (1-based) that the window calls correcting, and the step at which it closed,
+    /// for a history of KKT residuals.
+    fn run(p: &ActiveSetParams, merits: &[f64]) -> (Vec<usize>, Option<usize>) {
+        let mut w = Window::new(p);
+        let mut correcting = Vec::new();
+        let mut closed = None;
+        for (k, &m) in merits.iter().enumerate() {
+            if w.after_step(m) {
+                correcting.push(k + 1);
+            }
+            if w.closed_now() {
+                closed = Some(k + 1);
+            }
+        }
+        (correcting, closed)
+    }
+
+    #[test]
+    fn without_more_steps_the_window_closes_after_the_correcting_steps() {
+        let p = ActiveSetParams {
+            more_correcting_steps: 0,
+            ..Default::default()
+        };
+        let (c, closed) = run(&p, &[1e-1, 5e-2, 2e-2, 1e-2, 5e-3, 1e-3, 1e-5]);
+        assert_eq!(c, vec![1, 2, 3, 4, 5]);
+        assert_eq!(closed, Some(5));
+    }
+
+    #[test]
+    fn a_small_falling_residual_keeps_correcting_up_to_the_limit() {
+        // a MakeHuman network output's history (baseline pose 14): 2.7e-2 after five steps,
+        // then falling tenfold a step
+        let p = ActiveSetParams::default();
+        let h = [
+            1.2e-1, 5.3e-2, 3.0e-2, 5.9e-2, 2.7e-2, 2.9e-3, 1.3e-4, 1.4e-5, 1.2e-9,
+        ];
+        let (c, closed) = run(&p, &h);
+        assert_eq!(c, (1..=8).collect::<Vec<_>>());
+        assert_eq!(closed, Some(8));
+    }
+
+    #[test]
+    fn a_residual_that_rises_after_the_correcting_steps_closes_the_window() {
+        // the shirt stretched by 70 %: 5.1e-2 after five steps, then 8.9e-2
+        let p = ActiveSetParams::default();
+        let h = [2.4e-1, 2.7e-1, 3.5e-1, 8.6e-2, 5.1e-2, 8.9e-2, 2.8e-2];
+        let (c, closed) = run(&p, &h);
+        assert_eq!(c, vec![1, 2, 3, 4, 5, 6]);
+        assert_eq!(closed, Some(6));
+    }
+
+    #[test]
+    fn a_large_residual_after_the_correcting_steps_closes_the_window() {
+        // the grid stretched by 60 %: 1.3 after five steps
+        let p = ActiveSetParams::default();
+        let (c, closed) = run(&p, &[1.1, 5.3e-1, 2.4, 1.7, 1.3, 2.3e1]);
+        assert_eq!(c, vec![1, 2, 3, 4, 5]);
+        assert_eq!(closed, Some(5));
     }
 }
