@@ -236,3 +236,27 @@ fn a_network_output_whose_set_settles_after_five_steps_is_certified_without_inte
     assert!(sol.stats.max_violation <= 1e-12, "{:?}", sol.stats);
     assert!(stat <= 1e-9, "stationarity {stat:e}");
 }
+
+#[test]
+fn a_residual_far_above_any_certified_path_gives_up_at_once_with_the_same_answer() {
+    // a uniform stretch on a 20 × 19 sheet: the Newton residual passes abandon_above within
+    // a few steps, and giving up then leaves the interior point the same start, so the same
+    // answer bit for bit, for fewer steps
+    let p = InextensibleParams::default().with_working_set(false);
+    let mut patient = p.clone();
+    patient.active_set.abandon_above = 1e300;
+    let (x, layer) = sheet(20, p);
+    let (_, patient) = sheet(20, patient);
+    let rh = uniform_stretch(&x, 1.15, 0.05, 0.55, 7);
+    let (a, b) = (layer.forward(&rh).unwrap(), patient.forward(&rh).unwrap());
+    println!(
+        "active-set steps {} (patient {}), interior-point iterations {} ({})",
+        a.stats.active_set_iterations,
+        b.stats.active_set_iterations,
+        a.stats.iterations,
+        b.stats.iterations
+    );
+    assert!(a.stats.active_set_iterations < b.stats.active_set_iterations);
+    assert_eq!(a.stats.iterations, b.stats.iterations);
+    assert_eq!(a.r_star, b.r_star);
+}

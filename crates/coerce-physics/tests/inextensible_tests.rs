@@ -720,6 +720,10 @@ fn every_setting_is_validated_by_name() {
             |p| p.active_set.continue_below = -1.0,
             "active_set.continue_below",
         ),
+        case(
+            |p| p.active_set.abandon_above = 0.0,
+            "active_set.abandon_above",
+        ),
     ];
     for (p, name) in cases {
         let e = InextensibilityLayer::from_rest_mesh(&x, &f, 1.0, p)

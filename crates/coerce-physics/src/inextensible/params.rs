@@ -72,6 +72,11 @@ pub struct ActiveSetParams {
     /// the set is still far from right, as on strong stretches with most edges active, where
     /// the corrections cycle among dependent edges. Default 1e-3.
     pub give_up_above: f64,
+    /// A KKT residual above this after any step gives up at once (to the interior point):
+    /// edges that far from their bound (scaled units: mean edge bounds) mean the set is far
+    /// from right. Default 10: the outputs the method certifies stay below 1 at every step,
+    /// where the uniform stretches and the SNUG T-shirt are at 25–1400 after the first.
+    pub abandon_above: f64,
     /// Below this KKT residual the active set is kept until the point is certified on it
     /// (then negative multipliers are refitted before their edges leave); above it every step
     /// corrects the set. Default 1e-6.
@@ -252,6 +257,7 @@ impl Default for ActiveSetParams {
             inner_solves: 12,
             inner_tolerance: 1e-6,
             give_up_above: 1e-3,
+            abandon_above: 10.0,
             freeze_below: 1e-6,
             divergence: 1e4,
             warm_shift: 0.3,
@@ -424,6 +430,7 @@ impl ActiveSetParams {
         positive("active_set.freeze_below", self.freeze_below)?;
         positive("active_set.give_up_above", self.give_up_above)?;
         positive("active_set.continue_below", self.continue_below)?;
+        positive("active_set.abandon_above", self.abandon_above)?;
         at_least_one("active_set.max_iterations", self.max_iterations)?;
         at_least_one("active_set.inner_solves", self.inner_solves)
     }

@@ -18,7 +18,8 @@
 //! dual coordinate ascent from r̂ ([`guess`]), whose edges with a positive multiplier are the
 //! first set. When the KKT conditions of the full problem (Eq. 2) hold to the polish's
 //! tolerances, the answer is certified as the polish's is, and the backward pass is the same.
-//! Otherwise (the residual still large after the correcting steps, a diverging step, a set
+//! Otherwise (the residual still large after the correcting steps, or above
+//! [`super::ActiveSetParams::abandon_above`] after any step, a diverging step, a set
 //! seen before, the iterations run out) the method gives up and the interior point solves the
 //! problem, started from the dual ascent's point and multipliers
 //! ([`super::ActiveSetParams::warm_shift`]): on strong stretches with most edges active the
@@ -191,7 +192,8 @@ impl InextensibilityLayer {
             }
             let diverged = !(kkt.merit() <= p.divergence * start.max(1e-300));
             let correcting = window.after_step(kkt.merit());
-            let far = window.closed_now() && kkt.merit() > p.give_up_above;
+            let far = (window.closed_now() && kkt.merit() > p.give_up_above)
+                || !(kkt.merit() <= p.abandon_above);
             if diverged || far {
                 tracing::debug!(
                     "active-set Newton: {:.1e} after {} steps",
