@@ -260,3 +260,28 @@ fn a_residual_far_above_any_certified_path_gives_up_at_once_with_the_same_answer
     assert_eq!(a.stats.iterations, b.stats.iterations);
     assert_eq!(a.r_star, b.r_star);
 }
+
+#[test]
+fn a_later_polish_attempt_by_newton_steps_finds_the_same_projection_for_fewer_factorizations() {
+    // a 20 × 19 sheet stretched by up to 60 % (every edge, no working set): the first polish
+    // converges with negative multipliers on dependent edges, and the attempts on the adjusted
+    // sets start from its point; Newton steps there instead of the augmented Lagrangian
+    let p = InextensibleParams::default().with_working_set(false);
+    let mut al = p.clone();
+    al.polish.newton_retry_steps = 0;
+    let (x, layer) = sheet(20, p);
+    let (_, al) = sheet(20, al);
+    let rh = smooth_displacement(&x, 0.55, 0.6, 5);
+    let (a, b) = (layer.forward(&rh).unwrap(), al.forward(&rh).unwrap());
+    println!(
+        "polish factorizations: Newton retries {}, augmented Lagrangian {}",
+        a.stats.polish_factorizations, b.stats.polish_factorizations
+    );
+    assert_eq!(a.stats.status, SolverStatus::Polished);
+    assert_eq!(b.stats.status, SolverStatus::Polished);
+    assert!(a.stats.polish_factorizations < b.stats.polish_factorizations);
+    let dx = max_abs_diff(&a.r_star, &b.r_star);
+    println!("|Δr*| {dx:.1e}");
+    assert!(dx <= 1e-10 * max_abs(&rh), "{dx:e}");
+    check_accuracy(&layer, &rh, &a, 1e-5);
+}

@@ -164,6 +164,12 @@ pub struct PolishParams {
     /// Polish attempts on an adjusted active set (negative multipliers dropped, violated
     /// edges added) after a converged polish fails the KKT check. Default 4.
     pub attempts: usize,
+    /// A later attempt (on a set adjusted after a converged polish failed the check) first
+    /// takes up to this many Newton steps on the KKT conditions of the adjusted set, from the
+    /// previous attempt's point and multipliers (the active-set Newton method's step: one
+    /// factorization each); the augmented Lagrangian runs, as in the first attempt, only
+    /// where they do not certify. 0: always the augmented Lagrangian. Default 6.
+    pub newton_retry_steps: usize,
     /// The multiplier refit is tried only where the stationarity is at most this (an
     /// augmented Lagrangian that ends far from stationary has not found the point). Default
     /// 1e-5.
@@ -297,6 +303,7 @@ impl Default for PolishParams {
             line_search_halvings: 30,
             stall_rounds: 3,
             attempts: 4,
+            newton_retry_steps: 6,
             refit_below: 1e-5,
             ambiguity_ratio: 10.0,
             max_ambiguous_fraction: 0.03,

@@ -60,7 +60,7 @@ pub(crate) struct Kkt {
 }
 
 impl Kkt {
-    fn merit(&self) -> f64 {
+    pub(crate) fn merit(&self) -> f64 {
         self.constraint.max(self.stationarity)
     }
 }
@@ -276,7 +276,7 @@ impl InextensibilityLayer {
     }
 
     /// Whether the residuals meet the polish's tolerances.
-    fn certified(&self, kkt: &Kkt) -> bool {
+    pub(crate) fn certified(&self, kkt: &Kkt) -> bool {
         let p = &self.params.polish;
         kkt.constraint <= p.constraint_tolerance && kkt.stationarity <= p.stationarity_tolerance
     }

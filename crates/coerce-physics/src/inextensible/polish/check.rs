@@ -27,7 +27,11 @@ impl InextensibilityLayer {
     /// Polishes and checks the KKT conditions of the full problem, adjusting the active set
     /// after a converged polish that fails (dropping negative multipliers, adding violated
     /// edges), up to [`super::super::PolishParams::attempts`] polishes in all; why not, when
-    /// the check does not pass or a polish does not converge.
+    /// the check does not pass or a polish does not converge. The attempts after the first
+    /// start with Newton steps on the adjusted set ([`Self::newton_retry`]): from the
+    /// previous attempt's point they converge quadratically where the augmented Lagrangian,
+    /// restarting at its base penalty, needed about 12 rounds (on the SNUG T-shirt under a
+    /// uniform stretch 3–4 steps instead of about 18 factorizations per attempt).
     pub(crate) fn polish_checked(
         &self,
         xh: &[f64],
@@ -38,8 +42,16 @@ impl InextensibilityLayer {
         let p = &self.params.polish;
         // each adjustment restarts from the previous polish, which is nearer than x0
         let mut start = x0.to_vec();
-        for _ in 0..p.attempts {
-            let Ok(mut pol) = self.polish(xh, &start, active.clone(), work) else {
+        for attempt in 0..p.attempts {
+            let retried = match attempt {
+                0 => None,
+                _ => self.newton_retry(xh, &start, &active, work),
+            };
+            let polished = match retried {
+                Some(pol) => Ok(pol),
+                None => self.polish(xh, &start, active.clone(), work),
+            };
+            let Ok(mut pol) = polished else {
                 return Err(PolishFailure::NotConverged);
             };
             self.refit_if_short(xh, &mut pol);
@@ -69,6 +81,58 @@ impl InextensibilityLayer {
             start = pol.x;
         }
         Err(PolishFailure::Rejected)
+    }
+
+    /// A polish of an adjusted set by Newton steps from the previous attempt's point `x0`
+    /// and the multipliers of `active` ([`super::super::PolishParams::newton_retry_steps`]):
+    /// the point once its KKT residuals meet the check's tolerances, or `None` where a step
+    /// does not lower them or the steps run out (the augmented Lagrangian then runs).
+    fn newton_retry(
+        &self,
+        xh: &[f64],
+        x0: &[f64],
+        active: &[(usize, f64)],
+        work: &mut Work,
+    ) -> Option<Polished> {
+        let steps = self.params.polish.newton_retry_steps;
+        if steps == 0 {
+            return None;
+        }
+        let ap = self.active_pattern(active).ok()?;
+        let mut x = x0.to_vec();
+        let mut act = active.to_vec();
+        let mut kkt = self.kkt(xh, &x, &act);
+        for k in 0..steps {
+            let step = self
+                .newton_step(xh, &x, &act, &ap, kkt.merit(), work)
+                .ok()?;
+            for (xi, d) in x.iter_mut().zip(&step.dx) {
+                *xi += d;
+            }
+            for (a, l) in act.iter_mut().zip(&step.lambda) {
+                a.1 = *l;
+            }
+            let next = self.kkt(xh, &x, &act);
+            tracing::trace!(
+                "polish retry by Newton {k}: |c| {:.2e} stationarity {:.2e}",
+                next.constraint,
+                next.stationarity
+            );
+            if !(next.merit() < kkt.merit()) {
+                return None;
+            }
+            kkt = next;
+            if self.certified(&kkt) {
+                return Some(Polished {
+                    x,
+                    active: act,
+                    pattern: ap,
+                    constraint_residual: kkt.constraint,
+                    stationarity: kkt.stationarity,
+                });
+            }
+        }
+        None
     }
 
     /// Constraints that hold with multipliers that do not (yet) make the point stationary:
