@@ -724,6 +724,10 @@ fn every_setting_is_validated_by_name() {
             |p| p.active_set.abandon_above = 0.0,
             "active_set.abandon_above",
         ),
+        case(
+            |p| p.working_set.probe_shift = -0.1,
+            "working_set.probe_shift",
+        ),
     ];
     for (p, name) in cases {
         let e = InextensibilityLayer::from_rest_mesh(&x, &f, 1.0, p)
@@ -732,4 +736,32 @@ fn every_setting_is_validated_by_name() {
         assert!(matches!(e, PhysicsError::Param(_)));
         assert!(e.to_string().contains(name), "{e}");
     }
+}
+
+#[test]
+fn the_working_set_grown_at_the_probe_resumes_with_its_cones_off_the_boundary() {
+    // a 20 × 19 sheet stretched by up to 40 % (interior point first): the probe finds omitted
+    // edges pulled past their bound and the set grows; moving the kept cones 0.03 off the
+    // boundary before resuming takes two iterations off, with the same projection
+    let (x, f) = grid(20, 19, 0.55 / 19.0);
+    let p = InextensibleParams::default().with_active_set(false);
+    let mut unshifted = p.clone();
+    unshifted.working_set.probe_shift = 0.0;
+    let layer = InextensibilityLayer::from_rest_mesh(&x, &f, 0.15, p).unwrap();
+    let unshifted = InextensibilityLayer::from_rest_mesh(&x, &f, 0.15, unshifted).unwrap();
+    let rh = smooth_displacement(&x, 0.55, 0.4, 3);
+    let (a, b) = (layer.forward(&rh).unwrap(), unshifted.forward(&rh).unwrap());
+    println!(
+        "interior-point iterations {} (unshifted {}), rounds {} ({})",
+        a.stats.iterations,
+        b.stats.iterations,
+        a.stats.working_set_rounds,
+        b.stats.working_set_rounds
+    );
+    assert_eq!(a.stats.status, SolverStatus::Polished);
+    assert_eq!(b.stats.status, SolverStatus::Polished);
+    assert!(a.stats.working_set_rounds >= 2, "the probe grew the set");
+    assert!(a.stats.iterations < b.stats.iterations);
+    let dx = max_abs_diff(&a.r_star, &b.r_star);
+    assert!(dx <= 1e-10 * max_abs(&rh), "{dx:e}");
 }

@@ -225,6 +225,13 @@ pub struct WorkingSetParams {
     /// Tolerance (primal residual and gap) at which the first round's interior point pauses
     /// to check the omitted edges at its iterate. Default 1e-3.
     pub probe_tolerance: f64,
+    /// How far the kept cones are moved off the boundary (along `e₀`, scaled units) when the
+    /// first round's interior point continues on the set grown at the probe: the added
+    /// edges' cones start near `μ ≈ 1`, the kept ones at the probe's gap (about 1e-3, some
+    /// within 1e-5 of the boundary), and unshifted the next steps were 1–5 % of the way.
+    /// Default 0.03: 114 → 100 interior-point iterations over the six MakeHuman network
+    /// outputs and the SNUG T-shirt that grow there (0.01: 104, 0.1: 103).
+    pub probe_shift: f64,
     /// The slack of an edge added mid-solve starts at this multiple of `max(l, l^max)` along
     /// `e₀`, just inside the cone: 15 % fewer interior-point iterations over 14 network
     /// outputs than the cold start's `l + l^max`. Default 1.02.
@@ -325,6 +332,7 @@ impl Default for WorkingSetParams {
             sweeps: 100,
             warm_shift: 0.1,
             probe_tolerance: 1e-3,
+            probe_shift: 0.03,
             added_slack: 1.02,
             max_fraction: 0.6,
             max_rounds: 4,
@@ -454,6 +462,7 @@ impl WorkingSetParams {
             unit_open(name, v)?;
         }
         nonnegative("working_set.warm_shift", self.warm_shift)?;
+        nonnegative("working_set.probe_shift", self.probe_shift)?;
         if !(self.added_slack >= 1.0 && self.added_slack.is_finite()) {
             return Err(PhysicsError::Param(format!(
                 "working_set.added_slack = {} must be finite and ≥ 1",

@@ -9,8 +9,8 @@
 //! its bound, it joins the set with the one-ring of its vertices and every edge within the
 //! margin of its bound, and the interior point resumes from the previous round's iterate
 //! (`warm_shift`). The first round's interior point also pauses once at `probe_tolerance` for
-//! the same check at its iterate, and continues on the grown set from there. At most
-//! `max_rounds` rounds.
+//! the same check at its iterate, and continues on the grown set from there (`probe_shift`).
+//! At most `max_rounds` rounds.
 //!
 //! The answer is `None` (solve on every edge instead) when the set grows past `max_fraction`
 //! of the edges, when a round fails or ends unpolished with an omitted edge violated, or when
@@ -86,7 +86,7 @@ impl InextensibilityLayer {
                     Probe::Failed => return Ok(None),
                     Probe::Grew(st) => {
                         iterations += st.iterations;
-                        last = Some((st, ws, 0.0));
+                        last = Some((st, ws, wp.probe_shift));
                         continue;
                     }
                     Probe::Clean(st) => start = Some(st),
