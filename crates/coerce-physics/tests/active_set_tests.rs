@@ -285,3 +285,44 @@ fn a_later_polish_attempt_by_newton_steps_finds_the_same_projection_for_fewer_fa
     assert!(dx <= 1e-10 * max_abs(&rh), "{dx:e}");
     check_accuracy(&layer, &rh, &a, 1e-5);
 }
+
+#[test]
+fn where_the_newton_method_gives_up_the_working_set_starts_from_the_dual_ascent() {
+    // A MakeHuman network output (docs/bench_inputs, baseline pose 11) on which the active-set
+    // Newton method gives up: the interior point on the working set starts from the dual
+    // ascent's point and multipliers restricted to the set, in fewer iterations than its cold
+    // start (the solver without the Newton method), to the same projection.
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../docs/bench_inputs");
+    let rest = coerce_mesh::obj::read_obj(dir.join("paper_mh_rest.obj"))
+        .unwrap()
+        .mesh()
+        .unwrap();
+    let rh = coerce_mesh::obj::read_obj(dir.join("paper_mh_baseline_pose11.obj"))
+        .unwrap()
+        .positions;
+    let layer = |p: InextensibleParams| {
+        InextensibilityLayer::from_rest_mesh(&rest.positions, &rest.faces, 0.15, p).unwrap()
+    };
+    let (with_newton, without) = (
+        layer(InextensibleParams::default()),
+        layer(InextensibleParams::default().with_active_set(false)),
+    );
+    let (warm, cold) = (
+        with_newton.forward(&rh).unwrap(),
+        without.forward(&rh).unwrap(),
+    );
+    println!(
+        "interior-point iterations: warm {} (working set {} edges), cold {} ({})",
+        warm.stats.iterations,
+        warm.stats.working_set_edges,
+        cold.stats.iterations,
+        cold.stats.working_set_edges
+    );
+    assert!(warm.stats.active_set_iterations > 0 && warm.stats.iterations > 0);
+    assert!(warm.stats.working_set_edges > 0, "solved on a working set");
+    assert!(warm.stats.iterations < cold.stats.iterations);
+    assert_eq!(warm.stats.status, SolverStatus::Polished);
+    let dx = max_abs_diff(&warm.r_star, &cold.r_star);
+    println!("|Δr*| {dx:.1e}");
+    assert!(dx <= 1e-9 * max_abs(&rh), "{dx:e}");
+}

@@ -106,7 +106,8 @@ impl InextensibilityLayer {
     }
 
     /// The interior point and its polish, on a working set or every edge (from `start` where
-    /// given, else its cold start); the edges of the last problem solved.
+    /// given, restricted to the working set's edges there, else its cold start); the edges of
+    /// the last problem solved.
     fn solve_interior(
         &self,
         xh: &[f64],
@@ -114,7 +115,7 @@ impl InextensibilityLayer {
         work: &mut Work,
     ) -> Result<(Core, usize)> {
         let core = match self.params.working_set.enabled {
-            true => self.solve_working_set(xh, work)?,
+            true => self.solve_working_set(xh, start.as_ref(), work)?,
             false => None,
         };
         Ok(match core {

@@ -1,7 +1,8 @@
 //! Constraint generation ([`super::WorkingSetParams`]): the interior point and the polish on a
 //! layer restricted to the edges near their bound, every omitted edge checked at the solution.
 //!
-//! The first working set holds the edges within `input_margin` of their bound at r̂ and those
+//! The first round's interior point starts from `warm` where given (the active-set Newton
+//! method's dual-ascent start, restricted to the set), else cold. The first working set holds the edges within `input_margin` of their bound at r̂ and those
 //! within `margin` of it after `sweeps` Gauss–Seidel strain-limiting sweeps
 //! ([`InextensibilityLayer::strain_limited`]), a cheap guess of which edges the projection
 //! pulls tight. After each solve (interior point and polish on the working set's own pattern
@@ -53,7 +54,12 @@ enum Probe {
 
 impl InextensibilityLayer {
     /// The driver of constraint generation (see the module documentation).
-    pub(crate) fn solve_working_set(&self, xh: &[f64], work: &mut Work) -> Result<Option<Core>> {
+    pub(crate) fn solve_working_set(
+        &self,
+        xh: &[f64],
+        warm: Option<&IpmState>,
+        work: &mut Work,
+    ) -> Result<Option<Core>> {
         let wp = &self.params.working_set;
         let m = self.edges.len();
         let too_many = |count: usize| count as f64 > wp.max_fraction * m as f64;
@@ -79,7 +85,8 @@ impl InextensibilityLayer {
             debug_elapsed("working set's pattern and symbolic analysis", t_r);
             let mut start = last
                 .take()
-                .map(|(pst, pws, tau)| self.map_ipm_state(pst, &pws, &ws, tau));
+                .map(|(pst, pws, tau)| self.map_ipm_state(pst, &pws, &ws, tau))
+                .or_else(|| (!probed).then(|| warm.map(|w| restrict(w, &ws))).flatten());
             if !probed {
                 probed = true;
                 match self.probe(&sub, xh, &mut in_set, start.take(), work) {
@@ -322,6 +329,13 @@ impl InextensibilityLayer {
 }
 
 /// Logs the time since `t` at debug level.
+/// The every-edge interior-point state `st` on the edges `ws`.
+fn restrict(st: &IpmState, ws: &[usize]) -> IpmState {
+    let s = ws.iter().map(|&e| st.s[e]).collect();
+    let z = ws.iter().map(|&e| st.z[e]).collect();
+    IpmState::resumed(st.x.clone(), s, z)
+}
+
 fn debug_elapsed(what: &str, t: Instant) {
     tracing::debug!("{what}: {:.2} ms", t.elapsed().as_secs_f64() * 1e3);
 }
