@@ -211,6 +211,11 @@ impl InextensibilityLayer {
                     "polish skipped: {:.1} % of the active edges ambiguous",
                     100.0 * ambiguous
                 );
+            } else {
+                tracing::debug!(
+                    "polish at tolerance {tol:.0e}: {:.1} % of the active edges ambiguous",
+                    100.0 * ambiguous
+                );
             }
             if identified && failed.as_ref() != Some(&edges) && (!unconverged || tightest) {
                 let t_pol = Instant::now();
