@@ -19,6 +19,18 @@ fn sheet(nx: usize, params: InextensibleParams) -> (Vec<f64>, InextensibilityLay
     (x, layer)
 }
 
+/// A 20 × 19 sheet (every edge, no working set) with the default layer and one with `change`.
+fn sheet_and_changed(
+    change: impl Fn(&mut InextensibleParams),
+) -> (Vec<f64>, InextensibilityLayer, InextensibilityLayer) {
+    let p = InextensibleParams::default().with_working_set(false);
+    let mut changed = p.clone();
+    change(&mut changed);
+    let (x, layer) = sheet(20, p);
+    let (_, other) = sheet(20, changed);
+    (x, layer, other)
+}
+
 /// The coarse shirt pressed flat and its layer (density 0.15).
 fn coarse_shirt(params: InextensibleParams) -> (Vec<f64>, InextensibilityLayer) {
     let g = tshirt(TShirtPreset::Coarse).unwrap();
@@ -27,6 +39,28 @@ fn coarse_shirt(params: InextensibleParams) -> (Vec<f64>, InextensibilityLayer) 
     let m = rest.masses(&topo, &g.faces, 0.15);
     let layer = InextensibilityLayer::new(&topo, &rest, &m, params).unwrap();
     (g.pressed_flat_positions(), layer)
+}
+
+/// A committed network output on the MakeHuman body (docs/bench_inputs, the benchmark's
+/// network family) and a maker of layers on its rest mesh (density 0.15).
+fn network_output(
+    name: &str,
+) -> (
+    Vec<f64>,
+    impl Fn(InextensibleParams) -> InextensibilityLayer,
+) {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../docs/bench_inputs");
+    let rest = coerce_mesh::obj::read_obj(dir.join("paper_mh_rest.obj"))
+        .unwrap()
+        .mesh()
+        .unwrap();
+    let rh = coerce_mesh::obj::read_obj(dir.join(name))
+        .unwrap()
+        .positions;
+    let layer = move |p: InextensibleParams| {
+        InextensibilityLayer::from_rest_mesh(&rest.positions, &rest.faces, 0.15, p).unwrap()
+    };
+    (rh, layer)
 }
 
 /// Clarabel's optimum, the KKT conditions and a JVP against central differences, printed and
@@ -206,17 +240,7 @@ fn a_network_output_whose_set_settles_after_five_steps_is_certified_without_inte
     // baseline pose 15): after the five correcting steps the KKT residual is 3e-3 and falls
     // tenfold a step, so the correcting steps go on and the method certifies it. With only the
     // five it gives up, and the interior point and its polish find the same projection.
-    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../docs/bench_inputs");
-    let rest = coerce_mesh::obj::read_obj(dir.join("paper_mh_rest.obj"))
-        .unwrap()
-        .mesh()
-        .unwrap();
-    let rh = coerce_mesh::obj::read_obj(dir.join("paper_mh_baseline_pose15.obj"))
-        .unwrap()
-        .positions;
-    let layer = |p: InextensibleParams| {
-        InextensibilityLayer::from_rest_mesh(&rest.positions, &rest.faces, 0.15, p).unwrap()
-    };
+    let (rh, layer) = network_output("paper_mh_baseline_pose15.obj");
     let newton = layer(InextensibleParams::default());
     let sol = newton.forward(&rh).unwrap();
     let mut five = InextensibleParams::default();
@@ -242,11 +266,7 @@ fn a_residual_far_above_any_certified_path_gives_up_at_once_with_the_same_answer
     // a uniform stretch on a 20 × 19 sheet: the Newton residual passes abandon_above within
     // a few steps, and giving up then leaves the interior point the same start, so the same
     // answer bit for bit, for fewer steps
-    let p = InextensibleParams::default().with_working_set(false);
-    let mut patient = p.clone();
-    patient.active_set.abandon_above = 1e300;
-    let (x, layer) = sheet(20, p);
-    let (_, patient) = sheet(20, patient);
+    let (x, layer, patient) = sheet_and_changed(|p| p.active_set.abandon_above = 1e300);
     let rh = uniform_stretch(&x, 1.15, 0.05, 0.55, 7);
     let (a, b) = (layer.forward(&rh).unwrap(), patient.forward(&rh).unwrap());
     println!(
@@ -266,11 +286,7 @@ fn a_later_polish_attempt_by_newton_steps_finds_the_same_projection_for_fewer_fa
     // a 20 × 19 sheet stretched by up to 60 % (every edge, no working set): the first polish
     // converges with negative multipliers on dependent edges, and the attempts on the adjusted
     // sets start from its point; Newton steps there instead of the augmented Lagrangian
-    let p = InextensibleParams::default().with_working_set(false);
-    let mut al = p.clone();
-    al.polish.newton_retry_steps = 0;
-    let (x, layer) = sheet(20, p);
-    let (_, al) = sheet(20, al);
+    let (x, layer, al) = sheet_and_changed(|p| p.polish.newton_retry_steps = 0);
     let rh = smooth_displacement(&x, 0.55, 0.6, 5);
     let (a, b) = (layer.forward(&rh).unwrap(), al.forward(&rh).unwrap());
     println!(
@@ -292,17 +308,7 @@ fn where_the_newton_method_gives_up_the_working_set_starts_from_the_dual_ascent(
     // Newton method gives up: the interior point on the working set starts from the dual
     // ascent's point and multipliers restricted to the set, in fewer iterations than its cold
     // start (the solver without the Newton method), to the same projection.
-    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../docs/bench_inputs");
-    let rest = coerce_mesh::obj::read_obj(dir.join("paper_mh_rest.obj"))
-        .unwrap()
-        .mesh()
-        .unwrap();
-    let rh = coerce_mesh::obj::read_obj(dir.join("paper_mh_baseline_pose11.obj"))
-        .unwrap()
-        .positions;
-    let layer = |p: InextensibleParams| {
-        InextensibilityLayer::from_rest_mesh(&rest.positions, &rest.faces, 0.15, p).unwrap()
-    };
+    let (rh, layer) = network_output("paper_mh_baseline_pose11.obj");
     let (with_newton, without) = (
         layer(InextensibleParams::default()),
         layer(InextensibleParams::default().with_active_set(false)),
