@@ -2,7 +2,8 @@
 //! layer restricted to the edges near their bound, every omitted edge checked at the solution.
 //!
 //! The first round's interior point starts from `warm` where given (the active-set Newton
-//! method's dual-ascent start, restricted to the set), else cold. The first working set holds the edges within `input_margin` of their bound at r̂ and those
+//! method's dual-ascent start, restricted to the set), else cold. The first working set holds
+//! the edges within `input_margin` of their bound at r̂ and those
 //! within `margin` of it after `sweeps` Gauss–Seidel strain-limiting sweeps
 //! ([`InextensibilityLayer::strain_limited`]), a cheap guess of which edges the projection
 //! pulls tight. After each solve (interior point and polish on the working set's own pattern
