@@ -94,7 +94,23 @@ struct Window {
     continue_below: f64,
     last: f64,
     open: bool,
-    closed_now: bool,
+}
+
+/// What the window says of a step.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum StepRole {
+    /// A correcting step, with more to come.
+    Correcting,
+    /// The last correcting step: the window closed with it.
+    LastCorrecting,
+    /// A step after the window closed.
+    Settled,
+}
+
+impl StepRole {
+    fn correcting(self) -> bool {
+        self != StepRole::Settled
+    }
 }
 
 impl Window {
@@ -106,30 +122,28 @@ impl Window {
             continue_below: p.continue_below,
             last: f64::INFINITY,
             open: true,
-            closed_now: false,
         }
     }
 
-    /// Records a step ending at KKT residual `merit`; whether it is a correcting step.
-    fn after_step(&mut self, merit: f64) -> bool {
+    /// Records a step ending at KKT residual `merit`: its role.
+    fn after_step(&mut self, merit: f64) -> StepRole {
         self.steps += 1;
-        self.closed_now = false;
-        let correcting = self.open;
-        if self.open && self.steps >= self.min_steps {
+        let role = if !self.open {
+            StepRole::Settled
+        } else if self.steps < self.min_steps {
+            StepRole::Correcting
+        } else {
             let falling = self.steps == self.min_steps || merit < self.last;
             let more = self.steps < self.max_steps && merit <= self.continue_below && falling;
-            if !more {
+            if more {
+                StepRole::Correcting
+            } else {
                 self.open = false;
-                self.closed_now = true;
+                StepRole::LastCorrecting
             }
-        }
+        };
         self.last = merit;
-        correcting
-    }
-
-    /// Whether the step just recorded was the last correcting one.
-    fn closed_now(&self) -> bool {
-        self.closed_now
+        role
     }
 }
 
@@ -169,13 +183,7 @@ impl InextensibilityLayer {
             work.active_set_iterations += 1;
             let start = kkt.merit();
             let step = self.newton_step(xh, &it.x, &it.active, &it.ap, start, work)?;
-            for (xi, d) in it.x.iter_mut().zip(&step.dx) {
-                *xi += d;
-            }
-            for (a, l) in it.active.iter_mut().zip(&step.lambda) {
-                a.1 = *l;
-            }
-            kkt = self.kkt(xh, &it.x, &it.active);
+            kkt = self.apply_step(xh, &mut it.x, &mut it.active, &step);
             tracing::trace!(
                 "active-set Newton: |c| {:.2e} stationarity {:.2e}, {} active, {} inner solves",
                 kkt.constraint,
@@ -191,8 +199,8 @@ impl InextensibilityLayer {
                 }
             }
             let diverged = !(kkt.merit() <= p.divergence * start.max(1e-300));
-            let correcting = window.after_step(kkt.merit());
-            let far = (window.closed_now() && kkt.merit() > p.give_up_above)
+            let role = window.after_step(kkt.merit());
+            let far = (role == StepRole::LastCorrecting && kkt.merit() > p.give_up_above)
                 || !(kkt.merit() <= p.abandon_above);
             if diverged || far {
                 tracing::debug!(
@@ -202,7 +210,7 @@ impl InextensibilityLayer {
                 );
                 return Ok(gave_up);
             }
-            let correcting = correcting && kkt.merit() > p.freeze_below;
+            let correcting = role.correcting() && kkt.merit() > p.freeze_below;
             if certified || correcting {
                 match self.correct(&mut it, &violated)? {
                     Correction::Kept => {}
@@ -361,10 +369,12 @@ mod tests {
         let mut correcting = Vec::new();
         let mut closed = None;
         for (k, &m) in merits.iter().enumerate() {
-            if w.after_step(m) {
+            let role = w.after_step(m);
+            if role.correcting() {
                 correcting.push(k + 1);
             }
-            if w.closed_now() {
+            if role == StepRole::LastCorrecting {
+                assert_eq!(closed, None, "the window closes once");
                 closed = Some(k + 1);
             }
         }

@@ -10,6 +10,7 @@
 use super::super::ipm::Work;
 use super::super::layer::InextensibilityLayer;
 use super::super::polish::ActivePattern;
+use super::Kkt;
 use crate::Result;
 
 /// The inner iteration stops once a solve no longer halves the constraint residual (its
@@ -93,5 +94,23 @@ impl InextensibilityLayer {
             lambda: mu,
             solves,
         })
+    }
+
+    /// Takes `step`: `x ← x + Δx`, the multipliers of `active` ← `λ⁺`; the KKT residuals at
+    /// the new point.
+    pub(crate) fn apply_step(
+        &self,
+        xh: &[f64],
+        x: &mut [f64],
+        active: &mut [(usize, f64)],
+        step: &Step,
+    ) -> Kkt {
+        for (xi, d) in x.iter_mut().zip(&step.dx) {
+            *xi += d;
+        }
+        for (a, l) in active.iter_mut().zip(&step.lambda) {
+            a.1 = *l;
+        }
+        self.kkt(xh, x, active)
     }
 }

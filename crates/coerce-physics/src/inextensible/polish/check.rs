@@ -43,9 +43,10 @@ impl InextensibilityLayer {
         // each adjustment restarts from the previous polish, which is nearer than x0
         let mut start = x0.to_vec();
         for attempt in 0..p.attempts {
-            let retried = match attempt {
-                0 => None,
-                _ => self.newton_retry(xh, &start, &active, work),
+            let retried = if attempt > 0 {
+                self.newton_retry(xh, &start, &active, work)
+            } else {
+                None
             };
             let polished = match retried {
                 Some(pol) => Ok(pol),
@@ -106,13 +107,7 @@ impl InextensibilityLayer {
             let step = self
                 .newton_step(xh, &x, &act, &ap, kkt.merit(), work)
                 .ok()?;
-            for (xi, d) in x.iter_mut().zip(&step.dx) {
-                *xi += d;
-            }
-            for (a, l) in act.iter_mut().zip(&step.lambda) {
-                a.1 = *l;
-            }
-            let next = self.kkt(xh, &x, &act);
+            let next = self.apply_step(xh, &mut x, &mut act, &step);
             tracing::trace!(
                 "polish retry by Newton {k}: |c| {:.2e} stationarity {:.2e}",
                 next.constraint,
