@@ -4,7 +4,7 @@
 mod common;
 use coerce_mesh::garment::{tshirt, TShirtPreset};
 use coerce_physics::quasistatic::{
-    AdjointSolve, Curvature, LinearSolver, Material, Start, Stiffness,
+    AdjointPreconditioner, AdjointSolve, Curvature, LinearSolver, Material, Start, Stiffness,
 };
 use coerce_physics::{Mu, QuasistaticLayer, QuasistaticParams, SolverStatus};
 
@@ -311,57 +311,73 @@ fn regression_adjoint_solved_with_the_last_newton_iterates_hessian() {
 }
 
 #[test]
-fn adjoint_by_block_jacobi_pcg_where_the_forward_pass_left_no_factor_matches_the_factored_one() {
+fn adjoint_by_pcg_where_the_forward_pass_left_no_factor_matches_the_factored_one() {
     // a large μ: Auto stays on block-Jacobi PCG to the end, so no factorization is left for
     // the adjoint; the last step's CG rate predicts a PCG adjoint within its budget, which must
-    // give the factored adjoint's gradients (forced with adjoint_flop_ratio = 0)
-    let (layer, x) = shirt_layer(QuasistaticParams::default());
-    let (factored, _) = shirt_layer(QuasistaticParams {
+    // give the factored adjoint's gradients (forced with adjoint_flop_ratio = 0), with either
+    // preconditioner, the incomplete Cholesky one (the default) in fewer iterations
+    let (factored, x) = shirt_layer(QuasistaticParams {
         adjoint_flop_ratio: 0.0,
         ..Default::default()
     });
     assert_eq!(factored.adjoint_cg_budget(), 0);
     let rh = prediction(&x, 6);
     let mu = Mu::Global(10.0);
-    let a = layer.forward(&rh, &mu).unwrap();
     let b = factored.forward(&rh, &mu).unwrap();
-    assert_eq!(a.stats.factorizations, 0, "{:?}", a.stats);
-    assert_eq!(max_abs_diff(&a.r_star, &b.r_star), 0.0);
-    let g: Vec<f64> = a.r_star.iter().zip(&x).map(|(p, q)| p - q).collect();
-    let ga = a.vjp(&g).unwrap();
+    let g: Vec<f64> = b.r_star.iter().zip(&x).map(|(p, q)| p - q).collect();
     let gb = b.vjp(&g).unwrap();
-    println!(
-        "adjoint {:?} (budget {}) against {:?}",
-        ga.adjoint,
-        layer.adjoint_cg_budget(),
-        gb.adjoint
-    );
-    let AdjointSolve::BlockJacobi(k) = ga.adjoint else {
-        panic!(
-            "expected the adjoint by block-Jacobi PCG, got {:?}",
-            ga.adjoint
-        );
-    };
-    assert!(k <= layer.adjoint_cg_budget() * 5 / 4);
     assert_eq!(gb.adjoint, AdjointSolve::Factorization);
-    assert!(ga.exact_hessian && gb.exact_hessian);
-    let rel = max_abs_diff(&ga.r_hat, &gb.r_hat) / max_abs(&gb.r_hat);
-    let rel_mu = ((ga.mu - gb.mu) / gb.mu).abs();
-    println!("relative difference to the factored adjoint: r̂ {rel:.2e}, μ {rel_mu:.2e}");
-    // the gradient's error is about 5 × the PCG tolerance (QuasistaticParams docs)
-    let bound = 20.0 * layer.params().adjoint_pcg_tolerance;
+    let mut iterations = Vec::new();
+    for pc in [
+        AdjointPreconditioner::IncompleteCholesky,
+        AdjointPreconditioner::BlockJacobi,
+    ] {
+        let (layer, _) = shirt_layer(QuasistaticParams {
+            adjoint_preconditioner: pc,
+            ..Default::default()
+        });
+        let a = layer.forward(&rh, &mu).unwrap();
+        assert_eq!(a.stats.factorizations, 0, "{:?}", a.stats);
+        assert_eq!(max_abs_diff(&a.r_star, &b.r_star), 0.0);
+        let ga = a.vjp(&g).unwrap();
+        println!(
+            "{pc:?}: adjoint {:?} (budget {}) against {:?}",
+            ga.adjoint,
+            layer.adjoint_cg_budget(),
+            gb.adjoint
+        );
+        let k = match (pc, ga.adjoint) {
+            (AdjointPreconditioner::IncompleteCholesky, AdjointSolve::IncompleteCholesky(k)) => k,
+            (AdjointPreconditioner::BlockJacobi, AdjointSolve::BlockJacobi(k)) => k,
+            (_, other) => panic!("{pc:?}: expected the adjoint by its PCG, got {other:?}"),
+        };
+        assert!(k <= layer.adjoint_cg_budget() * 5 / 4);
+        iterations.push(k);
+        assert!(ga.exact_hessian && gb.exact_hessian);
+        let rel = max_abs_diff(&ga.r_hat, &gb.r_hat) / max_abs(&gb.r_hat);
+        let rel_mu = ((ga.mu - gb.mu) / gb.mu).abs();
+        println!("relative difference to the factored adjoint: r̂ {rel:.2e}, μ {rel_mu:.2e}");
+        // the gradient's error is about 5 × the PCG tolerance (QuasistaticParams docs)
+        let bound = 20.0 * layer.params().adjoint_pcg_tolerance;
+        assert!(
+            rel <= bound && rel_mu <= bound,
+            "{rel:.2e} {rel_mu:.2e} > {bound:.1e}"
+        );
+        // a second product with the same solution takes the same path
+        assert_eq!(a.vjp(&g).unwrap().adjoint, ga.adjoint);
+        // where the forward pass ended on a factorization, that factor serves the adjoint
+        let c = layer.forward(&rh, &Mu::Global(1e-3)).unwrap();
+        assert!(matches!(
+            c.vjp(&g).unwrap().adjoint,
+            AdjointSolve::KeptFactor(_)
+        ));
+    }
     assert!(
-        rel <= bound && rel_mu <= bound,
-        "{rel:.2e} {rel_mu:.2e} > {bound:.1e}"
+        iterations[0] < iterations[1],
+        "incomplete Cholesky {} iterations, block Jacobi {}",
+        iterations[0],
+        iterations[1]
     );
-    // a second product with the same solution takes the same path
-    assert_eq!(a.vjp(&g).unwrap().adjoint, ga.adjoint);
-    // where the forward pass ended on a factorization, that factor serves the adjoint
-    let c = layer.forward(&rh, &Mu::Global(1e-3)).unwrap();
-    assert!(matches!(
-        c.vjp(&g).unwrap().adjoint,
-        AdjointSolve::KeptFactor(_)
-    ));
 }
 
 #[test]

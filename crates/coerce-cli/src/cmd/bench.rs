@@ -4,7 +4,7 @@
 use super::Terminal;
 use coerce_experiments::bench::{self, sweep};
 use coerce_experiments::files::write_json;
-use coerce_physics::quasistatic::LinearSolver;
+use coerce_physics::quasistatic::{AdjointPreconditioner, LinearSolver};
 use std::path::PathBuf;
 
 /// The benchmarks.
@@ -87,6 +87,10 @@ pub enum Bench {
         /// block-Jacobi PCG; default the library's.
         #[arg(long)]
         adjoint_pcg_tolerance: Option<f64>,
+        /// QuasistaticParams::adjoint_preconditioner: `ic0` (incomplete Cholesky) or `jacobi`
+        /// (block Jacobi); default the library's.
+        #[arg(long)]
+        adjoint_preconditioner: Option<AdjointPreconditioner>,
         /// Turn off the extrapolation of full Newton steps (QuasistaticParams::extrapolate).
         #[arg(long)]
         no_extrapolate: bool,
@@ -249,6 +253,7 @@ pub fn run(b: Bench) -> anyhow::Result<()> {
             auto_retries,
             tolerance,
             adjoint_pcg_tolerance,
+            adjoint_preconditioner,
             no_extrapolate,
             shifted,
             lump_bending,
@@ -270,6 +275,9 @@ pub fn run(b: Bench) -> anyhow::Result<()> {
             }
             if let Some(t) = adjoint_pcg_tolerance {
                 params.adjoint_pcg_tolerance = t;
+            }
+            if let Some(a) = adjoint_preconditioner {
+                params.adjoint_preconditioner = a;
             }
             let o = bench::quasistatic::Options {
                 repeat,

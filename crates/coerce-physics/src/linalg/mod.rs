@@ -1,12 +1,15 @@
 //! Sparse symmetric linear algebra over 3×3 vertex blocks: the pattern of a mesh's stiffness-like
 //! matrices ([`BlockPattern`]) and its Cholesky factorization with the symbolic analysis done
-//! once ([`SymbolicLlt`], [`Llt`]).
+//! once ([`SymbolicLlt`], [`Llt`]), and its incomplete factorization as a preconditioner of
+//! conjugate gradients ([`IncompleteLlt`]).
 
 mod cholesky;
+mod ichol;
 mod pattern;
 mod pcg;
 
 pub use cholesky::{Llt, SymbolicLlt};
+pub use ichol::{IncompleteLlt, IncompleteSymbolic};
 pub use pattern::{BlockPattern, LumpedPattern, Mat3};
 pub use pcg::{pcg, pcg_with, PcgInfo};
 

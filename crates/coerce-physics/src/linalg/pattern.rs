@@ -235,6 +235,25 @@ impl BlockPattern {
         m
     }
 
+    /// The lower neighbours `j > i` of vertex `i` (ascending): the off-diagonal blocks stored
+    /// in the columns of `i`.
+    pub fn lower_neighbours(&self, i: usize) -> &[u32] {
+        &self.nbr[self.nbr_ptr[i]..self.nbr_ptr[i + 1]]
+    }
+
+    /// The off-diagonal block of vertex `i`'s `k`-th lower neighbour `j`: entry `[b][a]` is
+    /// the matrix entry `(3j + b, 3i + a)`.
+    pub fn lower_block(&self, values: &[f64], i: usize, k: usize) -> Mat3 {
+        let mut m = [[0.0; 3]; 3];
+        for a in 0..3 {
+            let base = self.col_ptr[3 * i + a] + (3 - a) + 3 * k;
+            for (b, row) in m.iter_mut().enumerate() {
+                row[a] = values[base + b];
+            }
+        }
+        m
+    }
+
     /// The diagonal of the matrix.
     pub fn diagonal(&self, values: &[f64]) -> Vec<f64> {
         self.diag.iter().map(|&k| values[k]).collect()

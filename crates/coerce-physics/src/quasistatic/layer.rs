@@ -6,7 +6,7 @@ use super::params::QuasistaticParams;
 use super::solution::{QuasistaticSolution, QuasistaticStats};
 use super::Mu;
 use crate::error::check_input;
-use crate::linalg::{BlockPattern, Llt, LumpedPattern, SymbolicLlt};
+use crate::linalg::{BlockPattern, IncompleteSymbolic, Llt, LumpedPattern, SymbolicLlt};
 use crate::springs::{Curvature, EnergyTerms, SpringModel};
 use crate::{PhysicsError, Result};
 use coerce_mesh::{RestState, Topology};
@@ -49,6 +49,8 @@ pub struct QuasistaticLayer {
     pub(crate) auto_cg_budget: usize,
     /// CG iterations the adjoint by block-Jacobi PCG may be predicted to take.
     pub(crate) adjoint_cg_budget: usize,
+    /// The update lists of the adjoint's incomplete Cholesky preconditioner.
+    pub(crate) incomplete: IncompleteSymbolic,
 }
 
 /// A CG budget in units of one factorization: `κ · flops(L) / nnz(A)`, with
@@ -125,6 +127,7 @@ impl QuasistaticLayer {
         } else {
             0
         };
+        let incomplete = IncompleteSymbolic::new(&model.pattern);
         Ok(QuasistaticLayer {
             model,
             masses,
@@ -135,6 +138,7 @@ impl QuasistaticLayer {
             vertex_stiffness,
             auto_cg_budget,
             adjoint_cg_budget,
+            incomplete,
         })
     }
 

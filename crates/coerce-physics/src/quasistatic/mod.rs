@@ -29,7 +29,9 @@ mod solution;
 pub use crate::springs::{Curvature, EnergyTerms, Material, Stiffness};
 pub use external::{Both, ExternalPotential};
 pub use layer::{QuasistaticLayer, Start};
-pub use params::{LinearSolver, NewtonMatrix, OnIterationLimit, QuasistaticParams};
+pub use params::{
+    AdjointPreconditioner, LinearSolver, NewtonMatrix, OnIterationLimit, QuasistaticParams,
+};
 pub use solution::{AdjointSolve, QuasistaticGrad, QuasistaticSolution, QuasistaticStats};
 
 /// The zero-length spring scalings.

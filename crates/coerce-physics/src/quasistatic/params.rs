@@ -104,6 +104,35 @@ pub enum OnIterationLimit {
     ReturnLast,
 }
 
+/// The preconditioner of the adjoint's conjugate gradients where the forward pass kept no
+/// factorization (see [`QuasistaticParams::adjoint_flop_ratio`]). On the command line and in
+/// configuration files: `ic0`, `jacobi`.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub enum AdjointPreconditioner {
+    /// Incomplete Cholesky without fill in 3×3 blocks ([`crate::linalg::IncompleteLlt`]):
+    /// on the `paper` shirt's H(r*) at μ = 1, 25–32 CG iterations instead of 98–128, each
+    /// about 2.5 times as costly, plus one incomplete factorization (1.2–3 ms).
+    #[default]
+    #[serde(rename = "ic0")]
+    IncompleteCholesky,
+    /// The 3×3 diagonal blocks.
+    #[serde(rename = "jacobi")]
+    BlockJacobi,
+}
+
+impl std::str::FromStr for AdjointPreconditioner {
+    type Err = PhysicsError;
+    fn from_str(s: &str) -> Result<Self> {
+        match s {
+            "ic0" => Ok(AdjointPreconditioner::IncompleteCholesky),
+            "jacobi" => Ok(AdjointPreconditioner::BlockJacobi),
+            _ => Err(PhysicsError::Param(format!(
+                "unknown adjoint preconditioner {s:?} (ic0, jacobi)"
+            ))),
+        }
+    }
+}
+
 /// Parameters of the quasistatic solve.
 #[derive(Clone, Debug)]
 pub struct QuasistaticParams {
@@ -204,23 +233,28 @@ pub struct QuasistaticParams {
     /// CG iterations allowed for it before a fresh factorization at r* is used instead.
     /// Default 20.
     pub adjoint_cg_iterations: usize,
-    /// Relative residual of the adjoint solve `H(r*) η = g` by block-Jacobi PCG, tried where
-    /// the forward pass left no exact-Hessian factorization (its last Newton step was a PCG
-    /// step) and the convergence rate of that step predicts at most
+    /// Relative residual of the adjoint solve `H(r*) η = g` by PCG (preconditioned by
+    /// [`QuasistaticParams::adjoint_preconditioner`]), tried where the forward pass left no
+    /// exact-Hessian factorization (its last Newton step was a PCG step) and the convergence
+    /// rate of that step predicts that block Jacobi needs at most
     /// [`super::QuasistaticLayer::adjoint_cg_budget`] iterations; otherwise, or when PCG does
     /// not get there, `H(r*)` is factored. Default 1e-8: on ten trained-network outputs of
     /// the `paper` shirt at μ = 1 the gradient's error (relative, max norm, against a solve to
     /// 1e-13) was about 5 × the tolerance (6.5e-9 at 1e-9, 4.9e-8 at 1e-8, 6.1e-7 at 1e-7),
     /// below the 1.8e-7 that the forward pass's own tolerance of 1e-10 leaves; 1e-8 took
-    /// 99–170 iterations (median backward 22 ms) where 1e-11 took 136–215 (31 ms).
+    /// 99–170 block-Jacobi iterations (median backward 22 ms) where 1e-11 took 136–215
+    /// (31 ms).
     pub adjoint_pcg_tolerance: f64,
-    /// Scale κ of the adjoint's block-Jacobi PCG budget, `κ · flops(L) / nnz(A)` like
+    /// Scale κ of the adjoint's PCG budget (in block-Jacobi iterations, predicted from the
+    /// forward pass's last PCG solve), `κ · flops(L) / nnz(A)` like
     /// [`QuasistaticParams::auto_flop_ratio`]'s (see
     /// [`super::QuasistaticLayer::adjoint_cg_budget`]); `0` never tries PCG (the adjoint then
     /// factors `H(r*)` wherever the forward pass kept no factorization). Default 0.16: 255
     /// iterations on the `paper` shirt, where one CG iteration took 0.19 ms and one
     /// factorization 35–60 ms.
     pub adjoint_flop_ratio: f64,
+    /// The adjoint PCG's preconditioner. Default [`AdjointPreconditioner::IncompleteCholesky`].
+    pub adjoint_preconditioner: AdjointPreconditioner,
 }
 
 impl Default for QuasistaticParams {
@@ -255,6 +289,7 @@ impl Default for QuasistaticParams {
             adjoint_cg_iterations: 20,
             adjoint_pcg_tolerance: 1e-8,
             adjoint_flop_ratio: 0.16,
+            adjoint_preconditioner: AdjointPreconditioner::default(),
         }
     }
 }

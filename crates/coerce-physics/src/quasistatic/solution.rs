@@ -1,8 +1,9 @@
 //! The result of a quasistatic solve, its figures, and the adjoint (Eq. 12–16).
 
 use super::layer::QuasistaticLayer;
+use super::params::AdjointPreconditioner;
 use crate::error::check_input;
-use crate::linalg::{pcg, pcg_with, Llt};
+use crate::linalg::{pcg, pcg_with, IncompleteLlt, Llt};
 use crate::springs::{Curvature, EnergyTerms};
 use crate::{PhysicsError, Result, SolverStatus};
 use serde::Serialize;
@@ -73,6 +74,9 @@ pub enum AdjointSolve {
     /// Block-Jacobi PCG, without a factorization, in this many iterations
     /// ([`super::QuasistaticParams::adjoint_pcg_tolerance`]).
     BlockJacobi(usize),
+    /// PCG with an incomplete Cholesky factor of H(r*) ([`AdjointPreconditioner`]), without
+    /// a factorization, in this many iterations.
+    IncompleteCholesky(usize),
     /// A factorization of `H(r*)` (exact, or definiteness-fixed when the exact one is not
     /// positive definite: see [`QuasistaticGrad::exact_hessian`]).
     Factorization,
@@ -136,9 +140,10 @@ impl QuasistaticSolution<'_> {
     ///   but not equal to, H(r*): using it directly left gradient errors of order 1e-5), CG on
     ///   the exact H(r*) preconditioned with it, which converges in a few iterations;
     /// - where the last Newton step was a block-Jacobi PCG solve whose convergence rate
-    ///   predicts at most [`QuasistaticLayer::adjoint_cg_budget`] iterations, block-Jacobi
-    ///   PCG on H(r*) to [`super::QuasistaticParams::adjoint_pcg_tolerance`], within 5/4 of
-    ///   that budget;
+    ///   predicts at most [`QuasistaticLayer::adjoint_cg_budget`] iterations, PCG on H(r*)
+    ///   to [`super::QuasistaticParams::adjoint_pcg_tolerance`], within 5/4 of that budget,
+    ///   preconditioned by [`super::QuasistaticParams::adjoint_preconditioner`] (block
+    ///   Jacobi where the incomplete factorization fails at every shift);
     /// - otherwise, or if CG does not get there, a fresh factorization at r*.
     fn hessian_solve(&self, b: &[f64]) -> Result<(Vec<f64>, bool, AdjointSolve)> {
         let l = self.layer;
@@ -158,8 +163,8 @@ impl QuasistaticSolution<'_> {
             if !info.breakdown && info.residual <= p.adjoint_tolerance {
                 return Ok((x, true, AdjointSolve::KeptFactor(info.iterations)));
             }
-        } else if let Some((x, k)) = self.block_jacobi_solve(b) {
-            return Ok((x, true, AdjointSolve::BlockJacobi(k)));
+        } else if let Some((x, how)) = self.pcg_solve(b) {
+            return Ok((x, true, how));
         }
         let (f, exact) = self.hessian_factor()?;
         let mut x = b.to_vec();
@@ -167,10 +172,10 @@ impl QuasistaticSolution<'_> {
         Ok((x, *exact, AdjointSolve::Factorization))
     }
 
-    /// The adjoint by block-Jacobi PCG on the exact H(r*), and its iterations, when the
-    /// forward pass's last PCG solve predicts that it converges within the budget (`None`:
-    /// not tried, or it did not converge).
-    fn block_jacobi_solve(&self, b: &[f64]) -> Option<(Vec<f64>, usize)> {
+    /// The adjoint by PCG on the exact H(r*), and how it was solved, when the forward pass's
+    /// last (block-Jacobi) PCG solve predicts that block Jacobi converges within the budget
+    /// (`None`: not tried, or it did not converge).
+    fn pcg_solve(&self, b: &[f64]) -> Option<(Vec<f64>, AdjointSolve)> {
         let l = self.layer;
         let tol = l.params.adjoint_pcg_tolerance;
         let budget = l.adjoint_cg_budget;
@@ -181,12 +186,29 @@ impl QuasistaticSolution<'_> {
         }
         // the prediction is good to about ±20 % (ten network outputs of the `paper` shirt)
         let limit = budget + budget / 4;
-        let (x, info) = pcg(&l.model.pattern, self.hessian_values(), b, tol, limit);
+        let (pattern, h) = (&l.model.pattern, self.hessian_values());
+        let incomplete = match l.params.adjoint_preconditioner {
+            AdjointPreconditioner::IncompleteCholesky => {
+                IncompleteLlt::new(pattern, &l.incomplete, h)
+            }
+            AdjointPreconditioner::BlockJacobi => None,
+        };
+        let (x, info, how): (_, _, fn(usize) -> AdjointSolve) = match incomplete {
+            Some(ic) => {
+                let prec = |r: &[f64], z: &mut [f64]| ic.solve(&l.incomplete, r, z);
+                let (x, info) = pcg_with(pattern, h, b, tol, limit, prec);
+                (x, info, AdjointSolve::IncompleteCholesky)
+            }
+            None => {
+                let (x, info) = pcg(pattern, h, b, tol, limit);
+                (x, info, AdjointSolve::BlockJacobi)
+            }
+        };
         if info.breakdown || !(info.residual <= tol) {
             self.pcg_failed.store(true, Ordering::Relaxed);
             return None;
         }
-        Some((x, info.iterations))
+        Some((x, how(info.iterations)))
     }
 
     /// The adjoint (Eq. 14–16): one solve `H η = g` with the Hessian at r*, then the

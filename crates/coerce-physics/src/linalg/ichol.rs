@@ -1,0 +1,381 @@
+//! Incomplete Cholesky without fill, IC(0), in 3×3 blocks on a [`BlockPattern`]: `A ≈ L Lᵀ`
+//! with `L` on the block pattern of `A`'s lower triangle, as a preconditioner of conjugate
+//! gradients.
+//!
+//! The symbolic step ([`IncompleteSymbolic`], once per pattern) lists, for every block column
+//! `k` and every pair of its blocks `(i, k)`, `(j, k)` with `i ≥ j`, the block `(i, j)` that
+//! the update `L_ij −= L_ik L_jkᵀ` lands on (dropped where the pattern has none); the numeric
+//! step ([`IncompleteLlt::new`]) runs those updates.
+
+use super::{BlockPattern, Mat3};
+
+/// No block of the pattern: the update is dropped.
+const NONE: u32 = u32::MAX;
+
+/// Shifts of the diagonal tried, in turn, where a pivot block is not positive definite.
+const SHIFTS: [f64; 8] = [0.0, 1e-4, 1e-3, 1e-2, 3e-2, 1e-1, 3e-1, 1.0];
+
+/// The update lists of IC(0) on a pattern.
+#[derive(Clone, Debug)]
+pub struct IncompleteSymbolic {
+    n: usize,
+    /// Off-diagonal blocks by column: rows `row[ptr[k]..ptr[k + 1]]` of column `k`.
+    ptr: Vec<usize>,
+    row: Vec<u32>,
+    /// For column `k`, the targets of its pairs `(s, q)`, `q ≤ s` (local indices), row by row:
+    /// `q == s` is the diagonal block of `row[s]`, else the block `(row[s], row[q])` or [`NONE`].
+    target_ptr: Vec<usize>,
+    target: Vec<u32>,
+}
+
+impl IncompleteSymbolic {
+    /// The update lists of `p`.
+    pub fn new(p: &BlockPattern) -> Self {
+        let n = p.n_vertices();
+        let mut ptr = vec![0usize];
+        let mut row = Vec::new();
+        for i in 0..n {
+            row.extend_from_slice(p.lower_neighbours(i));
+            ptr.push(row.len());
+        }
+        let mut target_ptr = vec![0usize];
+        let mut target = Vec::new();
+        for k in 0..n {
+            let col = &row[ptr[k]..ptr[k + 1]];
+            for (s, &i) in col.iter().enumerate() {
+                for &j in &col[..s] {
+                    // block (i, j), i > j: row i in column j
+                    let cj = &row[ptr[j as usize]..ptr[j as usize + 1]];
+                    let t = cj
+                        .binary_search(&i)
+                        .map_or(NONE, |pos| (ptr[j as usize] + pos) as u32);
+                    target.push(t);
+                }
+            }
+            target_ptr.push(target.len());
+        }
+        IncompleteSymbolic {
+            n,
+            ptr,
+            row,
+            target_ptr,
+            target,
+        }
+    }
+}
+
+/// An IC(0) factor: the diagonal blocks' Cholesky factors and the off-diagonal blocks of `L`,
+/// and the relative diagonal shift it needed (`A + α diag(A)` was factored).
+#[derive(Clone, Debug)]
+pub struct IncompleteLlt {
+    /// The inverses of the diagonal blocks' (lower) Cholesky factors.
+    dinv: Vec<Mat3>,
+    off: Vec<Mat3>,
+    /// The relative diagonal shift the factorization needed (0 where none).
+    pub shift: f64,
+}
+
+/// Lower Cholesky factor of a symmetric 3×3 block, `None` if it is not positive definite.
+fn chol3(m: &Mat3) -> Option<Mat3> {
+    let l00 = m[0][0];
+    if !(l00 > 0.0) {
+        return None;
+    }
+    let l00 = l00.sqrt();
+    let l10 = m[1][0] / l00;
+    let l20 = m[2][0] / l00;
+    let d1 = m[1][1] - l10 * l10;
+    if !(d1 > 0.0) {
+        return None;
+    }
+    let l11 = d1.sqrt();
+    let l21 = (m[2][1] - l20 * l10) / l11;
+    let d2 = m[2][2] - l20 * l20 - l21 * l21;
+    if !(d2 > 0.0) || !d2.is_finite() {
+        return None;
+    }
+    Some([[l00, 0.0, 0.0], [l10, l11, 0.0], [l20, l21, d2.sqrt()]])
+}
+
+/// `X = B L⁻ᵀ` (each row `x` of `X` solves `L x = b`).
+fn right_solve_t(b: &Mat3, l: &Mat3) -> Mat3 {
+    b.map(|r| lower_solve(l, r))
+}
+
+#[inline]
+fn lower_solve(l: &Mat3, r: [f64; 3]) -> [f64; 3] {
+    let x0 = r[0] / l[0][0];
+    let x1 = (r[1] - l[1][0] * x0) / l[1][1];
+    let x2 = (r[2] - l[2][0] * x0 - l[2][1] * x1) / l[2][2];
+    [x0, x1, x2]
+}
+
+/// The inverse of a lower-triangular block (itself lower triangular).
+fn lower_inverse(l: &Mat3) -> Mat3 {
+    let cols = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]].map(|e| lower_solve(l, e));
+    let mut m = [[0.0; 3]; 3];
+    for (c, col) in cols.iter().enumerate() {
+        for (r, v) in col.iter().enumerate() {
+            m[r][c] = *v;
+        }
+    }
+    m
+}
+
+/// `t −= a bᵀ`.
+#[inline]
+fn sub_abt(t: &mut Mat3, a: &Mat3, b: &Mat3) {
+    for r in 0..3 {
+        for c in 0..3 {
+            t[r][c] -= a[r][0] * b[c][0] + a[r][1] * b[c][1] + a[r][2] * b[c][2];
+        }
+    }
+}
+
+impl IncompleteLlt {
+    /// The IC(0) factor of the SPD matrix with lower-triangle `values` on `p` (whose update
+    /// lists are `sym`), with the smallest of the diagonal shifts `0, 1e-4, …, 1` that keeps
+    /// every pivot block positive definite; `None` where none does (or a value is not finite).
+    pub fn new(p: &BlockPattern, sym: &IncompleteSymbolic, values: &[f64]) -> Option<Self> {
+        let n = sym.n;
+        let diag0: Vec<Mat3> = (0..n).map(|i| p.diag_block(values, i)).collect();
+        let off0: Vec<Mat3> = (0..n)
+            .flat_map(|i| (0..sym.ptr[i + 1] - sym.ptr[i]).map(move |k| (i, k)))
+            .map(|(i, k)| p.lower_block(values, i, k))
+            .collect();
+        for &shift in &SHIFTS {
+            let mut diag = diag0.clone();
+            for d in &mut diag {
+                for (a, row) in d.iter_mut().enumerate() {
+                    row[a] *= 1.0 + shift;
+                }
+            }
+            let mut off = off0.clone();
+            if factor(sym, &mut diag, &mut off) {
+                let dinv = diag.iter().map(lower_inverse).collect();
+                return Some(IncompleteLlt { dinv, off, shift });
+            }
+        }
+        None
+    }
+
+    /// `z = (L Lᵀ)⁻¹ r`.
+    pub fn solve(&self, sym: &IncompleteSymbolic, r: &[f64], z: &mut [f64]) {
+        z.copy_from_slice(r);
+        for k in 0..sym.n {
+            let d = &self.dinv[k];
+            let zk = &z[3 * k..3 * k + 3];
+            let yk = [
+                d[0][0] * zk[0],
+                d[1][0] * zk[0] + d[1][1] * zk[1],
+                d[2][0] * zk[0] + d[2][1] * zk[1] + d[2][2] * zk[2],
+            ];
+            z[3 * k..3 * k + 3].copy_from_slice(&yk);
+            let (lo, hi) = (sym.ptr[k], sym.ptr[k + 1]);
+            for (b, &j) in self.off[lo..hi].iter().zip(&sym.row[lo..hi]) {
+                let zj = &mut z[3 * j as usize..3 * j as usize + 3];
+                for (a, za) in zj.iter_mut().enumerate() {
+                    *za -= b[a][0] * yk[0] + b[a][1] * yk[1] + b[a][2] * yk[2];
+                }
+            }
+        }
+        for k in (0..sym.n).rev() {
+            let mut s = [z[3 * k], z[3 * k + 1], z[3 * k + 2]];
+            let (lo, hi) = (sym.ptr[k], sym.ptr[k + 1]);
+            for (b, &j) in self.off[lo..hi].iter().zip(&sym.row[lo..hi]) {
+                let zj = &z[3 * j as usize..3 * j as usize + 3];
+                for (a, sa) in s.iter_mut().enumerate() {
+                    *sa -= b[0][a] * zj[0] + b[1][a] * zj[1] + b[2][a] * zj[2];
+                }
+            }
+            let d = &self.dinv[k];
+            // Lₖₖ⁻ᵀ s
+            let x = [
+                d[0][0] * s[0] + d[1][0] * s[1] + d[2][0] * s[2],
+                d[1][1] * s[1] + d[2][1] * s[2],
+                d[2][2] * s[2],
+            ];
+            z[3 * k..3 * k + 3].copy_from_slice(&x);
+        }
+    }
+}
+
+/// Right-looking block IC(0) in place; whether every pivot block was positive definite.
+fn factor(sym: &IncompleteSymbolic, diag: &mut [Mat3], off: &mut [Mat3]) -> bool {
+    for k in 0..sym.n {
+        let Some(lkk) = chol3(&diag[k]) else {
+            return false;
+        };
+        diag[k] = lkk;
+        let (lo, hi) = (sym.ptr[k], sym.ptr[k + 1]);
+        for b in &mut off[lo..hi] {
+            *b = right_solve_t(b, &lkk);
+        }
+        let mut t = sym.target_ptr[k];
+        for s in lo..hi {
+            let i = sym.row[s] as usize;
+            let lik = off[s];
+            for q in lo..s {
+                let target = sym.target[t];
+                t += 1;
+                if target != NONE {
+                    let ljk = off[q];
+                    sub_abt(&mut off[target as usize], &lik, &ljk);
+                }
+            }
+            sub_abt(&mut diag[i], &lik, &lik);
+        }
+    }
+    true
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn path_matrix() -> (BlockPattern, Vec<f64>) {
+        let pairs = [[0, 1], [1, 2], [2, 3]];
+        let p = BlockPattern::new(4, &pairs);
+        let mut v = vec![0.0; p.nnz()];
+        for i in 0..4 {
+            p.add_diag(
+                &mut v,
+                i,
+                &[[4.0, 0.5, 0.0], [0.5, 4.0, 0.2], [0.0, 0.2, 4.0]],
+            );
+        }
+        for (k, _) in pairs.iter().enumerate() {
+            p.add_pair(
+                &mut v,
+                k,
+                &[[-1.0, 0.1, 0.0], [0.0, -1.0, 0.3], [0.2, 0.0, -1.0]],
+            );
+        }
+        (p, v)
+    }
+
+    #[test]
+    fn on_a_pattern_without_fill_ic0_is_the_exact_cholesky_factor() {
+        // a path of 4 vertices (tridiagonal blocks): no fill, so IC(0) = Cholesky and one
+        // preconditioner application solves the system
+        let (p, v) = path_matrix();
+        let sym = IncompleteSymbolic::new(&p);
+        let ic = IncompleteLlt::new(&p, &sym, &v).unwrap();
+        assert_eq!(ic.shift, 0.0);
+        let b: Vec<f64> = (0..12).map(|k| (k as f64 * 0.7).sin()).collect();
+        let mut x = vec![0.0; 12];
+        ic.solve(&sym, &b, &mut x);
+        let mut ax = vec![0.0; 12];
+        p.mul(&v, &x, &mut ax);
+        let err = ax
+            .iter()
+            .zip(&b)
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0, f64::max);
+        assert!(err < 1e-12, "{err:e}");
+    }
+
+    /// A grid of `nx × nx` vertices with its edges and diagonals, each a stiff spring along
+    /// its direction plus a weak isotropic coupling, and a small anchor: SPD, with fill.
+    fn grid_matrix(nx: usize, anchor: f64) -> (BlockPattern, Vec<f64>, usize) {
+        let id = |i: usize, j: usize| i * nx + j;
+        let mut pairs = Vec::new();
+        let mut dirs = Vec::new();
+        for i in 0..nx {
+            for j in 0..nx {
+                for (di, dj) in [(0, 1), (1, 0), (1, 1)] {
+                    if i + di < nx && j + dj < nx {
+                        pairs.push([id(i, j), id(i + di, j + dj)]);
+                        let n = ((di * di + dj * dj) as f64).sqrt();
+                        dirs.push([di as f64 / n, dj as f64 / n, 0.0]);
+                    }
+                }
+            }
+        }
+        let p = BlockPattern::new(nx * nx, &pairs);
+        let mut v = vec![0.0; p.nnz()];
+        for (k, d) in dirs.iter().enumerate() {
+            let mut b = [[0.0; 3]; 3];
+            for r in 0..3 {
+                for c in 0..3 {
+                    b[r][c] = 100.0 * d[r] * d[c] + if r == c { 1.0 } else { 0.0 };
+                }
+            }
+            p.add_edge_block(&mut v, k, &b);
+        }
+        for i in 0..nx * nx {
+            p.add_diag_scalar(&mut v, i, anchor);
+        }
+        (p, v, pairs.len())
+    }
+
+    #[test]
+    fn on_a_mesh_pattern_ic0_takes_fewer_cg_iterations_than_block_jacobi() {
+        let (p, v, _) = grid_matrix(20, 1e-2);
+        let sym = IncompleteSymbolic::new(&p);
+        let ic = IncompleteLlt::new(&p, &sym, &v).unwrap();
+        assert_eq!(ic.shift, 0.0);
+        let b: Vec<f64> = (0..v.len().min(3 * 400))
+            .map(|k| (k as f64 * 0.37).sin())
+            .collect();
+        let (x_bj, bj) = crate::linalg::pcg(&p, &v, &b, 1e-10, 5000);
+        let (x_ic, icr) =
+            crate::linalg::pcg_with(&p, &v, &b, 1e-10, 5000, |r, z| ic.solve(&sym, r, z));
+        println!(
+            "block Jacobi {} iterations, IC(0) {}",
+            bj.iterations, icr.iterations
+        );
+        assert!(bj.residual <= 1e-10 && icr.residual <= 1e-10);
+        assert!(
+            3 * icr.iterations < bj.iterations,
+            "IC(0) {} against block Jacobi {}",
+            icr.iterations,
+            bj.iterations
+        );
+        let dx = x_bj
+            .iter()
+            .zip(&x_ic)
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0, f64::max);
+        let xmax = x_bj.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        assert!(dx <= 1e-7 * xmax, "{dx:e}");
+    }
+
+    #[test]
+    fn a_matrix_whose_incomplete_pivots_fail_is_factored_with_a_shift_and_says_so() {
+        // the diagonal lowered by 5 %: the matrix is indefinite (its anchor is small), and the
+        // pivots of IC(0) fail without a shift; the preconditioner must stay definite
+        let (p, mut v, _) = grid_matrix(6, 1e-2);
+        for i in 0..36 {
+            let d = p.diag_block(&v, i);
+            let lower =
+                [0, 1, 2].map(|a| [0, 1, 2].map(|b| if a == b { -0.05 * d[a][a] } else { 0.0 }));
+            p.add_diag(&mut v, i, &lower);
+        }
+        let sym = IncompleteSymbolic::new(&p);
+        let ic = IncompleteLlt::new(&p, &sym, &v).expect("a shift that works");
+        let unshifted = {
+            let mut diag: Vec<Mat3> = (0..36).map(|i| p.diag_block(&v, i)).collect();
+            let mut off: Vec<Mat3> = (0..36)
+                .flat_map(|i| (0..p.lower_neighbours(i).len()).map(move |k| (i, k)))
+                .map(|(i, k)| p.lower_block(&v, i, k))
+                .collect();
+            factor(&sym, &mut diag, &mut off)
+        };
+        assert!(!unshifted, "IC(0) without a shift should fail here");
+        println!("shift {}", ic.shift);
+        assert!(ic.shift > 0.0);
+        let r = vec![1.0; 3 * 36];
+        let mut z = vec![0.0; 3 * 36];
+        ic.solve(&sym, &r, &mut z);
+        assert!(z.iter().all(|v| v.is_finite()));
+    }
+
+    #[test]
+    fn a_matrix_with_a_nan_has_no_incomplete_factor() {
+        let (p, mut v) = path_matrix();
+        v[0] = f64::NAN;
+        let sym = IncompleteSymbolic::new(&p);
+        assert!(IncompleteLlt::new(&p, &sym, &v).is_none());
+    }
+}
