@@ -2,12 +2,16 @@
 //! with `L` on the block pattern of `A`'s lower triangle, as a preconditioner of conjugate
 //! gradients.
 //!
-//! The symbolic step ([`IncompleteSymbolic`], once per pattern) lists, for every block column
-//! `k` and every pair of its blocks `(i, k)`, `(j, k)` with `i ≥ j`, the block `(i, j)` that
-//! the update `L_ij −= L_ik L_jkᵀ` lands on (dropped where the pattern has none); the numeric
-//! step ([`IncompleteLlt::new`]) runs those updates.
+//! The symbolic step ([`IncompleteSymbolic`], once per pattern) orders the vertices by reverse
+//! Cuthill–McKee and lists, for every block column `k` of the reordered matrix and every pair
+//! of its blocks `(i, k)`, `(j, k)` with `i ≥ j`, the block `(i, j)` that the update
+//! `L_ij −= L_ik L_jkᵀ` lands on (dropped where the pattern has none); the numeric step
+//! ([`IncompleteLlt::new`]) runs those updates. The order matters for a factorization without
+//! fill: on the Hessians of the `paper` shirt at trained-network outputs (μ = 1), CG to 1e-8
+//! took 23–34 iterations in this order, 31–42 in the mesh's own and 36–51 in a random one.
 
 use super::{BlockPattern, Mat3};
+use std::collections::VecDeque;
 
 /// No block of the pattern: the update is dropped.
 const NONE: u32 = u32::MAX;
@@ -15,27 +19,49 @@ const NONE: u32 = u32::MAX;
 /// Shifts of the diagonal tried, in turn, where a pivot block is not positive definite.
 const SHIFTS: [f64; 8] = [0.0, 1e-4, 1e-3, 1e-2, 3e-2, 1e-1, 3e-1, 1.0];
 
-/// The update lists of IC(0) on a pattern.
+/// Where an off-diagonal block of the reordered matrix comes from: the pattern's vertex `i`,
+/// the index `k` of its lower neighbour, and whether the block is that one transposed.
+type Source = (u32, u32, bool);
+
+/// The order and update lists of IC(0) on a pattern.
 #[derive(Clone, Debug)]
 pub struct IncompleteSymbolic {
     n: usize,
-    /// Off-diagonal blocks by column: rows `row[ptr[k]..ptr[k + 1]]` of column `k`.
+    /// `perm[v]`: vertex `v`'s position in the factor's order.
+    perm: Vec<usize>,
+    /// Off-diagonal blocks by column of the reordered matrix: rows `row[ptr[k]..ptr[k + 1]]`
+    /// (ascending) of column `k`.
     ptr: Vec<usize>,
     row: Vec<u32>,
-    /// For column `k`, the targets of its pairs `(s, q)`, `q ≤ s` (local indices), row by row:
-    /// `q == s` is the diagonal block of `row[s]`, else the block `(row[s], row[q])` or [`NONE`].
+    /// For each off-diagonal block, where it comes from.
+    source: Vec<Source>,
+    /// For column `k`, the targets of its pairs `(s, q)`, `q < s` (local indices), row by row:
+    /// the block `(row[s], row[q])` or [`NONE`].
     target_ptr: Vec<usize>,
     target: Vec<u32>,
 }
 
 impl IncompleteSymbolic {
-    /// The update lists of `p`.
+    /// The order and update lists of `p`.
     pub fn new(p: &BlockPattern) -> Self {
         let n = p.n_vertices();
+        let perm = reverse_cuthill_mckee(p);
+        let mut cols: Vec<Vec<(u32, Source)>> = vec![Vec::new(); n];
+        for i in 0..n {
+            for (k, &j) in p.lower_neighbours(i).iter().enumerate() {
+                let (a, b) = (perm[i], perm[j as usize]);
+                // the stored block has the rows of j and the columns of i
+                let (col, row, transposed) = if b > a { (a, b, false) } else { (b, a, true) };
+                cols[col].push((row as u32, (i as u32, k as u32, transposed)));
+            }
+        }
         let mut ptr = vec![0usize];
         let mut row = Vec::new();
-        for i in 0..n {
-            row.extend_from_slice(p.lower_neighbours(i));
+        let mut source = Vec::new();
+        for c in &mut cols {
+            c.sort_unstable_by_key(|e| e.0);
+            row.extend(c.iter().map(|e| e.0));
+            source.extend(c.iter().map(|e| e.1));
             ptr.push(row.len());
         }
         let mut target_ptr = vec![0usize];
@@ -56,12 +82,71 @@ impl IncompleteSymbolic {
         }
         IncompleteSymbolic {
             n,
+            perm,
             ptr,
             row,
+            source,
             target_ptr,
             target,
         }
     }
+}
+
+/// The reverse Cuthill–McKee order of the vertex graph of `p` (`perm[v]` = position of `v`):
+/// breadth-first from a pseudo-peripheral vertex of every component, neighbours by ascending
+/// degree, reversed.
+fn reverse_cuthill_mckee(p: &BlockPattern) -> Vec<usize> {
+    let n = p.n_vertices();
+    let mut adj = vec![Vec::new(); n];
+    for i in 0..n {
+        for &j in p.lower_neighbours(i) {
+            adj[i].push(j as usize);
+            adj[j as usize].push(i);
+        }
+    }
+    let mut order = Vec::with_capacity(n);
+    let mut placed = vec![false; n];
+    // the last vertex a breadth-first search from `s` reaches (within s's component)
+    let farthest = |s: usize| {
+        let mut seen = vec![false; n];
+        let mut queue = VecDeque::from([s]);
+        seen[s] = true;
+        let mut last = s;
+        while let Some(u) = queue.pop_front() {
+            last = u;
+            for &w in &adj[u] {
+                if !seen[w] {
+                    seen[w] = true;
+                    queue.push_back(w);
+                }
+            }
+        }
+        last
+    };
+    let mut by_degree: Vec<usize> = (0..n).collect();
+    by_degree.sort_by_key(|&v| (adj[v].len(), v));
+    for &seed in &by_degree {
+        if placed[seed] {
+            continue;
+        }
+        let start = farthest(farthest(seed));
+        let mut queue = VecDeque::from([start]);
+        placed[start] = true;
+        while let Some(u) = queue.pop_front() {
+            order.push(u);
+            let mut next: Vec<usize> = adj[u].iter().copied().filter(|&w| !placed[w]).collect();
+            next.sort_by_key(|&w| (adj[w].len(), w));
+            for w in next {
+                placed[w] = true;
+                queue.push_back(w);
+            }
+        }
+    }
+    let mut perm = vec![0; n];
+    for (pos, &v) in order.iter().rev().enumerate() {
+        perm[v] = pos;
+    }
+    perm
 }
 
 /// An IC(0) factor: the diagonal blocks' Cholesky factors and the off-diagonal blocks of `L`,
@@ -137,20 +222,14 @@ impl IncompleteLlt {
     /// lists are `sym`), with the smallest of the diagonal shifts `0, 1e-4, …, 1` that keeps
     /// every pivot block positive definite; `None` where none does (or a value is not finite).
     pub fn new(p: &BlockPattern, sym: &IncompleteSymbolic, values: &[f64]) -> Option<Self> {
-        let n = sym.n;
-        let diag0: Vec<Mat3> = (0..n).map(|i| p.diag_block(values, i)).collect();
-        let off0: Vec<Mat3> = (0..n)
-            .flat_map(|i| (0..sym.ptr[i + 1] - sym.ptr[i]).map(move |k| (i, k)))
-            .map(|(i, k)| p.lower_block(values, i, k))
-            .collect();
         for &shift in &SHIFTS {
-            let mut diag = diag0.clone();
+            // extracted afresh for every shift (cheaper than keeping a copy: most need none)
+            let (mut diag, mut off) = blocks(p, sym, values);
             for d in &mut diag {
                 for (a, row) in d.iter_mut().enumerate() {
                     row[a] *= 1.0 + shift;
                 }
             }
-            let mut off = off0.clone();
             if factor(sym, &mut diag, &mut off) {
                 let dinv = diag.iter().map(lower_inverse).collect();
                 return Some(IncompleteLlt { dinv, off, shift });
@@ -159,9 +238,12 @@ impl IncompleteLlt {
         None
     }
 
-    /// `z = (L Lᵀ)⁻¹ r`.
-    pub fn solve(&self, sym: &IncompleteSymbolic, r: &[f64], z: &mut [f64]) {
-        z.copy_from_slice(r);
+    /// `z = (L Lᵀ)⁻¹ r` (in the pattern's vertex order).
+    pub fn solve(&self, sym: &IncompleteSymbolic, r: &[f64], out: &mut [f64]) {
+        let mut z = vec![0.0; r.len()];
+        for (v, &k) in sym.perm.iter().enumerate() {
+            z[3 * k..3 * k + 3].copy_from_slice(&r[3 * v..3 * v + 3]);
+        }
         for k in 0..sym.n {
             let d = &self.dinv[k];
             let zk = &z[3 * k..3 * k + 3];
@@ -197,7 +279,32 @@ impl IncompleteLlt {
             ];
             z[3 * k..3 * k + 3].copy_from_slice(&x);
         }
+        for (v, &k) in sym.perm.iter().enumerate() {
+            out[3 * v..3 * v + 3].copy_from_slice(&z[3 * k..3 * k + 3]);
+        }
     }
+}
+
+/// The blocks of the matrix with lower-triangle `values` on `p` in the factor's order: the
+/// diagonal ones and the off-diagonal ones of [`IncompleteSymbolic`]'s columns.
+fn blocks(p: &BlockPattern, sym: &IncompleteSymbolic, values: &[f64]) -> (Vec<Mat3>, Vec<Mat3>) {
+    let mut diag = vec![[[0.0; 3]; 3]; sym.n];
+    for (v, &k) in sym.perm.iter().enumerate() {
+        diag[k] = p.diag_block(values, v);
+    }
+    let off = sym
+        .source
+        .iter()
+        .map(|&(i, k, transposed)| {
+            let b = p.lower_block(values, i as usize, k as usize);
+            if transposed {
+                [0, 1, 2].map(|r| [0, 1, 2].map(|c| b[c][r]))
+            } else {
+                b
+            }
+        })
+        .collect();
+    (diag, off)
 }
 
 /// Right-looking block IC(0) in place; whether every pivot block was positive definite.
@@ -355,11 +462,7 @@ mod tests {
         let sym = IncompleteSymbolic::new(&p);
         let ic = IncompleteLlt::new(&p, &sym, &v).expect("a shift that works");
         let unshifted = {
-            let mut diag: Vec<Mat3> = (0..36).map(|i| p.diag_block(&v, i)).collect();
-            let mut off: Vec<Mat3> = (0..36)
-                .flat_map(|i| (0..p.lower_neighbours(i).len()).map(move |k| (i, k)))
-                .map(|(i, k)| p.lower_block(&v, i, k))
-                .collect();
+            let (mut diag, mut off) = blocks(&p, &sym, &v);
             factor(&sym, &mut diag, &mut off)
         };
         assert!(!unshifted, "IC(0) without a shift should fail here");
@@ -377,5 +480,19 @@ mod tests {
         v[0] = f64::NAN;
         let sym = IncompleteSymbolic::new(&p);
         assert!(IncompleteLlt::new(&p, &sym, &v).is_none());
+    }
+
+    #[test]
+    fn the_reverse_cuthill_mckee_order_of_a_shuffled_path_and_a_lone_vertex_has_bandwidth_one() {
+        // a path 3 – 0 – 4 – 1 – 2 and vertex 5 alone: a permutation, path neighbours adjacent
+        let pairs = [[3, 0], [0, 4], [4, 1], [1, 2]];
+        let p = BlockPattern::new(6, &pairs);
+        let perm = reverse_cuthill_mckee(&p);
+        let mut sorted = perm.clone();
+        sorted.sort_unstable();
+        assert_eq!(sorted, (0..6).collect::<Vec<_>>());
+        for [i, j] in pairs {
+            assert_eq!(perm[i].abs_diff(perm[j]), 1, "{perm:?}");
+        }
     }
 }

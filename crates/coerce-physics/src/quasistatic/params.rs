@@ -109,9 +109,10 @@ pub enum OnIterationLimit {
 /// configuration files: `ic0`, `jacobi`.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 pub enum AdjointPreconditioner {
-    /// Incomplete Cholesky without fill in 3×3 blocks ([`crate::linalg::IncompleteLlt`]):
-    /// on the `paper` shirt's H(r*) at μ = 1, 25–32 CG iterations instead of 98–128, each
-    /// about 2.5 times as costly, plus one incomplete factorization (1.2–3 ms).
+    /// Incomplete Cholesky without fill in 3×3 blocks, in reverse Cuthill–McKee order
+    /// ([`crate::linalg::IncompleteLlt`]): on the `paper` shirt's H(r*) at trained-network
+    /// outputs (μ = 1), 23–34 CG iterations instead of 99–170, each about 2.5 times as
+    /// costly, plus one incomplete factorization (1–3 ms).
     #[default]
     #[serde(rename = "ic0")]
     IncompleteCholesky,
