@@ -238,9 +238,11 @@ impl IncompleteLlt {
         None
     }
 
-    /// `z = (L Lᵀ)⁻¹ r` (in the pattern's vertex order).
-    pub fn solve(&self, sym: &IncompleteSymbolic, r: &[f64], out: &mut [f64]) {
-        let mut z = vec![0.0; r.len()];
+    /// `out = (L Lᵀ)⁻¹ r` (in the pattern's vertex order); `work` is scratch space (resized to
+    /// `r`'s length: one buffer kept across the calls of a PCG solve allocates once).
+    pub fn solve(&self, sym: &IncompleteSymbolic, r: &[f64], out: &mut [f64], work: &mut Vec<f64>) {
+        work.resize(r.len(), 0.0);
+        let z = &mut work[..];
         for (v, &k) in sym.perm.iter().enumerate() {
             z[3 * k..3 * k + 3].copy_from_slice(&r[3 * v..3 * v + 3]);
         }
@@ -371,7 +373,7 @@ mod tests {
         assert_eq!(ic.shift, 0.0);
         let b: Vec<f64> = (0..12).map(|k| (k as f64 * 0.7).sin()).collect();
         let mut x = vec![0.0; 12];
-        ic.solve(&sym, &b, &mut x);
+        ic.solve(&sym, &b, &mut x, &mut Vec::new());
         let mut ax = vec![0.0; 12];
         p.mul(&v, &x, &mut ax);
         let err = ax
@@ -426,8 +428,10 @@ mod tests {
             .map(|k| (k as f64 * 0.37).sin())
             .collect();
         let (x_bj, bj) = crate::linalg::pcg(&p, &v, &b, 1e-10, 5000);
-        let (x_ic, icr) =
-            crate::linalg::pcg_with(&p, &v, &b, 1e-10, 5000, |r, z| ic.solve(&sym, r, z));
+        let mut work = Vec::new();
+        let (x_ic, icr) = crate::linalg::pcg_with(&p, &v, &b, 1e-10, 5000, |r, z| {
+            ic.solve(&sym, r, z, &mut work)
+        });
         println!(
             "block Jacobi {} iterations, IC(0) {}",
             bj.iterations, icr.iterations
@@ -470,7 +474,7 @@ mod tests {
         assert!(ic.shift > 0.0);
         let r = vec![1.0; 3 * 36];
         let mut z = vec![0.0; 3 * 36];
-        ic.solve(&sym, &r, &mut z);
+        ic.solve(&sym, &r, &mut z, &mut Vec::new());
         assert!(z.iter().all(|v| v.is_finite()));
     }
 

@@ -195,7 +195,8 @@ impl QuasistaticSolution<'_> {
         };
         let (x, info, how): (_, _, fn(usize) -> AdjointSolve) = match incomplete {
             Some(ic) => {
-                let prec = |r: &[f64], z: &mut [f64]| ic.solve(&l.incomplete, r, z);
+                let mut work = Vec::new();
+                let prec = |r: &[f64], z: &mut [f64]| ic.solve(&l.incomplete, r, z, &mut work);
                 let (x, info) = pcg_with(pattern, h, b, tol, limit, prec);
                 (x, info, AdjointSolve::IncompleteCholesky)
             }
