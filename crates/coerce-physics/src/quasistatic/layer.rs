@@ -227,6 +227,7 @@ impl QuasistaticLayer {
             pcg_rate: out.pcg_rate,
             pcg_failed: AtomicBool::new(false),
             hessian_at_solution: OnceLock::new(),
+            incomplete: OnceLock::new(),
             factor: OnceLock::new(),
         })
     }

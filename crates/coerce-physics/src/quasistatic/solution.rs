@@ -101,6 +101,8 @@ pub struct QuasistaticSolution<'a> {
     pub(crate) pcg_failed: AtomicBool,
     /// The exact Hessian at r* (values), for the preconditioned adjoint solve.
     pub(crate) hessian_at_solution: OnceLock<Vec<f64>>,
+    /// Its incomplete Cholesky factor (`None`: not at any shift), for the adjoint's PCG.
+    pub(crate) incomplete: OnceLock<Option<IncompleteLlt>>,
     /// A fresh factorization at r* (exact, or definiteness-fixed when the exact one is not
     /// positive definite).
     pub(crate) factor: OnceLock<Result<(Llt, bool)>>,
@@ -188,9 +190,10 @@ impl QuasistaticSolution<'_> {
         let limit = budget + budget / 4;
         let (pattern, h) = (&l.model.pattern, self.hessian_values());
         let incomplete = match l.params.adjoint_preconditioner {
-            AdjointPreconditioner::IncompleteCholesky => {
-                IncompleteLlt::new(pattern, &l.incomplete, h)
-            }
+            AdjointPreconditioner::IncompleteCholesky => self
+                .incomplete
+                .get_or_init(|| IncompleteLlt::new(pattern, &l.incomplete, h))
+                .as_ref(),
             AdjointPreconditioner::BlockJacobi => None,
         };
         let (x, info, how): (_, _, fn(usize) -> AdjointSolve) = match incomplete {
