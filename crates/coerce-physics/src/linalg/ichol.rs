@@ -106,17 +106,21 @@ fn reverse_cuthill_mckee(p: &BlockPattern) -> Vec<usize> {
     }
     let mut order = Vec::with_capacity(n);
     let mut placed = vec![false; n];
-    // the last vertex a breadth-first search from `s` reaches (within s's component)
-    let farthest = |s: usize| {
-        let mut seen = vec![false; n];
+    // the last vertex a breadth-first search from `s` reaches (within s's component); `stamp`
+    // marks the vertices of search number `pass`, so that each search costs its component's
+    // size, not n (a mesh may have many components, e.g. isolated vertices)
+    let mut stamp = vec![0u32; n];
+    let mut pass = 0u32;
+    let mut farthest = |s: usize| {
+        pass += 1;
         let mut queue = VecDeque::from([s]);
-        seen[s] = true;
+        stamp[s] = pass;
         let mut last = s;
         while let Some(u) = queue.pop_front() {
             last = u;
             for &w in &adj[u] {
-                if !seen[w] {
-                    seen[w] = true;
+                if stamp[w] != pass {
+                    stamp[w] = pass;
                     queue.push_back(w);
                 }
             }
@@ -129,7 +133,8 @@ fn reverse_cuthill_mckee(p: &BlockPattern) -> Vec<usize> {
         if placed[seed] {
             continue;
         }
-        let start = farthest(farthest(seed));
+        let first = farthest(seed);
+        let start = farthest(first);
         let mut queue = VecDeque::from([start]);
         placed[start] = true;
         while let Some(u) = queue.pop_front() {
