@@ -332,3 +332,28 @@ fn where_the_newton_method_gives_up_the_working_set_starts_from_the_dual_ascent(
     println!("|Δr*| {dx:.1e}");
     assert!(dx <= 1e-9 * max_abs(&rh), "{dx:e}");
 }
+
+#[test]
+fn a_polish_converging_linearly_at_the_largest_penalty_finishes_by_newton_steps() {
+    // a 24 × 23 sheet under a uniform stretch plus a wave: the first polish's augmented
+    // Lagrangian reaches the largest penalty and then shrinks |c| about tenfold a round;
+    // Newton steps from there certify the same projection for fewer factorizations
+    let p = InextensibleParams::default();
+    let mut al = p.clone();
+    al.polish.newton_finish_below = 0.0;
+    let (x, layer) = sheet(24, p);
+    let (_, rounds) = sheet(24, al);
+    let rh = uniform_stretch(&x, 1.15, 0.05, 0.55, 3);
+    let (a, b) = (layer.forward(&rh).unwrap(), rounds.forward(&rh).unwrap());
+    println!(
+        "polish factorizations: Newton finish {}, rounds only {}",
+        a.stats.polish_factorizations, b.stats.polish_factorizations
+    );
+    assert_eq!(a.stats.status, SolverStatus::Polished);
+    assert_eq!(b.stats.status, SolverStatus::Polished);
+    assert!(a.stats.polish_factorizations < b.stats.polish_factorizations);
+    let dx = max_abs_diff(&a.r_star, &b.r_star);
+    println!("|Δr*| {dx:.1e}");
+    assert!(dx <= 1e-10 * max_abs(&rh), "{dx:e}");
+    check_accuracy(&layer, &rh, &a, 1e-5);
+}

@@ -170,6 +170,12 @@ pub struct PolishParams {
     /// factorization each); the augmented Lagrangian runs, as in the first attempt, only
     /// where they do not certify. 0: always the augmented Lagrangian. Default 6.
     pub newton_retry_steps: usize,
+    /// Where a round at the largest penalty brings `max |c_e|` to at most this, and below
+    /// [`NEWTON_FINISH_RATE`](super::polish::NEWTON_FINISH_RATE) times the round before (the
+    /// augmented Lagrangian converging, but linearly), the polish tries to finish by the
+    /// same Newton steps as [`PolishParams::newton_retry_steps`] from that point and its
+    /// multipliers, once; the rounds go on where they do not certify. 0: never. Default 1e-6.
+    pub newton_finish_below: f64,
     /// The multiplier refit is tried only where the stationarity is at most this (an
     /// augmented Lagrangian that ends far from stationary has not found the point). Default
     /// 1e-5.
@@ -311,6 +317,7 @@ impl Default for PolishParams {
             stall_rounds: 3,
             attempts: 4,
             newton_retry_steps: 6,
+            newton_finish_below: 1e-6,
             refit_below: 1e-5,
             ambiguity_ratio: 10.0,
             max_ambiguous_fraction: 0.03,
@@ -400,6 +407,7 @@ impl PolishParams {
             positive(name, v)?;
         }
         nonnegative("polish.supernodal_threshold", self.supernodal_threshold)?;
+        nonnegative("polish.newton_finish_below", self.newton_finish_below)?;
         nonnegative("polish.max_ambiguous_fraction", self.max_ambiguous_fraction)?;
         if !(self.ambiguity_ratio >= 1.0) {
             return Err(PhysicsError::Param(format!(

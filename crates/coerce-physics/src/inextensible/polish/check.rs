@@ -3,12 +3,15 @@
 
 use super::super::ipm::Work;
 use super::super::layer::InextensibilityLayer;
-use super::Polished;
+use super::{ActivePattern, Polished};
 use std::collections::HashSet;
 
 /// An inactive edge longer than this times its bound violates the check (round-off of the
 /// polished lengths).
 const VIOLATION_SLACK: f64 = 1.0 + 1e-13;
+/// How far the first Newton step of [`InextensibilityLayer::newton_polish`] may raise the
+/// KKT residual.
+const FIRST_STEP_GROWTH: f64 = 1e3;
 /// A multiplier below minus this fails the check.
 const NEGATIVE_MULTIPLIER: f64 = 1e-12;
 
@@ -95,11 +98,26 @@ impl InextensibilityLayer {
         active: &[(usize, f64)],
         work: &mut Work,
     ) -> Option<Polished> {
-        let steps = self.params.polish.newton_retry_steps;
-        if steps == 0 {
+        if self.params.polish.newton_retry_steps == 0 {
             return None;
         }
         let ap = self.active_pattern(active).ok()?;
+        self.newton_polish(xh, x0, active, ap, work)
+    }
+
+    /// Up to [`super::super::PolishParams::newton_retry_steps`] Newton steps on the KKT
+    /// conditions of `active` from `x0` and its multipliers, on the pattern `ap`: the point
+    /// once its residuals meet the check's tolerances, or `None` where a step does not lower
+    /// them or the steps run out.
+    pub(super) fn newton_polish(
+        &self,
+        xh: &[f64],
+        x0: &[f64],
+        active: &[(usize, f64)],
+        ap: ActivePattern,
+        work: &mut Work,
+    ) -> Option<Polished> {
+        let steps = self.params.polish.newton_retry_steps;
         let mut x = x0.to_vec();
         let mut act = active.to_vec();
         let mut kkt = self.kkt(xh, &x, &act);
@@ -109,11 +127,15 @@ impl InextensibilityLayer {
                 .ok()?;
             let next = self.apply_step(xh, &mut x, &mut act, &step);
             tracing::trace!(
-                "polish retry by Newton {k}: |c| {:.2e} stationarity {:.2e}",
+                "polish by Newton {k}: |c| {:.2e} stationarity {:.2e}",
                 next.constraint,
                 next.stationarity
             );
-            if !(next.merit() < kkt.merit()) {
+            // the first step may raise the residual (the stationarity, where a dependent
+            // set's multipliers are not unique) by up to FIRST_STEP_GROWTH; later ones must
+            // lower it
+            let bound = if k == 0 { FIRST_STEP_GROWTH } else { 1.0 };
+            if !(next.merit() < bound * kkt.merit()) {
                 return None;
             }
             kkt = next;

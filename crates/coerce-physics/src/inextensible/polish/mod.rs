@@ -47,6 +47,9 @@ const DONE_CONSTRAINT: f64 = 1e-13;
 const DONE_STATIONARITY: f64 = 1e-10;
 /// `ρ` is raised tenfold after a round that did not shrink `max |c_e|` by this factor.
 const PENALTY_PROGRESS: f64 = 0.1;
+/// See [`PolishParams::newton_finish_below`]: a round at the largest penalty that shrinks
+/// `max |c_e|` below this fraction of the round before may hand over to Newton steps.
+pub const NEWTON_FINISH_RATE: f64 = 0.3;
 
 /// The sparsity of `P + Σ_A (…)`: the diagonal blocks and the blocks of a set of edges (the
 /// active ones, or a superset), with its symbolic factorization. Edges of the set that are not
@@ -201,6 +204,7 @@ impl InextensibilityLayer {
         };
         let (mut prev_cres, mut finishing, mut rounds) = (f64::INFINITY, false, 0);
         let mut best = (f64::INFINITY, f64::INFINITY);
+        let mut newton_tried = false;
         let mut stall = Stall::new();
         for round in 0..p.max_rounds {
             rounds = round + 1;
@@ -222,6 +226,29 @@ impl InextensibilityLayer {
                 finishing && cres <= p.constraint_tolerance && stat <= p.stationarity_tolerance;
             if done || finished {
                 break;
+            }
+            // converging linearly at the largest penalty: Newton steps from here, once
+            if !newton_tried
+                && st.rho >= p.rho_max
+                && cres <= p.newton_finish_below
+                && cres < NEWTON_FINISH_RATE * prev_cres
+            {
+                newton_tried = true;
+                let t = std::time::Instant::now();
+                let done = self.newton_polish(xh, &st.x, &st.active, ap.clone(), work);
+                tracing::debug!(
+                    "polish by Newton after round {round}: {} ({:.1} ms)",
+                    if done.is_some() {
+                        "certified on the set"
+                    } else {
+                        "no"
+                    },
+                    t.elapsed().as_secs_f64() * 1e3
+                );
+                if let Some(pol) = done {
+                    work.polish_rounds += rounds;
+                    return Ok(pol);
+                }
             }
             let new_rho = self.next_penalty(&mut finishing, st.rho, cres, prev_cres);
             if new_rho != st.rho {
