@@ -102,19 +102,21 @@ impl InextensibilityLayer {
             return None;
         }
         let ap = self.active_pattern(active).ok()?;
-        self.newton_polish(xh, x0, active, ap, work)
+        self.newton_polish(xh, x0, active, ap, 1.0, work)
     }
 
     /// Up to [`super::super::PolishParams::newton_retry_steps`] Newton steps on the KKT
     /// conditions of `active` from `x0` and its multipliers, on the pattern `ap`: the point
-    /// once its residuals meet the check's tolerances, or `None` where a step does not lower
-    /// them or the steps run out.
+    /// once its residuals meet the check's tolerances, or `None` where a step after the first
+    /// does not shrink them to `shrink` times the step before (1: any decrease) or the steps
+    /// run out.
     pub(super) fn newton_polish(
         &self,
         xh: &[f64],
         x0: &[f64],
         active: &[(usize, f64)],
         ap: ActivePattern,
+        shrink: f64,
         work: &mut Work,
     ) -> Option<Polished> {
         let steps = self.params.polish.newton_retry_steps;
@@ -133,8 +135,8 @@ impl InextensibilityLayer {
             );
             // the first step may raise the residual (the stationarity, where a dependent
             // set's multipliers are not unique) by up to FIRST_STEP_GROWTH; later ones must
-            // lower it
-            let bound = if k == 0 { FIRST_STEP_GROWTH } else { 1.0 };
+            // shrink it
+            let bound = if k == 0 { FIRST_STEP_GROWTH } else { shrink };
             if !(next.merit() < bound * kkt.merit()) {
                 return None;
             }

@@ -50,6 +50,11 @@ const PENALTY_PROGRESS: f64 = 0.1;
 /// See [`PolishParams::newton_finish_below`]: a round at the largest penalty that shrinks
 /// `max |c_e|` below this fraction of the round before may hand over to Newton steps.
 pub const NEWTON_FINISH_RATE: f64 = 0.3;
+/// The Newton finish gives up at the first step after its first that does not shrink the KKT
+/// residual tenfold: a set on which Newton converges only linearly (seen on the 4× grid
+/// stretched by 60 %: about 2× a step for six steps, then the rounds anyway) is left to the
+/// rounds after two factorizations instead of six.
+const NEWTON_FINISH_SHRINK: f64 = 0.1;
 
 /// The sparsity of `P + Σ_A (…)`: the diagonal blocks and the blocks of a set of edges (the
 /// active ones, or a superset), with its symbolic factorization. Edges of the set that are not
@@ -235,7 +240,14 @@ impl InextensibilityLayer {
             {
                 newton_tried = true;
                 let t = std::time::Instant::now();
-                let done = self.newton_polish(xh, &st.x, &st.active, ap.clone(), work);
+                let done = self.newton_polish(
+                    xh,
+                    &st.x,
+                    &st.active,
+                    ap.clone(),
+                    NEWTON_FINISH_SHRINK,
+                    work,
+                );
                 tracing::debug!(
                     "polish by Newton after round {round}: {} ({:.1} ms)",
                     if done.is_some() {
