@@ -23,11 +23,23 @@ fn sheet(nx: usize, params: InextensibleParams) -> (Vec<f64>, InextensibilityLay
 fn sheet_and_changed(
     change: impl Fn(&mut InextensibleParams),
 ) -> (Vec<f64>, InextensibilityLayer, InextensibilityLayer) {
-    let p = InextensibleParams::default().with_working_set(false);
+    sheets(
+        20,
+        InextensibleParams::default().with_working_set(false),
+        change,
+    )
+}
+
+/// An `nx × (nx − 1)` sheet with the layer of `p` and one of `p` with `change`.
+fn sheets(
+    nx: usize,
+    p: InextensibleParams,
+    change: impl Fn(&mut InextensibleParams),
+) -> (Vec<f64>, InextensibilityLayer, InextensibilityLayer) {
     let mut changed = p.clone();
     change(&mut changed);
-    let (x, layer) = sheet(20, p);
-    let (_, other) = sheet(20, changed);
+    let (x, layer) = sheet(nx, p);
+    let (_, other) = sheet(nx, changed);
     (x, layer, other)
 }
 
@@ -338,11 +350,8 @@ fn a_polish_converging_linearly_at_the_largest_penalty_finishes_by_newton_steps(
     // a 24 × 23 sheet under a uniform stretch plus a wave: the first polish's augmented
     // Lagrangian reaches the largest penalty and then shrinks |c| about tenfold a round;
     // Newton steps from there certify the same projection for fewer factorizations
-    let p = InextensibleParams::default();
-    let mut al = p.clone();
-    al.polish.newton_finish_below = 0.0;
-    let (x, layer) = sheet(24, p);
-    let (_, rounds) = sheet(24, al);
+    let default = InextensibleParams::default();
+    let (x, layer, rounds) = sheets(24, default, |p| p.polish.newton_finish_below = 0.0);
     let rh = uniform_stretch(&x, 1.15, 0.05, 0.55, 3);
     let (a, b) = (layer.forward(&rh).unwrap(), rounds.forward(&rh).unwrap());
     println!(

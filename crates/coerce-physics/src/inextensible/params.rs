@@ -170,9 +170,9 @@ pub struct PolishParams {
     /// factorization each); the augmented Lagrangian runs, as in the first attempt, only
     /// where they do not certify. 0: always the augmented Lagrangian. Default 6.
     pub newton_retry_steps: usize,
-    /// Where a round at the largest penalty brings `max |c_e|` to at most this, and below
-    /// [`NEWTON_FINISH_RATE`](super::polish::NEWTON_FINISH_RATE) times the round before (the
-    /// augmented Lagrangian converging, but linearly), the polish tries to finish by the
+    /// Where a round at the largest penalty brings `max |c_e|` to at most this, and below 0.3
+    /// times the round before (the augmented Lagrangian converging, but linearly; the
+    /// polish's `NEWTON_FINISH_RATE`), the polish tries to finish by the
     /// same Newton steps as [`PolishParams::newton_retry_steps`] from that point and its
     /// multipliers, once; the rounds go on where they do not certify. 0: never. Default 1e-6.
     pub newton_finish_below: f64,

@@ -49,7 +49,7 @@ const DONE_STATIONARITY: f64 = 1e-10;
 const PENALTY_PROGRESS: f64 = 0.1;
 /// See [`PolishParams::newton_finish_below`]: a round at the largest penalty that shrinks
 /// `max |c_e|` below this fraction of the round before may hand over to Newton steps.
-pub const NEWTON_FINISH_RATE: f64 = 0.3;
+const NEWTON_FINISH_RATE: f64 = 0.3;
 /// The Newton finish gives up at the first step after its first that does not shrink the KKT
 /// residual tenfold: a set on which Newton converges only linearly (seen on the 4× grid
 /// stretched by 60 %: about 2× a step for six steps, then the rounds anyway) is left to the
