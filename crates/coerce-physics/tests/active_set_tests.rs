@@ -293,16 +293,16 @@ fn a_residual_far_above_any_certified_path_gives_up_at_once_with_the_same_answer
     assert_eq!(a.r_star, b.r_star);
 }
 
-#[test]
-fn a_later_polish_attempt_by_newton_steps_finds_the_same_projection_for_fewer_factorizations() {
-    // a 20 × 19 sheet stretched by up to 60 % (every edge, no working set): the first polish
-    // converges with negative multipliers on dependent edges, and the attempts on the adjusted
-    // sets start from its point; Newton steps there instead of the augmented Lagrangian
-    let (x, layer, al) = sheet_and_changed(|p| p.polish.newton_retry_steps = 0);
-    let rh = smooth_displacement(&x, 0.55, 0.6, 5);
-    let (a, b) = (layer.forward(&rh).unwrap(), al.forward(&rh).unwrap());
+/// Both layers polish `rh` to the same projection, `layer` with fewer factorizations on the
+/// active pattern, and its answer passes Clarabel, the KKT conditions and differences.
+fn polished_alike_for_fewer_factorizations(
+    layer: &InextensibilityLayer,
+    other: &InextensibilityLayer,
+    rh: &[f64],
+) {
+    let (a, b) = (layer.forward(rh).unwrap(), other.forward(rh).unwrap());
     println!(
-        "polish factorizations: Newton retries {}, augmented Lagrangian {}",
+        "polish factorizations: {} against {}",
         a.stats.polish_factorizations, b.stats.polish_factorizations
     );
     assert_eq!(a.stats.status, SolverStatus::Polished);
@@ -310,8 +310,18 @@ fn a_later_polish_attempt_by_newton_steps_finds_the_same_projection_for_fewer_fa
     assert!(a.stats.polish_factorizations < b.stats.polish_factorizations);
     let dx = max_abs_diff(&a.r_star, &b.r_star);
     println!("|Δr*| {dx:.1e}");
-    assert!(dx <= 1e-10 * max_abs(&rh), "{dx:e}");
-    check_accuracy(&layer, &rh, &a, 1e-5);
+    assert!(dx <= 1e-10 * max_abs(rh), "{dx:e}");
+    check_accuracy(layer, rh, &a, 1e-5);
+}
+
+#[test]
+fn a_later_polish_attempt_by_newton_steps_finds_the_same_projection_for_fewer_factorizations() {
+    // a 20 × 19 sheet stretched by up to 60 % (every edge, no working set): the first polish
+    // converges with negative multipliers on dependent edges, and the attempts on the adjusted
+    // sets start from its point; Newton steps there instead of the augmented Lagrangian
+    let (x, layer, al) = sheet_and_changed(|p| p.polish.newton_retry_steps = 0);
+    let rh = smooth_displacement(&x, 0.55, 0.6, 5);
+    polished_alike_for_fewer_factorizations(&layer, &al, &rh);
 }
 
 #[test]
@@ -353,16 +363,5 @@ fn a_polish_converging_linearly_at_the_largest_penalty_finishes_by_newton_steps(
     let default = InextensibleParams::default();
     let (x, layer, rounds) = sheets(24, default, |p| p.polish.newton_finish_below = 0.0);
     let rh = uniform_stretch(&x, 1.15, 0.05, 0.55, 3);
-    let (a, b) = (layer.forward(&rh).unwrap(), rounds.forward(&rh).unwrap());
-    println!(
-        "polish factorizations: Newton finish {}, rounds only {}",
-        a.stats.polish_factorizations, b.stats.polish_factorizations
-    );
-    assert_eq!(a.stats.status, SolverStatus::Polished);
-    assert_eq!(b.stats.status, SolverStatus::Polished);
-    assert!(a.stats.polish_factorizations < b.stats.polish_factorizations);
-    let dx = max_abs_diff(&a.r_star, &b.r_star);
-    println!("|Δr*| {dx:.1e}");
-    assert!(dx <= 1e-10 * max_abs(&rh), "{dx:e}");
-    check_accuracy(&layer, &rh, &a, 1e-5);
+    polished_alike_for_fewer_factorizations(&layer, &rounds, &rh);
 }
