@@ -209,7 +209,7 @@ impl InextensibilityLayer {
         };
         let (mut prev_cres, mut finishing, mut rounds) = (f64::INFINITY, false, 0);
         let mut best = (f64::INFINITY, f64::INFINITY);
-        let mut newton_tried = false;
+        let (mut newton_tried, mut by_newton) = (false, None);
         let mut stall = Stall::new();
         for round in 0..p.max_rounds {
             rounds = round + 1;
@@ -239,27 +239,9 @@ impl InextensibilityLayer {
                 && cres < NEWTON_FINISH_RATE * prev_cres
             {
                 newton_tried = true;
-                let t = std::time::Instant::now();
-                let done = self.newton_polish(
-                    xh,
-                    &st.x,
-                    &st.active,
-                    ap.clone(),
-                    NEWTON_FINISH_SHRINK,
-                    work,
-                );
-                tracing::debug!(
-                    "polish by Newton after round {round}: {} ({:.1} ms)",
-                    if done.is_some() {
-                        "certified on the set"
-                    } else {
-                        "no"
-                    },
-                    t.elapsed().as_secs_f64() * 1e3
-                );
-                if let Some(pol) = done {
-                    work.polish_rounds += rounds;
-                    return Ok(pol);
+                by_newton = self.newton_finish(xh, &st, &ap, round, work);
+                if by_newton.is_some() {
+                    break;
                 }
             }
             let new_rho = self.next_penalty(&mut finishing, st.rho, cres, prev_cres);
@@ -270,6 +252,9 @@ impl InextensibilityLayer {
             prev_cres = cres;
         }
         work.polish_rounds += rounds;
+        if let Some(pol) = by_newton {
+            return Ok(pol);
+        }
         Ok(Polished {
             x: st.x,
             active: st.active,
@@ -277,6 +262,37 @@ impl InextensibilityLayer {
             constraint_residual: best.0,
             stationarity: best.1,
         })
+    }
+
+    /// The Newton finish after round `round` ([`PolishParams::newton_finish_below`]): the
+    /// point certified on the set, or `None`.
+    fn newton_finish(
+        &self,
+        xh: &[f64],
+        st: &AlState,
+        ap: &ActivePattern,
+        round: usize,
+        work: &mut Work,
+    ) -> Option<Polished> {
+        let t = std::time::Instant::now();
+        let done = self.newton_polish(
+            xh,
+            &st.x,
+            &st.active,
+            ap.clone(),
+            NEWTON_FINISH_SHRINK,
+            work,
+        );
+        tracing::debug!(
+            "polish by Newton after round {round}: {} ({:.1} ms)",
+            if done.is_some() {
+                "certified on the set"
+            } else {
+                "no"
+            },
+            t.elapsed().as_secs_f64() * 1e3
+        );
+        done
     }
 
     /// `λ_e ← λ_e + ρ c_e`; returns `max |c_e|` and the plain Lagrangian's stationarity with
