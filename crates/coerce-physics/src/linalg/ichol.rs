@@ -10,7 +10,7 @@
 //! fill: on the Hessians of the `paper` shirt at trained-network outputs (μ = 1), CG to 1e-8
 //! took 23–34 iterations in this order, 31–42 in the mesh's own and 36–51 in a random one.
 
-use super::{BlockPattern, Mat3};
+use super::{pcg_by, BlockPattern, Mat3, PcgInfo};
 use std::collections::VecDeque;
 
 /// No block of the pattern: the update is dropped.
@@ -161,6 +161,10 @@ pub struct IncompleteLlt {
     /// The inverses of the diagonal blocks' (lower) Cholesky factors.
     dinv: Vec<Mat3>,
     off: Vec<Mat3>,
+    /// The matrix itself in the factor's order (diagonal blocks, and the off-diagonal ones in
+    /// `off`'s layout), for [`IncompleteLlt::pcg`]'s products.
+    a_diag: Vec<Mat3>,
+    a_off: Vec<Mat3>,
     /// The relative diagonal shift the factorization needed (0 where none).
     pub shift: f64,
 }
@@ -227,9 +231,9 @@ impl IncompleteLlt {
     /// lists are `sym`), with the smallest of the diagonal shifts `0, 1e-4, …, 1` that keeps
     /// every pivot block positive definite; `None` where none does (or a value is not finite).
     pub fn new(p: &BlockPattern, sym: &IncompleteSymbolic, values: &[f64]) -> Option<Self> {
+        let (a_diag, a_off) = blocks(p, sym, values);
         for &shift in &SHIFTS {
-            // extracted afresh for every shift (cheaper than keeping a copy: most need none)
-            let (mut diag, mut off) = blocks(p, sym, values);
+            let (mut diag, mut off) = (a_diag.clone(), a_off.clone());
             for d in &mut diag {
                 for (a, row) in d.iter_mut().enumerate() {
                     row[a] *= 1.0 + shift;
@@ -237,7 +241,13 @@ impl IncompleteLlt {
             }
             if factor(sym, &mut diag, &mut off) {
                 let dinv = diag.iter().map(lower_inverse).collect();
-                return Some(IncompleteLlt { dinv, off, shift });
+                return Some(IncompleteLlt {
+                    dinv,
+                    off,
+                    a_diag,
+                    a_off,
+                    shift,
+                });
             }
         }
         None
@@ -251,6 +261,14 @@ impl IncompleteLlt {
         for (v, &k) in sym.perm.iter().enumerate() {
             z[3 * k..3 * k + 3].copy_from_slice(&r[3 * v..3 * v + 3]);
         }
+        self.solve_ordered(sym, z);
+        for (v, &k) in sym.perm.iter().enumerate() {
+            out[3 * v..3 * v + 3].copy_from_slice(&z[3 * k..3 * k + 3]);
+        }
+    }
+
+    /// `z ← (L Lᵀ)⁻¹ z`, in the factor's order.
+    fn solve_ordered(&self, sym: &IncompleteSymbolic, z: &mut [f64]) {
         for k in 0..sym.n {
             let d = &self.dinv[k];
             let zk = &z[3 * k..3 * k + 3];
@@ -286,9 +304,66 @@ impl IncompleteLlt {
             ];
             z[3 * k..3 * k + 3].copy_from_slice(&x);
         }
-        for (v, &k) in sym.perm.iter().enumerate() {
-            out[3 * v..3 * v + 3].copy_from_slice(&z[3 * k..3 * k + 3]);
+    }
+
+    /// `y = A x` for the matrix this factor was made of, in the factor's order.
+    fn mul_ordered(&self, sym: &IncompleteSymbolic, x: &[f64], y: &mut [f64]) {
+        for (k, d) in self.a_diag.iter().enumerate() {
+            let xk = &x[3 * k..3 * k + 3];
+            for (a, row) in d.iter().enumerate() {
+                y[3 * k + a] = row[0] * xk[0] + row[1] * xk[1] + row[2] * xk[2];
+            }
         }
+        for k in 0..sym.n {
+            let xk = [x[3 * k], x[3 * k + 1], x[3 * k + 2]];
+            let mut yk = [0.0; 3];
+            let (lo, hi) = (sym.ptr[k], sym.ptr[k + 1]);
+            for (b, &i) in self.a_off[lo..hi].iter().zip(&sym.row[lo..hi]) {
+                let i = 3 * i as usize;
+                let xi = [x[i], x[i + 1], x[i + 2]];
+                for a in 0..3 {
+                    y[i + a] += b[a][0] * xk[0] + b[a][1] * xk[1] + b[a][2] * xk[2];
+                    yk[a] += b[0][a] * xi[0] + b[1][a] * xi[1] + b[2][a] * xi[2];
+                }
+            }
+            for a in 0..3 {
+                y[3 * k + a] += yk[a];
+            }
+        }
+    }
+
+    /// Solves `A x = b` (the matrix this factor was made of; `b` and `x` in the pattern's
+    /// vertex order) by conjugate gradients preconditioned with this factor, to relative
+    /// residual `tol` from `x = 0` ([`super::pcg_with`]'s iteration). The iterations run in
+    /// the factor's order, on its own copy of the matrix: no reordering per iteration, and
+    /// the reverse Cuthill–McKee order's locality for the products.
+    pub fn pcg(
+        &self,
+        sym: &IncompleteSymbolic,
+        b: &[f64],
+        tol: f64,
+        max_iter: usize,
+    ) -> (Vec<f64>, PcgInfo) {
+        assert_eq!(b.len(), 3 * sym.n, "IncompleteLlt::pcg: sizes");
+        let mut bp = vec![0.0; b.len()];
+        for (v, &k) in sym.perm.iter().enumerate() {
+            bp[3 * k..3 * k + 3].copy_from_slice(&b[3 * v..3 * v + 3]);
+        }
+        let (xp, info) = pcg_by(
+            |x, y| self.mul_ordered(sym, x, y),
+            &bp,
+            tol,
+            max_iter,
+            |r, z| {
+                z.copy_from_slice(r);
+                self.solve_ordered(sym, z);
+            },
+        );
+        let mut x = vec![0.0; b.len()];
+        for (v, &k) in sym.perm.iter().enumerate() {
+            x[3 * v..3 * v + 3].copy_from_slice(&xp[3 * k..3 * k + 3]);
+        }
+        (x, info)
     }
 }
 
@@ -455,6 +530,41 @@ mod tests {
             .fold(0.0, f64::max);
         let xmax = x_bj.iter().fold(0.0f64, |m, v| m.max(v.abs()));
         assert!(dx <= 1e-7 * xmax, "{dx:e}");
+    }
+
+    #[test]
+    fn pcg_in_the_factors_order_takes_the_steps_of_pcg_with_the_factor_as_preconditioner() {
+        // the same iteration on a reordered copy of the matrix: the same count (up to
+        // round-off in the last one) and the same solution
+        let (p, v, _) = grid_matrix(16, 1e-2);
+        let sym = IncompleteSymbolic::new(&p);
+        let ic = IncompleteLlt::new(&p, &sym, &v).unwrap();
+        let b: Vec<f64> = (0..3 * 256).map(|k| (k as f64 * 0.61).cos()).collect();
+        let mut work = Vec::new();
+        let (x_with, with) = crate::linalg::pcg_with(&p, &v, &b, 1e-10, 5000, |r, z| {
+            ic.solve(&sym, r, z, &mut work)
+        });
+        let (x_ord, ord) = ic.pcg(&sym, &b, 1e-10, 5000);
+        println!("{} against {} iterations", ord.iterations, with.iterations);
+        assert!(ord.iterations.abs_diff(with.iterations) <= 1);
+        assert!(ord.residual <= 1e-10 && !ord.breakdown);
+        let mut ax = vec![0.0; b.len()];
+        p.mul(&v, &x_ord, &mut ax);
+        let bn = b.iter().map(|x| x * x).sum::<f64>().sqrt();
+        let rn = ax
+            .iter()
+            .zip(&b)
+            .map(|(a, b)| (a - b) * (a - b))
+            .sum::<f64>()
+            .sqrt();
+        assert!(rn <= 1.01e-10 * bn, "true residual {:e}", rn / bn);
+        let dx = x_with
+            .iter()
+            .zip(&x_ord)
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0, f64::max);
+        let xmax = x_with.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        assert!(dx <= 1e-8 * xmax, "{dx:e}");
     }
 
     #[test]

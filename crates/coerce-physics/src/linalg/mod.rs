@@ -11,7 +11,7 @@ mod pcg;
 pub use cholesky::{Llt, SymbolicLlt};
 pub use ichol::{IncompleteLlt, IncompleteSymbolic};
 pub use pattern::{BlockPattern, LumpedPattern, Mat3};
-pub use pcg::{pcg, pcg_with, PcgInfo};
+pub use pcg::{pcg, pcg_by, pcg_with, PcgInfo};
 
 /// The vector `x_i − x_j` between vertices `i` and `j` of flat positions `x`.
 #[inline]

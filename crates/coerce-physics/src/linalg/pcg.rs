@@ -70,6 +70,18 @@ pub fn pcg_with(
     b: &[f64],
     tol: f64,
     max_iter: usize,
+    prec: impl FnMut(&[f64], &mut [f64]),
+) -> (Vec<f64>, PcgInfo) {
+    pcg_by(|x, y| p.mul(values, x, y), b, tol, max_iter, prec)
+}
+
+/// [`pcg_with`] for a matrix given by its product `apply(x, y)` (`y = A x`), e.g. one stored
+/// in another vertex order.
+pub fn pcg_by(
+    mut apply: impl FnMut(&[f64], &mut [f64]),
+    b: &[f64],
+    tol: f64,
+    max_iter: usize,
     mut prec: impl FnMut(&[f64], &mut [f64]),
 ) -> (Vec<f64>, PcgInfo) {
     let dot = |a: &[f64], b: &[f64]| a.iter().zip(b).map(|(x, y)| x * y).sum::<f64>();
@@ -93,7 +105,7 @@ pub fn pcg_with(
     let mut q = vec![0.0; b.len()];
     let mut res = 1.0;
     for it in 0..max_iter {
-        p.mul(values, &d, &mut q);
+        apply(&d, &mut q);
         let curvature = dot(&d, &q);
         if !(curvature > 0.0) {
             return (

@@ -198,9 +198,7 @@ impl QuasistaticSolution<'_> {
         };
         let (x, info, how): (_, _, fn(usize) -> AdjointSolve) = match incomplete {
             Some(ic) => {
-                let mut work = Vec::new();
-                let prec = |r: &[f64], z: &mut [f64]| ic.solve(&l.incomplete, r, z, &mut work);
-                let (x, info) = pcg_with(pattern, h, b, tol, limit, prec);
+                let (x, info) = ic.pcg(&l.incomplete, b, tol, limit);
                 (x, info, AdjointSolve::IncompleteCholesky)
             }
             None => {
