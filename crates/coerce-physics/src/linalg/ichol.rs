@@ -498,6 +498,16 @@ mod tests {
         (p, v, pairs.len())
     }
 
+    /// `max |a − b| / max |a|`.
+    fn max_diff_relative(a: &[f64], b: &[f64]) -> f64 {
+        let d = a
+            .iter()
+            .zip(b)
+            .map(|(x, y)| (x - y).abs())
+            .fold(0.0, f64::max);
+        d / a.iter().fold(0.0f64, |m, v| m.max(v.abs()))
+    }
+
     #[test]
     fn on_a_mesh_pattern_ic0_takes_fewer_cg_iterations_than_block_jacobi() {
         let (p, v, _) = grid_matrix(20, 1e-2);
@@ -523,13 +533,8 @@ mod tests {
             icr.iterations,
             bj.iterations
         );
-        let dx = x_bj
-            .iter()
-            .zip(&x_ic)
-            .map(|(a, b)| (a - b).abs())
-            .fold(0.0, f64::max);
-        let xmax = x_bj.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-        assert!(dx <= 1e-7 * xmax, "{dx:e}");
+        let dx = max_diff_relative(&x_bj, &x_ic);
+        assert!(dx <= 1e-7, "{dx:e}");
     }
 
     #[test]
@@ -558,13 +563,8 @@ mod tests {
             .sum::<f64>()
             .sqrt();
         assert!(rn <= 1.01e-10 * bn, "true residual {:e}", rn / bn);
-        let dx = x_with
-            .iter()
-            .zip(&x_ord)
-            .map(|(a, b)| (a - b).abs())
-            .fold(0.0, f64::max);
-        let xmax = x_with.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-        assert!(dx <= 1e-8 * xmax, "{dx:e}");
+        let dx = max_diff_relative(&x_with, &x_ord);
+        assert!(dx <= 1e-8, "{dx:e}");
     }
 
     #[test]
