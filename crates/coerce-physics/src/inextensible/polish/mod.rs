@@ -140,8 +140,11 @@ struct Stall {
 }
 
 /// See [`Stall`]: a polish whose projected rounds exceed this many times the rounds it has
-/// left ends.
-const LATE_MARGIN: f64 = 2.0;
+/// left ends. At 1 (2 before): the rounds at ρ_max converge linearly and did not speed up in
+/// any polish of the benchmark's families; on the 4× grid stretched by 60 % a polish at 0.73 a
+/// round went on for eleven rounds to fail anyway (54 → 33 factorizations on the active
+/// pattern, the same answer), and the uniform shirt and the 16× grid lose 3 and 7.
+const LATE_MARGIN: f64 = 1.0;
 
 impl Stall {
     /// Before the first round.
@@ -350,6 +353,14 @@ mod tests {
         let p = PolishParams::default();
         // 10 % a round from 3e-8 needs ~100 rounds to reach 1e-12: it stops at once
         let at = stops_at(0.9, 3e-8, p.rho_max, &p).expect("stops");
+        assert!(at <= 2, "stopped at round {at}");
+    }
+
+    #[test]
+    fn a_residual_that_needs_more_rounds_than_are_left_ends_the_polish_at_once() {
+        let p = PolishParams::default();
+        // 27 % a round from 6e-8 (the 4× grid at 60 %) needs ~35 rounds of the 28 left
+        let at = stops_at(0.73, 6e-8, p.rho_max, &p).expect("stops");
         assert!(at <= 2, "stopped at round {at}");
     }
 
