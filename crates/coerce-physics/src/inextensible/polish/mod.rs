@@ -140,10 +140,11 @@ struct Stall {
 }
 
 /// See [`Stall`]: a polish whose projected rounds exceed this many times the rounds it has
-/// left ends. At 1 (2 before): the rounds at ρ_max converge linearly and did not speed up in
-/// any polish of the benchmark's families; on the 4× grid stretched by 60 % a polish at 0.73 a
-/// round went on for eleven rounds to fail anyway (54 → 33 factorizations on the active
-/// pattern, the same answer), and the uniform shirt and the 16× grid lose 3 and 7.
+/// left ends. The rounds at ρ_max converge linearly and did not speed up in any polish of the
+/// benchmark's families, so a margin of 1 suffices; with 2, the polish of the 4× grid stretched
+/// by 60 % ran eleven more rounds at 0.73 a round and failed anyway (54 factorizations on the
+/// active pattern against 33, the same answer; the uniform shirt 11 against 8, the 16× grid 35
+/// against 28).
 const LATE_MARGIN: f64 = 1.0;
 
 impl Stall {
