@@ -144,9 +144,10 @@ pub struct PolishParams {
     /// The largest penalty a polish raises `ρ` to when its multipliers converge slowly
     /// (tenfold after each round that did not shrink `max |c_e|` tenfold). Default 1e7.
     pub rho_max: f64,
-    /// Penalty of the backward pass's augmented-Lagrangian iteration: the linear system has
-    /// no round-off floor in its constraint values, so a large penalty converges in two or
-    /// three solves while `H + ρCᵀC` stays well conditioned. Default 1e7.
+    /// Penalty of the backward pass's matrix `H + ρCᵀC`: the linear system has no round-off
+    /// floor in its constraint values, so with a large penalty the conjugate gradients on its
+    /// multipliers converge in two or three solves while `H + ρCᵀC` stays well conditioned.
+    /// Default 1e7.
     pub rho_tangent: f64,
     /// A polish passes when `max |c_e|` is at most this… Default 1e-12.
     pub constraint_tolerance: f64,
@@ -200,7 +201,8 @@ pub struct PolishParams {
     /// CGLS stops after this many iterations without taking a tenth off its best residual.
     /// Default 100.
     pub cgls_stall: usize,
-    /// Solves at most of the backward pass's augmented-Lagrangian iteration. Default 30.
+    /// Solves at most of the backward pass's conjugate-gradient iteration on the tangent
+    /// system. Default 30.
     pub tangent_max_solves: usize,
     /// Supernodal factorization of the active pattern from this many flops per nonzero of L
     /// on (large active sets factor 1.6× faster; small ones stay simplicial). Default 0.25

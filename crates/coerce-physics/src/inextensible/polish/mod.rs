@@ -21,10 +21,11 @@
 //!
 //! At the polished point the derivative of Eq. 1 is the derivative of the equality-constrained
 //! problem: `dx = Z (Zᵀ H Z)⁻¹ Zᵀ P dr̂` with `H = P + Σ_A λ_e ∇²c_e` and `Z` a basis of the null
-//! space of `C = [∇c_eᵀ]`. It is computed, without forming `Z`, by the same augmented-Lagrangian
-//! iteration on `[H Cᵀ; C 0] [y; ν] = [g; 0]`, with one factorization of `H + ρ CᵀC`
-//! ([`tangent`]). When the active constraints are degenerate (Fig. 11, `C` rank deficient),
-//! `ν` is not unique but `y` is, and the iteration still converges to it.
+//! space of `C = [∇c_eᵀ]`. It is computed, without forming `Z`, from
+//! `[H Cᵀ; C 0] [y; ν] = [g; 0]` by conjugate gradients on the multipliers' Schur complement,
+//! with one factorization of `H + ρ CᵀC` ([`tangent`]). When the active constraints are
+//! degenerate (Fig. 11, `C` rank deficient), `ν` is not unique but `y` is, and the iteration
+//! still converges to it.
 
 pub(crate) mod check;
 pub(crate) mod lagrangian;
