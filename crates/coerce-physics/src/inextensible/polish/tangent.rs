@@ -24,8 +24,7 @@ impl InextensibilityLayer {
     /// Conjugate gradients on that system, one solve with `K` each: the augmented-Lagrangian
     /// update `ν ← ν + ρ C y` is Richardson's iteration on it, which converges linearly at the
     /// rate of `S`'s smallest eigenvalue on the range of `C` (on the SNUG T-shirt under the
-    /// uniform stretch about 0.07 a solve, ten solves), where conjugate gradients remove such
-    /// isolated eigenvalues in a few.
+    /// uniform stretch about 0.07 a solve: ten solves; conjugate gradients take seven).
     pub(crate) fn tangent_solve(
         &self,
         x: &[f64],
