@@ -83,28 +83,32 @@ fn pooled_buffer(len: usize) -> Vec<f64> {
     .unwrap_or_default()
 }
 
-/// AMD ordering of the vertex graph of `p`, expanded to its `3n` unknowns.
-fn block_amd(p: &BlockPattern) -> Result<(Vec<usize>, Vec<usize>)> {
+/// AMD ordering of the vertex graph of `p`: `perm[k]` is the vertex at position `k`,
+/// `perm_inv` its inverse.
+fn vertex_amd(p: &BlockPattern) -> Result<(Vec<usize>, Vec<usize>)> {
     let nv = p.n_vertices();
-    // vertex adjacency (both triangles) from the scalar pattern's first column of each block
-    let mut adj: Vec<Vec<usize>> = vec![Vec::new(); nv];
+    // both triangles, each column's rows ascending: visiting the vertices in order, a column
+    // receives its upper neighbours (from earlier vertices) before its own lower ones
+    let mut col_ptr = vec![0usize; nv + 1];
     for i in 0..nv {
-        let c = 3 * i;
-        for &r in &p.row_idx()[p.col_ptr()[c]..p.col_ptr()[c + 1]] {
-            let j = r / 3;
-            if j != i && adj[i].last() != Some(&j) {
-                adj[i].push(j);
-                adj[j].push(i);
-            }
+        for &j in p.lower_neighbours(i) {
+            col_ptr[i + 1] += 1;
+            col_ptr[j as usize + 1] += 1;
         }
     }
-    let mut col_ptr = vec![0usize; nv + 1];
-    let mut row_idx = Vec::new();
     for i in 0..nv {
-        adj[i].sort_unstable();
-        adj[i].dedup();
-        row_idx.extend_from_slice(&adj[i]);
-        col_ptr[i + 1] = row_idx.len();
+        col_ptr[i + 1] += col_ptr[i];
+    }
+    let mut next = col_ptr.clone();
+    let mut row_idx = vec![0usize; col_ptr[nv]];
+    for i in 0..nv {
+        for &j in p.lower_neighbours(i) {
+            let j = j as usize;
+            row_idx[next[i]] = j;
+            next[i] += 1;
+            row_idx[next[j]] = i;
+            next[j] += 1;
+        }
     }
     let g = SymbolicSparseColMatRef::new_checked(nv, nv, &col_ptr, None, &row_idx);
     let mut perm = vec![0usize; nv];
@@ -119,38 +123,45 @@ fn block_amd(p: &BlockPattern) -> Result<(Vec<usize>, Vec<usize>)> {
         MemStack::new(&mut buf),
     )
     .map_err(|e| PhysicsError::Factorization(format!("ordering: {e:?}")))?;
-    let fwd: Vec<usize> = perm
-        .iter()
-        .flat_map(|&v| [3 * v, 3 * v + 1, 3 * v + 2])
-        .collect();
-    let mut inv = vec![0usize; 3 * nv];
-    for (k, &f) in fwd.iter().enumerate() {
-        inv[f] = k;
-    }
-    Ok((fwd, inv))
+    Ok((perm, perm_inv))
 }
 
-/// A stable counting sort of `items` by `key` (in `0..n`): the start of each key's run
-/// (`n + 1` offsets) and the sorted items.
-fn counting_sort<T: Copy>(
-    items: &[T],
+/// An off-diagonal block of `P A Pᵀ` (P the vertex ordering): the vertex positions `lo < hi`
+/// of its column and row, and the block it is in `A`'s pattern, the `k`-th lower neighbour
+/// of vertex `u`, where `u` is the vertex at `lo` (`u_is_lo`) or at `hi`.
+#[derive(Clone, Copy)]
+struct PermutedBlock {
+    lo: usize,
+    hi: usize,
+    u: usize,
+    k: usize,
+    u_is_lo: bool,
+}
+
+/// `blocks` grouped by `key` (in `0..n`), each group sorted by `within`: the start of each
+/// group (`n + 1` offsets) and the grouped blocks.
+fn group_blocks(
+    blocks: &[PermutedBlock],
     n: usize,
-    key: impl Fn(&T) -> usize,
-) -> (Vec<usize>, Vec<T>) {
+    key: impl Fn(&PermutedBlock) -> usize,
+    within: impl Fn(&PermutedBlock) -> usize,
+) -> (Vec<usize>, Vec<PermutedBlock>) {
     let mut ptr = vec![0usize; n + 1];
-    for it in items {
-        ptr[key(it) + 1] += 1;
+    for b in blocks {
+        ptr[key(b) + 1] += 1;
     }
     for c in 0..n {
         ptr[c + 1] += ptr[c];
     }
     let mut next = ptr.clone();
-    // every slot is overwritten: the counts place each item exactly once
-    let mut out = items.to_vec();
-    for it in items {
-        let k = key(it);
-        out[next[k]] = *it;
+    let mut out = blocks.to_vec();
+    for b in blocks {
+        let k = key(b);
+        out[next[k]] = *b;
         next[k] += 1;
+    }
+    for c in 0..n {
+        out[ptr[c]..ptr[c + 1]].sort_unstable_by_key(&within);
     }
     (ptr, out)
 }
@@ -171,32 +182,77 @@ impl SymbolicLlt {
     /// pays: on the pattern of 1612 active edges of the coarse shirt (73 k nonzeros in L) the
     /// supernodal factorization made an inextensibility polish 1.6× faster.
     pub fn with_supernodal_threshold(p: &BlockPattern, threshold: f64) -> Result<Self> {
-        let n = 3 * p.n_vertices();
-        let (fwd, inv) = block_amd(p)?;
-        // the lower triangle of P A Pᵀ: entry (r, c), r ≥ c, of A lands at
-        // (max(inv r, inv c), min(inv r, inv c))
-        let (cp, ri) = (p.col_ptr(), p.row_idx());
-        let mut entries: Vec<(usize, usize, usize)> = Vec::with_capacity(ri.len());
-        for c in 0..n {
-            for (k, &r) in ri.iter().enumerate().take(cp[c + 1]).skip(cp[c]) {
-                let (a, b) = (inv[r], inv[c]);
-                entries.push((a.min(b), a.max(b), k));
+        let nv = p.n_vertices();
+        let n = 3 * nv;
+        let (perm, perm_inv) = vertex_amd(p)?;
+        // The analysis works on the 3×3 blocks (a ninth of the entries), then writes the
+        // scalar pattern of P A Pᵀ in order: the ordering keeps each vertex's three unknowns
+        // together, so a block of A is a block of P A Pᵀ.
+        let mut blocks = Vec::with_capacity(p.row_idx().len() / 9);
+        for u in 0..nv {
+            for (k, &v) in p.lower_neighbours(u).iter().enumerate() {
+                let (pu, pv) = (perm_inv[u], perm_inv[v as usize]);
+                blocks.push(PermutedBlock {
+                    lo: pu.min(pv),
+                    hi: pu.max(pv),
+                    u,
+                    k,
+                    u_is_lo: pu < pv,
+                });
             }
         }
-        // Both triangles with their rows sorted, by three stable counting sorts (linear; a
-        // comparison sort of the entries was three quarters of the analysis on a 12 000-vertex
-        // grid): by column, then by row (the upper triangle, columns = rows of the lower one,
-        // each sorted by the stability), then by column again (the lower triangle).
-        let by_col = counting_sort(&entries, n, |e| e.0);
-        let by_row = counting_sort(&by_col.1, n, |e| e.1);
-        let (col_ptr, lower_entries) = counting_sort(&by_row.1, n, |e| e.0);
-        let row_idx: Vec<usize> = lower_entries.iter().map(|e| e.1).collect();
-        let gather: Vec<usize> = lower_entries.iter().map(|e| e.2).collect();
+        let (cp, diag_of) = (p.col_ptr(), |w: usize, a: usize| p.col_ptr()[3 * w + a]);
+        // the value index in A's pattern of entry (3 hi + r, 3 lo + c) of a block: A stores
+        // entry (3v + b, 3u + a) of u's k-th lower neighbour v at col_ptr[3u + a] + 3 − a + 3k + b
+        let index = |b: &PermutedBlock, r: usize, c: usize| {
+            let (a, bb) = if b.u_is_lo { (c, r) } else { (r, c) };
+            cp[3 * b.u + a] + 3 - a + 3 * b.k + bb
+        };
+        // the lower triangle, by columns: each column's diagonal block, then its blocks below
+        let (lo_ptr, by_lo) = group_blocks(&blocks, nv, |b| b.lo, |b| b.hi);
+        let nnz = p.nnz();
+        let mut col_ptr = Vec::with_capacity(n + 1);
+        let mut row_idx = Vec::with_capacity(nnz);
+        let mut gather = Vec::with_capacity(nnz);
+        col_ptr.push(0);
+        for c in 0..nv {
+            let w = perm[c];
+            let below = &by_lo[lo_ptr[c]..lo_ptr[c + 1]];
+            for a in 0..3 {
+                for r in a..3 {
+                    row_idx.push(3 * c + r);
+                    gather.push(diag_of(w, a) + r - a);
+                }
+                for b in below {
+                    for r in 0..3 {
+                        row_idx.push(3 * b.hi + r);
+                        gather.push(index(b, r, a));
+                    }
+                }
+                col_ptr.push(row_idx.len());
+            }
+        }
         // with the identity ordering faer's symbolic analysis reads its input as the upper
         // triangle whatever the side (the numeric factorization takes the lower one): give it
-        // the transpose
-        let (up_ptr, upper) = by_row;
-        let up_idx: Vec<usize> = upper.iter().map(|e| e.0).collect();
+        // the transpose, by columns: each column's blocks above, then its diagonal block
+        let (hi_ptr, by_hi) = group_blocks(&blocks, nv, |b| b.hi, |b| b.lo);
+        let mut up_ptr = Vec::with_capacity(n + 1);
+        let mut up_idx = Vec::with_capacity(nnz);
+        up_ptr.push(0);
+        for h in 0..nv {
+            let above = &by_hi[hi_ptr[h]..hi_ptr[h + 1]];
+            for a in 0..3 {
+                for b in above {
+                    up_idx.extend([3 * b.lo, 3 * b.lo + 1, 3 * b.lo + 2]);
+                }
+                up_idx.extend((0..=a).map(|r| 3 * h + r));
+                up_ptr.push(up_idx.len());
+            }
+        }
+        let fwd: Vec<usize> = perm
+            .iter()
+            .flat_map(|&v| [3 * v, 3 * v + 1, 3 * v + 2])
+            .collect();
         let sym = SymbolicSparseColMatRef::new_checked(n, n, &up_ptr, None, &up_idx);
         let symbolic = factorize_symbolic_cholesky(
             sym,
@@ -315,6 +371,86 @@ impl SymbolicLlt {
 mod tests {
     use super::*;
     use crate::linalg::Mat3;
+
+    /// The lower triangle's column pointers, rows and gather, and the upper triangle's column
+    /// pointers and rows.
+    type Permuted = (Vec<usize>, Vec<usize>, Vec<usize>, Vec<usize>, Vec<usize>);
+
+    /// The permuted lower and upper triangles built entry by entry: every scalar entry of A
+    /// placed at its permuted position, then sorted.
+    fn entrywise_permuted(p: &BlockPattern, fwd: &[usize]) -> Permuted {
+        let n = 3 * p.n_vertices();
+        let mut inv = vec![0usize; n];
+        for (k, &f) in fwd.iter().enumerate() {
+            inv[f] = k;
+        }
+        let (cp, ri) = (p.col_ptr(), p.row_idx());
+        let mut lower: Vec<(usize, usize, usize)> = Vec::new();
+        for c in 0..n {
+            for (k, &r) in ri.iter().enumerate().take(cp[c + 1]).skip(cp[c]) {
+                let (a, b) = (inv[r], inv[c]);
+                lower.push((a.min(b), a.max(b), k));
+            }
+        }
+        let to_csc = |mut e: Vec<(usize, usize, usize)>| {
+            e.sort_unstable();
+            let mut ptr = vec![0usize; n + 1];
+            for x in &e {
+                ptr[x.0 + 1] += 1;
+            }
+            for c in 0..n {
+                ptr[c + 1] += ptr[c];
+            }
+            let rows = e.iter().map(|x| x.1).collect::<Vec<_>>();
+            let third = e.iter().map(|x| x.2).collect::<Vec<_>>();
+            (ptr, rows, third)
+        };
+        let upper = lower.iter().map(|&(c, r, k)| (r, c, k)).collect();
+        let (lp, lr, gather) = to_csc(lower);
+        let (up, ur, _) = to_csc(upper);
+        (lp, lr, gather, up, ur)
+    }
+
+    #[test]
+    fn the_blockwise_analysis_places_every_entry_where_an_entrywise_one_does() {
+        let (x, f) = crate::bench::grid_sheet(11, 8, 0.1);
+        let topo = coerce_mesh::Topology::new(x.len() / 3, &f).unwrap();
+        let mut pairs = topo.edges.clone();
+        pairs.extend(topo.hinges.iter().map(|h| [h.cd[0], h.cd[1]]));
+        // duplicates, reversed pairs and a self pair change nothing
+        pairs.push([pairs[3][1], pairs[3][0]]);
+        pairs.push([5, 5]);
+        let p = BlockPattern::new(topo.n_vertices, &pairs);
+        for threshold in [0.0, 1.0] {
+            let s = SymbolicLlt::with_supernodal_threshold(&p, threshold).unwrap();
+            let (lp, lr, gather, up, ur) = entrywise_permuted(&p, &s.fwd);
+            assert_eq!(s.lower.col_ptr(), &lp[..]);
+            assert_eq!(s.lower.row_idx(), &lr[..]);
+            assert_eq!(s.gather, gather);
+            // the upper triangle given to faer: the same factor structure
+            let n = lp.len() - 1;
+            let reference = factorize_symbolic_cholesky(
+                SymbolicSparseColMatRef::new_checked(n, n, &up, None, &ur),
+                Side::Lower,
+                SymmetricOrdering::Identity,
+                CholeskySymbolicParams {
+                    supernodal_flop_ratio_threshold: SupernodalThreshold(threshold),
+                    ..Default::default()
+                },
+            )
+            .unwrap();
+            assert_eq!(s.l_nnz(), reference.len_val());
+        }
+        // the ordering is a permutation that keeps each vertex's unknowns together, in order
+        let s = SymbolicLlt::new(&p).unwrap();
+        for k in 0..s.fwd.len() / 3 {
+            let v = s.fwd[3 * k] / 3;
+            assert_eq!(&s.fwd[3 * k..3 * k + 3], &[3 * v, 3 * v + 1, 3 * v + 2]);
+        }
+        let mut sorted = s.fwd.clone();
+        sorted.sort_unstable();
+        assert!(sorted.iter().enumerate().all(|(k, &v)| k == v));
+    }
 
     /// The factor of the permuted pattern solves the matrix in the caller's order. Random,
     /// non-symmetric 3×3 off-diagonal blocks on an irregular pattern (edges and bending pairs)
