@@ -14,6 +14,8 @@ const VIOLATION_SLACK: f64 = 1.0 + 1e-13;
 const FIRST_STEP_GROWTH: f64 = 1e3;
 /// A multiplier below minus this fails the check.
 const NEGATIVE_MULTIPLIER: f64 = 1e-12;
+/// See [`InextensibilityLayer::attempt_pattern`].
+const PATTERN_SLACK: f64 = 1.1;
 
 /// Why a checked polish gave no answer.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -45,15 +47,19 @@ impl InextensibilityLayer {
         let p = &self.params.polish;
         // each adjustment restarts from the previous polish, which is nearer than x0
         let mut start = x0.to_vec();
+        let mut pattern: Option<ActivePattern> = None;
         for attempt in 0..p.attempts {
+            let Ok(ap) = self.attempt_pattern(&active, pattern.take()) else {
+                return Err(PolishFailure::NotConverged);
+            };
             let retried = if attempt > 0 {
-                self.newton_retry(xh, &start, &active, work)
+                self.newton_retry(xh, &start, &active, &ap, work)
             } else {
                 None
             };
             let polished = match retried {
                 Some(pol) => Ok(pol),
-                None => self.polish(xh, &start, active.clone(), work),
+                None => self.polish(xh, &start, active.clone(), ap, work),
             };
             let Ok(mut pol) = polished else {
                 return Err(PolishFailure::NotConverged);
@@ -83,12 +89,51 @@ impl InextensibilityLayer {
             active = pol.active.iter().copied().filter(|a| a.1 >= 0.0).collect();
             active.extend(violated.into_iter().map(|e| (e, 0.0)));
             start = pol.x;
+            pattern = Some(pol.pattern);
         }
         Err(PolishFailure::Rejected)
     }
 
+    /// The pattern of an attempt on `active`: the previous attempt's, `prev`, where it holds
+    /// every edge of the set (an adjustment that only drops edges), else one over the edges of
+    /// both (the edges an adjustment drops often return in the next: on the SNUG T-shirt under
+    /// the uniform stretch, four attempts on sets of 10 221–10 293 edges, one analysis instead
+    /// of four). A pattern of more than [`PATTERN_SLACK`] times the set's edges is not kept:
+    /// its factorizations would cost more than the analysis saves.
+    fn attempt_pattern(
+        &self,
+        active: &[(usize, f64)],
+        prev: Option<ActivePattern>,
+    ) -> crate::Result<ActivePattern> {
+        let Some(prev) = prev else {
+            return self.active_pattern(active);
+        };
+        let missing = active
+            .iter()
+            .filter(|a| prev.block_of[a.0] == usize::MAX)
+            .count();
+        if (prev.pattern_edges() + missing) as f64 > PATTERN_SLACK * active.len() as f64 {
+            return self.active_pattern(active);
+        }
+        if missing == 0 {
+            return Ok(prev);
+        }
+        let mut union: Vec<(usize, f64)> = (0..self.edges.len())
+            .filter(|&e| prev.block_of[e] != usize::MAX)
+            .map(|e| (e, 0.0))
+            .collect();
+        union.extend(
+            active
+                .iter()
+                .filter(|a| prev.block_of[a.0] == usize::MAX)
+                .map(|a| (a.0, 0.0)),
+        );
+        self.active_pattern(&union)
+    }
+
     /// A polish of an adjusted set by Newton steps from the previous attempt's point `x0`
-    /// and the multipliers of `active` ([`super::super::PolishParams::newton_retry_steps`]):
+    /// and the multipliers of `active`, on the pattern `ap`
+    /// ([`super::super::PolishParams::newton_retry_steps`]):
     /// the point once its KKT residuals meet the check's tolerances, or `None` where a step
     /// does not lower them or the steps run out (the augmented Lagrangian then runs).
     fn newton_retry(
@@ -96,13 +141,13 @@ impl InextensibilityLayer {
         xh: &[f64],
         x0: &[f64],
         active: &[(usize, f64)],
+        ap: &ActivePattern,
         work: &mut Work,
     ) -> Option<Polished> {
         if self.params.polish.newton_retry_steps == 0 {
             return None;
         }
-        let ap = self.active_pattern(active).ok()?;
-        self.newton_polish(xh, x0, active, ap, 1.0, work)
+        self.newton_polish(xh, x0, active, ap.clone(), 1.0, work)
     }
 
     /// Up to [`super::super::PolishParams::newton_retry_steps`] Newton steps on the KKT
@@ -178,5 +223,48 @@ impl InextensibilityLayer {
             .filter(|e| !in_set.contains(e))
             .filter(|&e| self.edge_vector(&pol.x, e).1 > self.lmax[e] * VIOLATION_SLACK)
             .collect()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::inextensible::InextensibleParams;
+    use std::sync::Arc;
+
+    fn sheet() -> InextensibilityLayer {
+        let (x, f) = crate::bench::grid_sheet(8, 7, 0.1);
+        InextensibilityLayer::from_rest_mesh(&x, &f, 1.0, InextensibleParams::default()).unwrap()
+    }
+
+    fn set(edges: impl IntoIterator<Item = usize>) -> Vec<(usize, f64)> {
+        edges.into_iter().map(|e| (e, 1.0)).collect()
+    }
+
+    fn edges_of(ap: &ActivePattern) -> Vec<usize> {
+        (0..ap.block_of.len())
+            .filter(|&e| ap.block_of[e] != usize::MAX)
+            .collect()
+    }
+
+    #[test]
+    fn an_attempt_keeps_the_previous_pattern_where_it_holds_the_set_or_nearly() {
+        let layer = sheet();
+        let first = layer.attempt_pattern(&set(0..60), None).unwrap();
+        assert_eq!(edges_of(&first), (0..60).collect::<Vec<_>>());
+        // edges dropped: the same analysis
+        let dropped = layer
+            .attempt_pattern(&set(0..57), Some(first.clone()))
+            .unwrap();
+        assert!(Arc::ptr_eq(&dropped.symbolic, &first.symbolic));
+        // edges dropped and others added: both, in one new pattern
+        let grown = layer
+            .attempt_pattern(&set((3..60).chain([70, 71])), Some(first.clone()))
+            .unwrap();
+        assert!(!Arc::ptr_eq(&grown.symbolic, &first.symbolic));
+        assert_eq!(edges_of(&grown), (0..60).chain([70, 71]).collect::<Vec<_>>());
+        // most of the pattern no longer in the set: the set's own pattern
+        let shrunk = layer.attempt_pattern(&set(0..30), Some(first)).unwrap();
+        assert_eq!(edges_of(&shrunk), (0..30).collect::<Vec<_>>());
     }
 }

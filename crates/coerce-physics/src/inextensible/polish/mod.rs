@@ -184,7 +184,8 @@ impl Stall {
 }
 
 impl InextensibilityLayer {
-    /// Polishes `x0` on the active set `active` (edge, initial multiplier).
+    /// Polishes `x0` on the active set `active` (edge, initial multiplier), on the pattern
+    /// `ap` (which holds every edge of the set).
     ///
     /// Each round minimizes `Φ` for the current multipliers ([`Self::minimize_al`]), then
     /// updates `λ_e ← λ_e + ρ c_e`. The multipliers converge linearly, at a rate of about
@@ -199,10 +200,10 @@ impl InextensibilityLayer {
         xh: &[f64],
         x0: &[f64],
         active: Vec<(usize, f64)>,
+        ap: ActivePattern,
         work: &mut Work,
     ) -> Result<Polished> {
         let p = &self.params.polish;
-        let ap = self.active_pattern(&active)?;
         let llt = self.factor_active(x0, &active, p.rho, &ap)?;
         work.polish_factorizations += 1;
         let mut st = AlState {
