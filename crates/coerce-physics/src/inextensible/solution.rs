@@ -104,12 +104,20 @@ pub struct InextensibleSolution<'a> {
 impl InextensibleSolution<'_> {
     fn factor(&self) -> Result<&Llt> {
         let l = self.layer;
-        let f = self.factor.get_or_init(|| match &self.deriv {
-            Derivative::Identity => unreachable!("identity needs no factorization"),
-            Derivative::Active { x, active, pattern } => {
-                l.factor_active(x, active, l.params.polish.rho_tangent, pattern)
-            }
-            Derivative::Interior(nt, _, _) => l.factor_reduced(nt),
+        let f = self.factor.get_or_init(|| {
+            let t = std::time::Instant::now();
+            let f = match &self.deriv {
+                Derivative::Identity => unreachable!("identity needs no factorization"),
+                Derivative::Active { x, active, pattern } => {
+                    l.factor_active(x, active, l.params.polish.rho_tangent, pattern)
+                }
+                Derivative::Interior(nt, _, _) => l.factor_reduced(nt),
+            };
+            tracing::debug!(
+                "backward factorization: {:.2} ms",
+                t.elapsed().as_secs_f64() * 1e3
+            );
+            f
         });
         f.as_ref()
             .map_err(|e| PhysicsError::Factorization(e.to_string()))

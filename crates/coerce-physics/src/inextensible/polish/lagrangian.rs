@@ -22,7 +22,18 @@ impl InextensibilityLayer {
     pub(crate) fn active_pattern(&self, active: &[(usize, f64)]) -> Result<ActivePattern> {
         let edges: Vec<usize> = active.iter().map(|a| a.0).collect();
         let threshold = self.params.polish.supernodal_threshold;
-        ActivePattern::new(self.n, &self.edges, &edges, threshold)
+        let t = std::time::Instant::now();
+        let ap = ActivePattern::new(self.n, &self.edges, &edges, threshold);
+        if let Ok(a) = &ap {
+            tracing::debug!(
+                "active pattern of {} edges: {:.2} ms, L {} nonzeros, {:.0} M flops",
+                edges.len(),
+                t.elapsed().as_secs_f64() * 1e3,
+                a.symbolic.l_nnz(),
+                a.symbolic.factor_flops() / 1e6
+            );
+        }
+        ap
     }
 
     /// Factors `P + Σ_A (w_e ∇²c_e + ρ ∇c_e∇c_eᵀ)` at `x`, with `w_e = max(λ_e + ρ c_e, 0)`

@@ -33,6 +33,7 @@ impl InextensibilityLayer {
         llt: &Llt,
         g: &[f64],
     ) -> Vec<f64> {
+        let t = std::time::Instant::now();
         let dirs = self.active_dirs(x, active);
         let dot = |a: &[f64], b: &[f64]| a.iter().zip(b).map(|(x, y)| x * y).sum::<f64>();
         let mut y = g.to_vec();
@@ -60,7 +61,8 @@ impl InextensibilityLayer {
             let done = cmax <= CONVERGED * ymax || since_best >= NO_PROGRESS_SOLVES;
             if done || solves >= self.params.polish.tangent_max_solves {
                 tracing::debug!(
-                    "tangent solve: {solves} solves, |Cy| {best_cmax:.1e} (|y| {ymax:.1e})"
+                    "tangent solve: {solves} solves, |Cy| {best_cmax:.1e} (|y| {ymax:.1e}), {:.2} ms",
+                    t.elapsed().as_secs_f64() * 1e3
                 );
                 return best;
             }
