@@ -13,7 +13,7 @@ use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::linalg::cholesky::llt::factor::LltRegularization;
 use faer::sparse::linalg::cholesky::{
     factorize_symbolic_cholesky, CholeskySymbolicParams, LltRef, SymbolicCholesky,
-    SymmetricOrdering,
+    SymbolicCholeskyRaw, SymmetricOrdering,
 };
 use faer::sparse::linalg::SupernodalThreshold;
 use faer::sparse::{SparseColMatRef, SymbolicSparseColMat, SymbolicSparseColMatRef};
@@ -24,9 +24,12 @@ use faer::{Conj, MatMut, Par, Side};
 #[derive(Debug)]
 pub struct SymbolicLlt {
     symbolic: SymbolicCholesky<usize>,
-    /// The lower triangle of `P A Pᵀ` (P the fill-reducing ordering), rows sorted per column;
-    /// checked once here rather than on every factorization.
-    lower: SymbolicSparseColMat<usize>,
+    /// The triangle of `P A Pᵀ` (P the fill-reducing ordering) that the numeric factorization
+    /// reads, rows sorted per column, checked once here rather than on every factorization:
+    /// the lower one for a supernodal factor, the upper one for a simplicial factor.
+    triangle: SymbolicSparseColMat<usize>,
+    /// Which triangle `triangle` is.
+    side: Side,
     /// Scratch sizes of one numeric factorization and of one single-column solve.
     factor_req: StackReq,
     solve_req: StackReq,
@@ -208,44 +211,31 @@ impl SymbolicLlt {
             let (a, bb) = if b.u_is_lo { (c, r) } else { (r, c) };
             cp[3 * b.u + a] + 3 - a + 3 * b.k + bb
         };
-        // the lower triangle, by columns: each column's diagonal block, then its blocks below
-        let (lo_ptr, by_lo) = group_blocks(&blocks, nv, |b| b.lo, |b| b.hi);
         let nnz = p.nnz();
-        let mut col_ptr = Vec::with_capacity(n + 1);
-        let mut row_idx = Vec::with_capacity(nnz);
-        let mut gather = Vec::with_capacity(nnz);
-        col_ptr.push(0);
-        for c in 0..nv {
-            let w = perm[c];
-            let below = &by_lo[lo_ptr[c]..lo_ptr[c + 1]];
-            for a in 0..3 {
-                for r in a..3 {
-                    row_idx.push(3 * c + r);
-                    gather.push(diag_of(w, a) + r - a);
-                }
-                for b in below {
-                    for r in 0..3 {
-                        row_idx.push(3 * b.hi + r);
-                        gather.push(index(b, r, a));
-                    }
-                }
-                col_ptr.push(row_idx.len());
-            }
-        }
-        // with the identity ordering faer's symbolic analysis reads its input as the upper
-        // triangle whatever the side (the numeric factorization takes the lower one): give it
-        // the transpose, by columns: each column's blocks above, then its diagonal block
+        // The upper triangle, by columns: each column's blocks above, then its diagonal block.
+        // faer's symbolic analysis with the identity ordering reads its input as the upper
+        // triangle whatever the side, and its simplicial factorization takes the upper one
+        // (given the lower, it would transpose it on every factorization).
         let (hi_ptr, by_hi) = group_blocks(&blocks, nv, |b| b.hi, |b| b.lo);
         let mut up_ptr = Vec::with_capacity(n + 1);
         let mut up_idx = Vec::with_capacity(nnz);
+        let mut up_gather = Vec::with_capacity(nnz);
         up_ptr.push(0);
         for h in 0..nv {
+            let w = perm[h];
             let above = &by_hi[hi_ptr[h]..hi_ptr[h + 1]];
             for a in 0..3 {
                 for b in above {
-                    up_idx.extend([3 * b.lo, 3 * b.lo + 1, 3 * b.lo + 2]);
+                    for r in 0..3 {
+                        up_idx.push(3 * b.lo + r);
+                        // upper entry (3 lo + r, 3 h + a) is lower entry (3 h + a, 3 lo + r)
+                        up_gather.push(index(b, a, r));
+                    }
                 }
-                up_idx.extend((0..=a).map(|r| 3 * h + r));
+                for r in 0..=a {
+                    up_idx.push(3 * h + r);
+                    up_gather.push(diag_of(w, r) + a - r);
+                }
                 up_ptr.push(up_idx.len());
             }
         }
@@ -264,13 +254,47 @@ impl SymbolicLlt {
             },
         )
         .map_err(|e| PhysicsError::Factorization(format!("symbolic analysis: {e:?}")))?;
-        let lower = SymbolicSparseColMat::new_checked(n, n, col_ptr, None, row_idx);
+        let (side, triangle, gather) = match symbolic.raw() {
+            SymbolicCholeskyRaw::Simplicial(_) => {
+                let upper = SymbolicSparseColMat::new_checked(n, n, up_ptr, None, up_idx);
+                (Side::Upper, upper, up_gather)
+            }
+            SymbolicCholeskyRaw::Supernodal(_) => {
+                // the lower triangle, by columns: each column's diagonal block, then its
+                // blocks below
+                let (lo_ptr, by_lo) = group_blocks(&blocks, nv, |b| b.lo, |b| b.hi);
+                let mut col_ptr = Vec::with_capacity(n + 1);
+                let mut row_idx = Vec::with_capacity(nnz);
+                let mut gather = Vec::with_capacity(nnz);
+                col_ptr.push(0);
+                for c in 0..nv {
+                    let w = perm[c];
+                    let below = &by_lo[lo_ptr[c]..lo_ptr[c + 1]];
+                    for a in 0..3 {
+                        for r in a..3 {
+                            row_idx.push(3 * c + r);
+                            gather.push(diag_of(w, a) + r - a);
+                        }
+                        for b in below {
+                            for r in 0..3 {
+                                row_idx.push(3 * b.hi + r);
+                                gather.push(index(b, r, a));
+                            }
+                        }
+                        col_ptr.push(row_idx.len());
+                    }
+                }
+                let lower = SymbolicSparseColMat::new_checked(n, n, col_ptr, None, row_idx);
+                (Side::Lower, lower, gather)
+            }
+        };
         let factor_req =
             symbolic.factorize_numeric_llt_scratch::<f64>(Par::Seq, Default::default());
         let solve_req = symbolic.solve_in_place_scratch::<f64>(1, Par::Seq);
         Ok(SymbolicLlt {
             symbolic,
-            lower,
+            side,
+            triangle,
             factor_req,
             solve_req,
             gather,
@@ -287,7 +311,6 @@ impl SymbolicLlt {
     /// of L (`c_j` the nonzeros of column `j`): the cost model that
     /// [`crate::quasistatic::LinearSolver::Auto`] weighs CG iterations against.
     pub fn factor_flops(&self) -> f64 {
-        use faer::sparse::linalg::cholesky::SymbolicCholeskyRaw;
         match self.symbolic.raw() {
             SymbolicCholeskyRaw::Simplicial(s) => s
                 .col_ptr()
@@ -334,7 +357,7 @@ impl SymbolicLlt {
             )));
         }
         let permuted: Vec<f64> = self.gather.iter().map(|&k| values[k]).collect();
-        let a = SparseColMatRef::new(self.lower.as_ref(), &permuted[..]);
+        let a = SparseColMatRef::new(self.triangle.as_ref(), &permuted[..]);
         // faer zeroes the values itself: only the length matters here (a pooled buffer
         // already as long is only truncated, not filled)
         llt.l_values.resize(self.symbolic.len_val(), 0.0);
@@ -343,7 +366,7 @@ impl SymbolicLlt {
             .factorize_numeric_llt(
                 &mut llt.l_values,
                 a,
-                Side::Lower,
+                self.side,
                 LltRegularization::default(),
                 Par::Seq,
                 MemStack::new(&mut buf),
@@ -372,19 +395,19 @@ mod tests {
     use super::*;
     use crate::linalg::Mat3;
 
-    /// The lower triangle's column pointers, rows and gather, and the upper triangle's column
-    /// pointers and rows.
-    type Permuted = (Vec<usize>, Vec<usize>, Vec<usize>, Vec<usize>, Vec<usize>);
+    /// A triangle's column pointers, rows and gather.
+    type Triangle = (Vec<usize>, Vec<usize>, Vec<usize>);
 
     /// The permuted lower and upper triangles built entry by entry: every scalar entry of A
     /// placed at its permuted position, then sorted.
-    fn entrywise_permuted(p: &BlockPattern, fwd: &[usize]) -> Permuted {
+    fn entrywise_permuted(p: &BlockPattern, fwd: &[usize]) -> (Triangle, Triangle) {
         let n = 3 * p.n_vertices();
         let mut inv = vec![0usize; n];
         for (k, &f) in fwd.iter().enumerate() {
             inv[f] = k;
         }
         let (cp, ri) = (p.col_ptr(), p.row_idx());
+        // (column, row, value index)
         let mut lower: Vec<(usize, usize, usize)> = Vec::new();
         for c in 0..n {
             for (k, &r) in ri.iter().enumerate().take(cp[c + 1]).skip(cp[c]) {
@@ -402,13 +425,11 @@ mod tests {
                 ptr[c + 1] += ptr[c];
             }
             let rows = e.iter().map(|x| x.1).collect::<Vec<_>>();
-            let third = e.iter().map(|x| x.2).collect::<Vec<_>>();
-            (ptr, rows, third)
+            let gather = e.iter().map(|x| x.2).collect::<Vec<_>>();
+            (ptr, rows, gather)
         };
         let upper = lower.iter().map(|&(c, r, k)| (r, c, k)).collect();
-        let (lp, lr, gather) = to_csc(lower);
-        let (up, ur, _) = to_csc(upper);
-        (lp, lr, gather, up, ur)
+        (to_csc(lower), to_csc(upper))
     }
 
     #[test]
@@ -421,16 +442,22 @@ mod tests {
         pairs.push([pairs[3][1], pairs[3][0]]);
         pairs.push([5, 5]);
         let p = BlockPattern::new(topo.n_vertices, &pairs);
-        for threshold in [0.0, 1.0] {
+        let mut sides = Vec::new();
+        for threshold in [0.0, 1e9] {
             let s = SymbolicLlt::with_supernodal_threshold(&p, threshold).unwrap();
-            let (lp, lr, gather, up, ur) = entrywise_permuted(&p, &s.fwd);
-            assert_eq!(s.lower.col_ptr(), &lp[..]);
-            assert_eq!(s.lower.row_idx(), &lr[..]);
-            assert_eq!(s.gather, gather);
-            // the upper triangle given to faer: the same factor structure
-            let n = lp.len() - 1;
+            sides.push(s.side);
+            let (lower, upper) = entrywise_permuted(&p, &s.fwd);
+            let (ptr, rows, gather) = match s.side {
+                Side::Lower => &lower,
+                Side::Upper => &upper,
+            };
+            assert_eq!(s.triangle.col_ptr(), &ptr[..]);
+            assert_eq!(s.triangle.row_idx(), &rows[..]);
+            assert_eq!(&s.gather, gather);
+            // the upper triangle given to faer's analysis: the same factor structure
+            let n = ptr.len() - 1;
             let reference = factorize_symbolic_cholesky(
-                SymbolicSparseColMatRef::new_checked(n, n, &up, None, &ur),
+                SymbolicSparseColMatRef::new_checked(n, n, &upper.0, None, &upper.1),
                 Side::Lower,
                 SymmetricOrdering::Identity,
                 CholeskySymbolicParams {
@@ -441,6 +468,8 @@ mod tests {
             .unwrap();
             assert_eq!(s.l_nnz(), reference.len_val());
         }
+        // a supernodal factor reads the lower triangle, a simplicial one the upper
+        assert!(matches!(sides[..], [Side::Lower, Side::Upper]), "{sides:?}");
         // the ordering is a permutation that keeps each vertex's unknowns together, in order
         let s = SymbolicLlt::new(&p).unwrap();
         for k in 0..s.fwd.len() / 3 {
@@ -457,12 +486,19 @@ mod tests {
     /// catch a gather or a transposition done wrong.
     #[test]
     fn solve_through_the_permuted_pattern_matches_the_matrix() {
+        // supernodal and simplicial
+        for threshold in [0.0, 1e9] {
+            solves_through_the_permuted_pattern(threshold);
+        }
+    }
+
+    fn solves_through_the_permuted_pattern(threshold: f64) {
         let (x, f) = crate::bench::grid_sheet(9, 7, 0.1);
         let topo = coerce_mesh::Topology::new(x.len() / 3, &f).unwrap();
         let mut pairs = topo.edges.clone();
         pairs.extend(topo.hinges.iter().map(|h| [h.cd[0], h.cd[1]]));
         let p = BlockPattern::new(topo.n_vertices, &pairs);
-        let s = SymbolicLlt::new(&p).unwrap();
+        let s = SymbolicLlt::with_supernodal_threshold(&p, threshold).unwrap();
         let mut v = vec![0.0; p.nnz()];
         let mut seed = 1u64;
         let mut rnd = || {

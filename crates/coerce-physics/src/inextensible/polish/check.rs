@@ -262,7 +262,10 @@ mod tests {
             .attempt_pattern(&set((3..60).chain([70, 71])), Some(first.clone()))
             .unwrap();
         assert!(!Arc::ptr_eq(&grown.symbolic, &first.symbolic));
-        assert_eq!(edges_of(&grown), (0..60).chain([70, 71]).collect::<Vec<_>>());
+        assert_eq!(
+            edges_of(&grown),
+            (0..60).chain([70, 71]).collect::<Vec<_>>()
+        );
         // most of the pattern no longer in the set: the set's own pattern
         let shrunk = layer.attempt_pattern(&set(0..30), Some(first)).unwrap();
         assert_eq!(edges_of(&shrunk), (0..30).collect::<Vec<_>>());
