@@ -141,32 +141,148 @@ struct PermutedBlock {
     u_is_lo: bool,
 }
 
-/// `blocks` grouped by `key` (in `0..n`), each group sorted by `within`: the start of each
-/// group (`n + 1` offsets) and the grouped blocks.
-fn group_blocks(
-    blocks: &[PermutedBlock],
-    n: usize,
-    key: impl Fn(&PermutedBlock) -> usize,
-    within: impl Fn(&PermutedBlock) -> usize,
-) -> (Vec<usize>, Vec<PermutedBlock>) {
-    let mut ptr = vec![0usize; n + 1];
-    for b in blocks {
-        ptr[key(b) + 1] += 1;
+/// A triangle of a sparse matrix: column pointers, rows (sorted per column), and for each
+/// entry its index in the values of the pattern it was permuted from.
+struct Triangle {
+    col_ptr: Vec<usize>,
+    row_idx: Vec<usize>,
+    gather: Vec<usize>,
+}
+
+impl Triangle {
+    fn with_capacity(n: usize, nnz: usize) -> Triangle {
+        let mut col_ptr = Vec::with_capacity(n + 1);
+        col_ptr.push(0);
+        Triangle {
+            col_ptr,
+            row_idx: Vec::with_capacity(nnz),
+            gather: Vec::with_capacity(nnz),
+        }
     }
-    for c in 0..n {
-        ptr[c + 1] += ptr[c];
+    fn push(&mut self, row: usize, index: usize) {
+        self.row_idx.push(row);
+        self.gather.push(index);
     }
-    let mut next = ptr.clone();
-    let mut out = blocks.to_vec();
-    for b in blocks {
-        let k = key(b);
-        out[next[k]] = *b;
-        next[k] += 1;
+    fn end_column(&mut self) {
+        self.col_ptr.push(self.row_idx.len());
     }
-    for c in 0..n {
-        out[ptr[c]..ptr[c + 1]].sort_unstable_by_key(&within);
+}
+
+/// `P A Pᵀ` of a [`BlockPattern`] for a vertex ordering, block by block. The ordering keeps
+/// each vertex's three unknowns together, so a block of A is a block of `P A Pᵀ`: the
+/// triangles are written out in order from the off-diagonal blocks (a ninth of the entries)
+/// grouped by column or by row.
+struct Permutation<'a> {
+    p: &'a BlockPattern,
+    /// `perm[k]`: the vertex at position `k`.
+    perm: &'a [usize],
+    blocks: Vec<PermutedBlock>,
+}
+
+impl<'a> Permutation<'a> {
+    fn new(p: &'a BlockPattern, perm: &'a [usize], perm_inv: &[usize]) -> Self {
+        let mut blocks = Vec::with_capacity(p.row_idx().len() / 9);
+        for u in 0..p.n_vertices() {
+            for (k, &v) in p.lower_neighbours(u).iter().enumerate() {
+                let (pu, pv) = (perm_inv[u], perm_inv[v as usize]);
+                blocks.push(PermutedBlock {
+                    lo: pu.min(pv),
+                    hi: pu.max(pv),
+                    u,
+                    k,
+                    u_is_lo: pu < pv,
+                });
+            }
+        }
+        Permutation { p, perm, blocks }
     }
-    (ptr, out)
+
+    /// The index in A's values of entry `(3 hi + r, 3 lo + c)` of block `b`: A stores entry
+    /// `(3v + b, 3u + a)` of `u`'s `k`-th lower neighbour `v` at
+    /// `col_ptr[3u + a] + 3 − a + 3k + b`.
+    fn index(&self, b: &PermutedBlock, r: usize, c: usize) -> usize {
+        let (a, bb) = if b.u_is_lo { (c, r) } else { (r, c) };
+        self.p.col_ptr()[3 * b.u + a] + 3 - a + 3 * b.k + bb
+    }
+
+    /// The index in A's values of entry `(3h + r, 3h + c)`, `r ≥ c`, of the diagonal block at
+    /// position `h` (A stores it at `col_ptr[3w + c] + r − c`, `w` the vertex there).
+    fn diagonal_index(&self, h: usize, r: usize, c: usize) -> usize {
+        self.p.col_ptr()[3 * self.perm[h] + c] + r - c
+    }
+
+    /// The blocks grouped by `key` (a vertex position), each group sorted by `within`: the
+    /// start of each group and the grouped blocks.
+    fn grouped(
+        &self,
+        key: impl Fn(&PermutedBlock) -> usize,
+        within: impl Fn(&PermutedBlock) -> usize,
+    ) -> (Vec<usize>, Vec<PermutedBlock>) {
+        let nv = self.perm.len();
+        let mut ptr = vec![0usize; nv + 1];
+        for b in &self.blocks {
+            ptr[key(b) + 1] += 1;
+        }
+        for c in 0..nv {
+            ptr[c + 1] += ptr[c];
+        }
+        let mut next = ptr.clone();
+        let mut out = self.blocks.clone();
+        for b in &self.blocks {
+            let k = key(b);
+            out[next[k]] = *b;
+            next[k] += 1;
+        }
+        for c in 0..nv {
+            out[ptr[c]..ptr[c + 1]].sort_unstable_by_key(&within);
+        }
+        (ptr, out)
+    }
+
+    /// The lower triangle, by columns: each column's diagonal block, then its blocks below.
+    fn lower(&self) -> Triangle {
+        let nv = self.perm.len();
+        let (ptr, by_lo) = self.grouped(|b| b.lo, |b| b.hi);
+        let mut t = Triangle::with_capacity(3 * nv, self.p.nnz());
+        for c in 0..nv {
+            let below = &by_lo[ptr[c]..ptr[c + 1]];
+            for a in 0..3 {
+                for r in a..3 {
+                    t.push(3 * c + r, self.diagonal_index(c, r, a));
+                }
+                for b in below {
+                    for r in 0..3 {
+                        t.push(3 * b.hi + r, self.index(b, r, a));
+                    }
+                }
+                t.end_column();
+            }
+        }
+        t
+    }
+
+    /// The upper triangle, by columns: each column's blocks above, then its diagonal block
+    /// (upper entry `(i, j)` is lower entry `(j, i)`).
+    fn upper(&self) -> Triangle {
+        let nv = self.perm.len();
+        let (ptr, by_hi) = self.grouped(|b| b.hi, |b| b.lo);
+        let mut t = Triangle::with_capacity(3 * nv, self.p.nnz());
+        for h in 0..nv {
+            let above = &by_hi[ptr[h]..ptr[h + 1]];
+            for a in 0..3 {
+                for b in above {
+                    for r in 0..3 {
+                        t.push(3 * b.lo + r, self.index(b, a, r));
+                    }
+                }
+                for r in 0..=a {
+                    t.push(3 * h + r, self.diagonal_index(h, a, r));
+                }
+                t.end_column();
+            }
+        }
+        t
+    }
 }
 
 impl SymbolicLlt {
@@ -188,62 +304,12 @@ impl SymbolicLlt {
         let nv = p.n_vertices();
         let n = 3 * nv;
         let (perm, perm_inv) = vertex_amd(p)?;
-        // The analysis works on the 3×3 blocks (a ninth of the entries), then writes the
-        // scalar pattern of P A Pᵀ in order: the ordering keeps each vertex's three unknowns
-        // together, so a block of A is a block of P A Pᵀ.
-        let mut blocks = Vec::with_capacity(p.row_idx().len() / 9);
-        for u in 0..nv {
-            for (k, &v) in p.lower_neighbours(u).iter().enumerate() {
-                let (pu, pv) = (perm_inv[u], perm_inv[v as usize]);
-                blocks.push(PermutedBlock {
-                    lo: pu.min(pv),
-                    hi: pu.max(pv),
-                    u,
-                    k,
-                    u_is_lo: pu < pv,
-                });
-            }
-        }
-        let (cp, diag_of) = (p.col_ptr(), |w: usize, a: usize| p.col_ptr()[3 * w + a]);
-        // the value index in A's pattern of entry (3 hi + r, 3 lo + c) of a block: A stores
-        // entry (3v + b, 3u + a) of u's k-th lower neighbour v at col_ptr[3u + a] + 3 − a + 3k + b
-        let index = |b: &PermutedBlock, r: usize, c: usize| {
-            let (a, bb) = if b.u_is_lo { (c, r) } else { (r, c) };
-            cp[3 * b.u + a] + 3 - a + 3 * b.k + bb
-        };
-        let nnz = p.nnz();
-        // The upper triangle, by columns: each column's blocks above, then its diagonal block.
+        let permuted = Permutation::new(p, &perm, &perm_inv);
         // faer's symbolic analysis with the identity ordering reads its input as the upper
         // triangle whatever the side, and its simplicial factorization takes the upper one
-        // (given the lower, it would transpose it on every factorization).
-        let (hi_ptr, by_hi) = group_blocks(&blocks, nv, |b| b.hi, |b| b.lo);
-        let mut up_ptr = Vec::with_capacity(n + 1);
-        let mut up_idx = Vec::with_capacity(nnz);
-        let mut up_gather = Vec::with_capacity(nnz);
-        up_ptr.push(0);
-        for h in 0..nv {
-            let w = perm[h];
-            let above = &by_hi[hi_ptr[h]..hi_ptr[h + 1]];
-            for a in 0..3 {
-                for b in above {
-                    for r in 0..3 {
-                        up_idx.push(3 * b.lo + r);
-                        // upper entry (3 lo + r, 3 h + a) is lower entry (3 h + a, 3 lo + r)
-                        up_gather.push(index(b, a, r));
-                    }
-                }
-                for r in 0..=a {
-                    up_idx.push(3 * h + r);
-                    up_gather.push(diag_of(w, r) + a - r);
-                }
-                up_ptr.push(up_idx.len());
-            }
-        }
-        let fwd: Vec<usize> = perm
-            .iter()
-            .flat_map(|&v| [3 * v, 3 * v + 1, 3 * v + 2])
-            .collect();
-        let sym = SymbolicSparseColMatRef::new_checked(n, n, &up_ptr, None, &up_idx);
+        // (given the lower, it would transpose it on every factorization)
+        let upper = permuted.upper();
+        let sym = SymbolicSparseColMatRef::new_checked(n, n, &upper.col_ptr, None, &upper.row_idx);
         let symbolic = factorize_symbolic_cholesky(
             sym,
             Side::Lower,
@@ -254,40 +320,16 @@ impl SymbolicLlt {
             },
         )
         .map_err(|e| PhysicsError::Factorization(format!("symbolic analysis: {e:?}")))?;
-        let (side, triangle, gather) = match symbolic.raw() {
-            SymbolicCholeskyRaw::Simplicial(_) => {
-                let upper = SymbolicSparseColMat::new_checked(n, n, up_ptr, None, up_idx);
-                (Side::Upper, upper, up_gather)
-            }
-            SymbolicCholeskyRaw::Supernodal(_) => {
-                // the lower triangle, by columns: each column's diagonal block, then its
-                // blocks below
-                let (lo_ptr, by_lo) = group_blocks(&blocks, nv, |b| b.lo, |b| b.hi);
-                let mut col_ptr = Vec::with_capacity(n + 1);
-                let mut row_idx = Vec::with_capacity(nnz);
-                let mut gather = Vec::with_capacity(nnz);
-                col_ptr.push(0);
-                for c in 0..nv {
-                    let w = perm[c];
-                    let below = &by_lo[lo_ptr[c]..lo_ptr[c + 1]];
-                    for a in 0..3 {
-                        for r in a..3 {
-                            row_idx.push(3 * c + r);
-                            gather.push(diag_of(w, a) + r - a);
-                        }
-                        for b in below {
-                            for r in 0..3 {
-                                row_idx.push(3 * b.hi + r);
-                                gather.push(index(b, r, a));
-                            }
-                        }
-                        col_ptr.push(row_idx.len());
-                    }
-                }
-                let lower = SymbolicSparseColMat::new_checked(n, n, col_ptr, None, row_idx);
-                (Side::Lower, lower, gather)
-            }
+        let (side, t) = match symbolic.raw() {
+            SymbolicCholeskyRaw::Simplicial(_) => (Side::Upper, upper),
+            SymbolicCholeskyRaw::Supernodal(_) => (Side::Lower, permuted.lower()),
         };
+        let triangle = SymbolicSparseColMat::new_checked(n, n, t.col_ptr, None, t.row_idx);
+        let gather = t.gather;
+        let fwd: Vec<usize> = perm
+            .iter()
+            .flat_map(|&v| [3 * v, 3 * v + 1, 3 * v + 2])
+            .collect();
         let factor_req =
             symbolic.factorize_numeric_llt_scratch::<f64>(Par::Seq, Default::default());
         let solve_req = symbolic.solve_in_place_scratch::<f64>(1, Par::Seq);
