@@ -11,7 +11,13 @@
 
 use super::super::layer::InextensibilityLayer;
 use super::super::polish::ActivePattern;
+use crate::linalg::edge_vector;
 use crate::Result;
+
+/// See [`InextensibilityLayer::clearly_short`]: a squared length below `(1 − SQUARED_BAND)`
+/// times the squared bound is below the bound whatever the round-off of the square root (a few
+/// ulps).
+const SQUARED_BAND: f64 = 1e-9;
 
 /// The first iterate, active set and pattern.
 pub(crate) struct Guess {
@@ -47,20 +53,39 @@ impl InextensibilityLayer {
         }
     }
 
+    /// For every edge, a squared length below which it is shorter than its bound whatever
+    /// the round-off of the square root: the Gauss–Seidel sweeps pass over such edges (most of
+    /// them) without one, and decide the others exactly as before.
+    pub(crate) fn clearly_short(&self) -> Vec<f64> {
+        self.lmax
+            .iter()
+            .map(|l| l * l * (1.0 - SQUARED_BAND))
+            .collect()
+    }
+
     /// `sweeps` sweeps of dual coordinate ascent over the edges from `xh` (see the module
     /// documentation): the positions and every edge's multiplier.
     pub(crate) fn dual_ascent(&self, xh: &[f64], sweeps: usize) -> (Vec<f64>, Vec<f64>) {
         let mut x = xh.to_vec();
         let mut lam = vec![0.0; self.edges.len()];
+        // most edges are short of their bound with no multiplier
+        let clearly_short = self.clearly_short();
+        let w: Vec<f64> = self.k.iter().map(|k| 1.0 / k).collect();
         for _ in 0..sweeps {
             for (e, &[i, j]) in self.edges.iter().enumerate() {
+                if lam[e] == 0.0 {
+                    let d = edge_vector(&x, i, j);
+                    if d[0] * d[0] + d[1] * d[1] + d[2] * d[2] <= clearly_short[e] {
+                        continue;
+                    }
+                }
                 let (d, l) = self.edge_vector(&x, e);
                 let c = l - self.lmax[e];
                 // (a zero-length edge has no direction to pull along)
                 if (c <= 0.0 && lam[e] == 0.0) || !(l > 0.0) {
                     continue;
                 }
-                let (wi, wj) = (1.0 / self.k[i], 1.0 / self.k[j]);
+                let (wi, wj) = (w[i], w[j]);
                 let delta = (c / (wi + wj)).max(-lam[e]);
                 lam[e] += delta;
                 let f = delta / l;
@@ -103,5 +128,61 @@ impl InextensibilityLayer {
     pub(crate) fn grow_pattern(&self, in_pattern: &mut [bool], x: &[f64], violated: &[usize]) {
         let margin = self.params.active_set.pattern_margin;
         self.grow_working_set(in_pattern, x, violated, margin);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::bench::{grid_sheet, smooth_displacement};
+    use crate::inextensible::InextensibleParams;
+
+    /// The sweeps without passing over clearly short edges: every edge's length by its square
+    /// root.
+    fn plain_dual_ascent(l: &InextensibilityLayer, xh: &[f64], sweeps: usize) -> Vec<f64> {
+        let mut x = xh.to_vec();
+        let mut lam = vec![0.0; l.edges.len()];
+        for _ in 0..sweeps {
+            for (e, &[i, j]) in l.edges.iter().enumerate() {
+                let (d, len) = l.edge_vector(&x, e);
+                let c = len - l.lmax[e];
+                if (c <= 0.0 && lam[e] == 0.0) || !(len > 0.0) {
+                    continue;
+                }
+                let (wi, wj) = (1.0 / l.k[i], 1.0 / l.k[j]);
+                let delta = (c / (wi + wj)).max(-lam[e]);
+                lam[e] += delta;
+                let f = delta / len;
+                for a in 0..3 {
+                    x[3 * i + a] -= wi * f * d[a];
+                    x[3 * j + a] += wj * f * d[a];
+                }
+            }
+        }
+        x.extend(lam);
+        x
+    }
+
+    #[test]
+    fn passing_over_clearly_short_edges_changes_no_bit_of_the_dual_ascent() {
+        let (x0, f) = grid_sheet(14, 12, 0.1);
+        let layer =
+            InextensibilityLayer::from_rest_mesh(&x0, &f, 1.0, InextensibleParams::default())
+                .unwrap();
+        for (amp, seed) in [(0.3, 1), (0.6, 2)] {
+            let (xh, _) = layer.scale(&smooth_displacement(&x0, 1.4, amp, seed));
+            let (x, lam) = layer.dual_ascent(&xh, 50);
+            let plain = plain_dual_ascent(&layer, &xh, 50);
+            let (px, plam) = plain.split_at(x.len());
+            assert!(
+                lam.iter().filter(|&&l| l > 0.0).count() > 10,
+                "edges pulled"
+            );
+            assert!(x.iter().zip(px).all(|(a, b)| a.to_bits() == b.to_bits()));
+            assert!(lam
+                .iter()
+                .zip(plam)
+                .all(|(a, b)| a.to_bits() == b.to_bits()));
+        }
     }
 }
