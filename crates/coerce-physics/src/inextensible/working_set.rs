@@ -25,7 +25,6 @@ use super::forward::Core;
 use super::ipm::{IpmState, Work};
 use super::layer::InextensibilityLayer;
 use super::solution::Derivative;
-use crate::linalg::edge_vector;
 use crate::Result;
 use std::time::Instant;
 
@@ -227,17 +226,14 @@ impl InextensibilityLayer {
     /// projection, used to guess its active set.
     pub(crate) fn strain_limited(&self, xh: &[f64], sweeps: usize) -> Vec<f64> {
         let mut x = xh.to_vec();
-        let clearly_short = self.clearly_short();
-        let w: Vec<f64> = self.k.iter().map(|k| 1.0 / k).collect();
+        let sw = self.sweeper();
         for _ in 0..sweeps {
             for (e, &[i, j]) in self.edges.iter().enumerate() {
-                let d = edge_vector(&x, i, j);
-                if d[0] * d[0] + d[1] * d[1] + d[2] * d[2] <= clearly_short[e] {
+                let Some((d, l)) = sw.unless_clearly_short(self, &x, e) else {
                     continue;
-                }
-                let (d, l) = self.edge_vector(&x, e);
+                };
                 if l > self.lmax[e] {
-                    let (wi, wj) = (w[i], w[j]);
+                    let (wi, wj) = (sw.w[i], sw.w[j]);
                     let f = (l - self.lmax[e]) / (l * (wi + wj));
                     for a in 0..3 {
                         x[3 * i + a] -= wi * f * d[a];

@@ -14,10 +14,36 @@ use super::super::polish::ActivePattern;
 use crate::linalg::edge_vector;
 use crate::Result;
 
-/// See [`InextensibilityLayer::clearly_short`]: a squared length below `(1 − SQUARED_BAND)`
-/// times the squared bound is below the bound whatever the round-off of the square root (a few
-/// ulps).
+/// See [`Sweeper`]: a squared length below `(1 − SQUARED_BAND)` times the squared bound is
+/// below the bound whatever the round-off of the square root (a few ulps).
 const SQUARED_BAND: f64 = 1e-9;
+
+/// What the Gauss–Seidel sweeps (the dual ascent, the working set's strain limiting) read,
+/// computed once per call: the inverse masses, and for every edge a squared length below which
+/// it is shorter than its bound whatever the round-off of the square root. Most edges are such
+/// in most sweeps; they are passed over without a square root, and the others are decided
+/// exactly as before.
+pub(crate) struct Sweeper {
+    /// `1 / k_i` per vertex (scaled units).
+    pub w: Vec<f64>,
+    clearly_short: Vec<f64>,
+}
+
+impl Sweeper {
+    /// Edge `e`'s vector and length at `x` (as [`InextensibilityLayer::edge_vector`], the same
+    /// bits), or `None` where it is clearly shorter than its bound.
+    pub fn unless_clearly_short(
+        &self,
+        layer: &InextensibilityLayer,
+        x: &[f64],
+        e: usize,
+    ) -> Option<([f64; 3], f64)> {
+        let [i, j] = layer.edges[e];
+        let d = edge_vector(x, i, j);
+        let l2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+        (l2 > self.clearly_short[e]).then(|| (d, l2.sqrt()))
+    }
+}
 
 /// The first iterate, active set and pattern.
 pub(crate) struct Guess {
@@ -53,14 +79,16 @@ impl InextensibilityLayer {
         }
     }
 
-    /// For every edge, a squared length below which it is shorter than its bound whatever
-    /// the round-off of the square root: the Gauss–Seidel sweeps pass over such edges (most of
-    /// them) without one, and decide the others exactly as before.
-    pub(crate) fn clearly_short(&self) -> Vec<f64> {
-        self.lmax
-            .iter()
-            .map(|l| l * l * (1.0 - SQUARED_BAND))
-            .collect()
+    /// The [`Sweeper`] of this layer.
+    pub(crate) fn sweeper(&self) -> Sweeper {
+        Sweeper {
+            w: self.k.iter().map(|k| 1.0 / k).collect(),
+            clearly_short: self
+                .lmax
+                .iter()
+                .map(|l| l * l * (1.0 - SQUARED_BAND))
+                .collect(),
+        }
     }
 
     /// `sweeps` sweeps of dual coordinate ascent over the edges from `xh` (see the module
@@ -68,24 +96,24 @@ impl InextensibilityLayer {
     pub(crate) fn dual_ascent(&self, xh: &[f64], sweeps: usize) -> (Vec<f64>, Vec<f64>) {
         let mut x = xh.to_vec();
         let mut lam = vec![0.0; self.edges.len()];
-        // most edges are short of their bound with no multiplier
-        let clearly_short = self.clearly_short();
-        let w: Vec<f64> = self.k.iter().map(|k| 1.0 / k).collect();
+        let sw = self.sweeper();
         for _ in 0..sweeps {
             for (e, &[i, j]) in self.edges.iter().enumerate() {
-                if lam[e] == 0.0 {
-                    let d = edge_vector(&x, i, j);
-                    if d[0] * d[0] + d[1] * d[1] + d[2] * d[2] <= clearly_short[e] {
-                        continue;
+                // an edge with a multiplier may have to let go, whatever its length
+                let (d, l) = if lam[e] == 0.0 {
+                    match sw.unless_clearly_short(self, &x, e) {
+                        Some(dl) => dl,
+                        None => continue,
                     }
-                }
-                let (d, l) = self.edge_vector(&x, e);
+                } else {
+                    self.edge_vector(&x, e)
+                };
                 let c = l - self.lmax[e];
                 // (a zero-length edge has no direction to pull along)
                 if (c <= 0.0 && lam[e] == 0.0) || !(l > 0.0) {
                     continue;
                 }
-                let (wi, wj) = (w[i], w[j]);
+                let (wi, wj) = (sw.w[i], sw.w[j]);
                 let delta = (c / (wi + wj)).max(-lam[e]);
                 lam[e] += delta;
                 let f = delta / l;

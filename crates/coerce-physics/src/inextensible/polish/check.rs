@@ -108,26 +108,22 @@ impl InextensibilityLayer {
         let Some(prev) = prev else {
             return self.active_pattern(active);
         };
-        let missing = active
+        let missing: Vec<(usize, f64)> = active
             .iter()
             .filter(|a| prev.block_of[a.0] == usize::MAX)
-            .count();
-        if (prev.pattern_edges() + missing) as f64 > PATTERN_SLACK * active.len() as f64 {
+            .map(|a| (a.0, 0.0))
+            .collect();
+        if (prev.pattern_edges() + missing.len()) as f64 > PATTERN_SLACK * active.len() as f64 {
             return self.active_pattern(active);
         }
-        if missing == 0 {
+        if missing.is_empty() {
             return Ok(prev);
         }
         let mut union: Vec<(usize, f64)> = (0..self.edges.len())
             .filter(|&e| prev.block_of[e] != usize::MAX)
             .map(|e| (e, 0.0))
             .collect();
-        union.extend(
-            active
-                .iter()
-                .filter(|a| prev.block_of[a.0] == usize::MAX)
-                .map(|a| (a.0, 0.0)),
-        );
+        union.extend(missing);
         self.active_pattern(&union)
     }
 

@@ -44,6 +44,7 @@ impl InextensibilityLayer {
         let mut rr = dot(&r, &r);
         let (mut best, mut best_cmax, mut since_best) = (y.clone(), f64::INFINITY, 0);
         let mut solves = 1;
+        let mut w = vec![0.0; g.len()];
         loop {
             let cmax = max_abs(&r);
             let ymax = max_abs(&y).max(1e-300);
@@ -67,7 +68,7 @@ impl InextensibilityLayer {
                 return best;
             }
             // w = K⁻¹ Cᵀ p, S p = C w
-            let mut w = vec![0.0; g.len()];
+            w.fill(0.0);
             self.add_ct(active, &dirs, &p, 1.0, &mut w);
             ap.symbolic.solve_in_place(llt, &mut w);
             solves += 1;
