@@ -19,7 +19,9 @@ pub enum SolverStatus {
     /// (inextensibility layer; the usual case).
     Polished,
     /// The polish could not certify the KKT conditions (a degenerate active set); the
-    /// interior point's solution at its tightest tolerance is returned, and the backward pass
+    /// interior point's solution is returned once its relative gap meets
+    /// [`crate::inextensible::IpmParams::answer_gap`] (at the latest at its tightest
+    /// tolerance), and the backward pass
     /// differentiates its reduced Newton matrix (inextensibility layer).
     InteriorPointOnly,
     /// The iteration budget was used up and the last iterate returned, as the settings asked

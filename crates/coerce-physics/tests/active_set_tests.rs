@@ -230,8 +230,8 @@ fn an_answer_without_polish_has_the_interior_points_derivative_from_its_last_fac
     let rel = (sol.stats.objective - c.objective) / c.objective;
     assert!(rel.abs() <= 1e-8, "objective {rel:e} off Clarabel's");
     // the derivative against central differences, as good as the interior point's at the
-    // answer: 2.3e-2 here, 2.1e-2 with M factored at the answer (at a degenerate active set
-    // the projection is barely differentiable, and the differences straddle its kinks)
+    // answer: 2.7e-2 here (2.3e-2 at the tightest tolerance, 2.1e-2 there with M factored at
+    // the answer; at a degenerate active set the projection is barely differentiable)
     let (v, jv, jerr) = jvp_against_differences(&layer, &rh, &sol, 5);
     // and the VJP is its adjoint: gᵀ (J v) = (Jᵀ g)ᵀ v
     let g = random_vec(rh.len(), 6);
@@ -244,6 +244,29 @@ fn an_answer_without_polish_has_the_interior_points_derivative_from_its_last_fac
     );
     assert!(jerr <= 5e-2, "JVP {jerr:e} off central differences");
     assert!((lhs - rhs).abs() <= 1e-9 * lhs.abs(), "{lhs} vs {rhs}");
+}
+
+#[test]
+fn an_answer_without_polish_stops_once_its_gap_bounds_the_objective_to_the_answer_gap() {
+    // the uniform stretch of the 20 × 19 sheet: no polish certifies its degenerate set. With
+    // the default answer gap (1e-9) the interior point stops where sᵀz / f(x) ≤ 1e-9; with
+    // none (0) it runs to its tightest tolerance. Both are feasible, the looser one's
+    // objective is within its bound of the tighter one's, and it needs fewer iterations.
+    let (x, layer) = sheet(20, InextensibleParams::default().with_working_set(false));
+    let mut tight = InextensibleParams::default().with_working_set(false);
+    tight.ipm.answer_gap = 0.0;
+    let (_, tight) = sheet(20, tight);
+    let rh = uniform_stretch(&x, 1.15, 0.05, 0.55, 7);
+    let (a, b) = (layer.forward(&rh).unwrap(), tight.forward(&rh).unwrap());
+    println!("{:?}\n{:?}", a.stats, b.stats);
+    assert_eq!(a.stats.status, SolverStatus::InteriorPointOnly);
+    assert_eq!(b.stats.status, SolverStatus::InteriorPointOnly);
+    assert!(a.stats.iterations < b.stats.iterations, "{:?}", a.stats);
+    assert!(a.stats.max_violation <= 1e-12 && b.stats.max_violation <= 1e-12);
+    let rel = (a.stats.objective - b.stats.objective) / b.stats.objective;
+    println!("objective {rel:.2e} above the tightest interior point's");
+    assert!((-1e-12..=1e-9).contains(&rel), "{rel:e}");
+    assert!(a.stats.dual_residual <= 1e-9, "{:?}", a.stats);
 }
 
 #[test]

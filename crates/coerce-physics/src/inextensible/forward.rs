@@ -124,6 +124,15 @@ impl InextensibilityLayer {
         })
     }
 
+    /// `sᵀz / f(x)`: a bound on the interior point's relative distance to the optimal
+    /// objective (the primal residual being at round-off).
+    pub(crate) fn relative_gap(&self, xh: &[f64], st: &IpmState) -> f64 {
+        let f: f64 = (0..3 * self.n)
+            .map(|k| 0.5 * self.k[k / 3] * (st.x[k] - xh[k]).powi(2))
+            .sum();
+        st.gap * self.edges.len() as f64 / f.max(f64::MIN_POSITIVE)
+    }
+
     /// The solution of a feasible input: r* = r̂.
     fn identity(&self, r_hat: &[f64], violation: f64, t0: Instant) -> InextensibleSolution<'_> {
         let stats = InextensibleStats {
@@ -169,7 +178,8 @@ impl InextensibilityLayer {
     }
 
     /// Interior point to a moderate tolerance, then the active-set polish; if the polish cannot
-    /// certify the KKT conditions, the interior point resumes tighter
+    /// certify the KKT conditions, the interior point is the answer once its relative gap is
+    /// at most [`super::IpmParams::answer_gap`], and otherwise resumes tighter
     /// ([`super::IpmParams::tightening`]) and retries, down to
     /// [`super::IpmParams::tightest_tolerance`], whose interior point is then the answer.
     /// After a polish that did not converge (a degenerate active set), the polish is tried
@@ -233,7 +243,11 @@ impl InextensibilityLayer {
                 }
                 failed = Some(edges);
             }
-            if tightest {
+            let gap = self.relative_gap(xh, &st);
+            if tightest || gap <= p.answer_gap {
+                tracing::debug!(
+                    "interior-point answer at tolerance {tol:.0e}: relative gap {gap:.2e}"
+                );
                 return Ok(Core::interior(st));
             }
             tol *= p.tightening;

@@ -115,6 +115,16 @@ pub struct IpmParams {
     pub tightest_tolerance: f64,
     /// Factor applied to both tolerances at each resumption. Default 1e-2.
     pub tightening: f64,
+    /// Where no polish certifies the answer, the interior point's iterate is the answer as
+    /// soon as its bound on the objective's relative distance to the optimum,
+    /// `sᵀz / f(x)` (primal residual at round-off, so `x` is feasible), is at most this:
+    /// it resumes to tighter tolerances only while the bound is above it. Default 1e-9, ten
+    /// times Clarabel's default relative gap (which Clarabel measures against an objective
+    /// without the constant `½ r̂ᵀ P r̂`, so several orders looser in `f`). On the uniform
+    /// stretches of the benchmark, whose degenerate active sets no polish certifies, the
+    /// bound is 2–4e-8 at 1e-8 and 1–7e-10 at 1e-10: two interior-point iterations and a
+    /// failing polish fewer. 0 runs it to the tightest tolerance.
+    pub answer_gap: f64,
     /// The dual residual may be this many times the primal tolerance at convergence (the
     /// polish restores stationarity exactly). Default 1e3.
     pub dual_tolerance_ratio: f64,
@@ -294,6 +304,7 @@ impl Default for IpmParams {
             max_iterations: 80,
             tightest_tolerance: 1e-12,
             tightening: 1e-2,
+            answer_gap: 1e-9,
             dual_tolerance_ratio: 1e3,
             floor_merit: 1e-5,
             merit_growth: 100.0,
@@ -392,6 +403,7 @@ impl IpmParams {
         ] {
             positive(name, v)?;
         }
+        nonnegative("ipm.answer_gap", self.answer_gap)?;
         at_least_one("ipm.max_iterations", self.max_iterations)
     }
 }

@@ -173,8 +173,8 @@ impl InextensibilityLayer {
                 pattern: pattern.renumbered(ws, self.edges.len()),
             },
             // The polish did not pass its check (a degenerate active set, on which it can
-            // cycle), so the working set's interior point, at its tightest tolerance, is the
-            // answer. Every omitted edge is strictly feasible there: its constraint is
+            // cycle), so the working set's interior point is the answer. Every omitted
+            // edge is strictly feasible there: its constraint is
             // inactive, with a zero multiplier, so solving again on every edge would repeat
             // the same interior point and the same failing polish, at about 20× the cost.
             // (a factorization of the working set's M is not one of this layer's)
