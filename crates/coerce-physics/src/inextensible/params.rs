@@ -197,10 +197,12 @@ pub struct PolishParams {
     pub ambiguity_ratio: f64,
     /// Above the tightest tolerance, the polish is skipped (the interior point goes on
     /// tighter) while the ambiguous edges are more than this fraction of the active ones: the
-    /// active set is not identified, and the polish fails. On the benchmark's families at the first
-    /// tolerance: 0.2–0.4 % where it certifies (strong stretches, the SNUG T-shirt stretched
-    /// by 50 %), 1.6 % on the SNUG T-shirt under the uniform stretch (certified after four
-    /// attempts), 6–9 % on the uniform shirt and grid (never certified). Default 0.03.
+    /// active set is not identified, and the polish fails or costs more than the interior
+    /// point's next iterations. On the benchmark's families at the first tolerance: 0.2–0.9 %
+    /// where it certifies at once (network outputs, strong stretches, the SNUG T-shirt
+    /// stretched by 50 %), 1.6 % on the SNUG T-shirt under the uniform stretch (certified
+    /// there after four attempts and 26 factorizations; at the next tolerance 0.2 %, two
+    /// attempts and 13), 6–9 % on the uniform shirt and grid (never certified). Default 0.01.
     pub max_ambiguous_fraction: f64,
     /// Passes of the non-negative multiplier refit (each fixes the negative multipliers at
     /// zero and fits the others again). Default 6.
@@ -333,7 +335,7 @@ impl Default for PolishParams {
             newton_finish_below: 1e-6,
             refit_below: 1e-5,
             ambiguity_ratio: 10.0,
-            max_ambiguous_fraction: 0.03,
+            max_ambiguous_fraction: 0.01,
             refit_passes: 6,
             cgls_max_iterations: 500,
             cgls_stall: 100,
