@@ -179,7 +179,8 @@ impl InextensibilityLayer {
 
     /// Interior point to a moderate tolerance, then the active-set polish; if the polish cannot
     /// certify the KKT conditions, the interior point is the answer once its relative gap is
-    /// at most [`super::IpmParams::answer_gap`], and otherwise resumes tighter
+    /// at most [`super::IpmParams::answer_gap`] where no polish was tried yet (an active set
+    /// the interior point has not identified), and otherwise resumes tighter
     /// ([`super::IpmParams::tightening`]) and retries, down to
     /// [`super::IpmParams::tightest_tolerance`], whose interior point is then the answer.
     /// After a polish that did not converge (a degenerate active set), the polish is tried
@@ -243,8 +244,11 @@ impl InextensibilityLayer {
                 }
                 failed = Some(edges);
             }
+            // An answer whose active set no polish has been tried on (not identified yet)
+            // stops at the answer gap; after a polish that failed, a tighter interior point
+            // can still certify (the 4× grid stretched by 60 %, at 1e-12).
             let gap = self.relative_gap(xh, &st);
-            if tightest || gap <= p.answer_gap {
+            if tightest || (failed.is_none() && gap <= p.answer_gap) {
                 tracing::debug!(
                     "interior-point answer at tolerance {tol:.0e}: relative gap {gap:.2e}"
                 );

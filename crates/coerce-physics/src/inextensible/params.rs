@@ -115,10 +115,13 @@ pub struct IpmParams {
     pub tightest_tolerance: f64,
     /// Factor applied to both tolerances at each resumption. Default 1e-2.
     pub tightening: f64,
-    /// Where no polish certifies the answer, the interior point's iterate is the answer as
-    /// soon as its bound on the objective's relative distance to the optimum,
-    /// `sᵀz / f(x)` (primal residual at round-off, so `x` is feasible), is at most this:
-    /// it resumes to tighter tolerances only while the bound is above it. Default 1e-9, ten
+    /// Where no polish has been tried (the active set not identified,
+    /// [`PolishParams::max_ambiguous_fraction`]), the interior point's iterate is the answer
+    /// as soon as its bound on the objective's relative distance to the optimum, `sᵀz / f(x)`
+    /// (primal residual at round-off, so `x` is feasible), is at most this: it resumes to
+    /// tighter tolerances only while the bound is above it. After a polish that failed it
+    /// goes on to [`IpmParams::tightest_tolerance`], where a polish can still certify (the
+    /// 4× grid stretched by 60 %). Default 1e-9, ten
     /// times Clarabel's default relative gap (which Clarabel measures against an objective
     /// without the constant `½ r̂ᵀ P r̂`, so several orders looser in `f`). On the uniform
     /// stretches of the benchmark, whose degenerate active sets no polish certifies, the
