@@ -34,6 +34,7 @@ impl Core {
                 x: p.x,
                 active: p.active,
                 pattern: p.pattern,
+                kept: p.kept,
             },
             polish: Some((work.polish_rounds, kkt)),
             st,

@@ -3,7 +3,7 @@
 
 use super::cone::Nt;
 use super::layer::InextensibilityLayer;
-use super::polish::ActivePattern;
+use super::polish::{ActivePattern, KeptFactor};
 use crate::error::check_input;
 use crate::linalg::Llt;
 use crate::{PhysicsError, Result, SolverStatus};
@@ -27,7 +27,8 @@ pub struct InextensibleStats {
     pub solves: usize,
     /// Factorizations on the pattern of the active edges (or of the edges near their bound):
     /// the polish's (on the `paper` shirt about 25× cheaper than one of `M`) and the
-    /// active-set Newton method's; the backward pass adds one more.
+    /// active-set Newton method's; the backward pass adds one more, or none where it solves
+    /// with the polish's last Newton factorization.
     pub polish_factorizations: usize,
     /// Solves with those.
     pub polish_solves: usize,
@@ -77,11 +78,13 @@ impl InextensibleStats {
 pub(crate) enum Derivative {
     /// Input already feasible: r* = r̂, the Jacobian is the identity.
     Identity,
-    /// Polished solution: exact derivative on the active set (scaled x and multipliers).
+    /// Polished solution: exact derivative on the active set (scaled x and multipliers), with
+    /// the polish's last Newton factorization where it kept one.
     Active {
         x: Vec<f64>,
         active: Vec<(usize, f64)>,
         pattern: ActivePattern,
+        kept: Option<Arc<KeptFactor>>,
     },
     /// Interior-point solution only: the reduced Newton matrix `M` at the final iterate, the
     /// duals `z_e₀` (scaled multipliers), and the factorization of `M` of the interior point's
@@ -108,9 +111,9 @@ impl InextensibleSolution<'_> {
             let t = std::time::Instant::now();
             let f = match &self.deriv {
                 Derivative::Identity => unreachable!("identity needs no factorization"),
-                Derivative::Active { x, active, pattern } => {
-                    l.factor_active(x, active, l.params.polish.rho_tangent, pattern)
-                }
+                Derivative::Active {
+                    x, active, pattern, ..
+                } => l.factor_active(x, active, l.params.polish.rho_tangent, pattern),
                 Derivative::Interior(nt, _, _) => l.factor_reduced(nt),
             };
             tracing::debug!(
@@ -129,9 +132,21 @@ impl InextensibleSolution<'_> {
         let l = self.layer;
         match &self.deriv {
             Derivative::Identity => unreachable!(),
-            Derivative::Active { x, active, pattern } => {
-                Ok(l.tangent_solve(x, active, pattern, self.factor()?, v))
+            Derivative::Active {
+                active,
+                pattern,
+                kept: Some(k),
+                ..
+            } => {
+                tracing::debug!(
+                    "backward on the polish's last Newton factorization, a step of {:.1e} away",
+                    k.step
+                );
+                Ok(l.tangent_solve(&k.x, active, pattern, &k.llt, v))
             }
+            Derivative::Active {
+                x, active, pattern, ..
+            } => Ok(l.tangent_solve(x, active, pattern, self.factor()?, v)),
             Derivative::Interior(_, _, kept) => {
                 let f = match kept {
                     Some(f) => f,
@@ -204,5 +219,71 @@ impl InextensibleSolution<'_> {
             .map(|(k, v)| v * l.k[k / 3])
             .collect();
         self.apply_k(&y)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::bench::{grid_sheet, random_vec, uniform_stretch};
+    use crate::inextensible::InextensibleParams;
+
+    fn rel(a: &[f64], b: &[f64]) -> f64 {
+        let d: f64 = a.iter().zip(b).map(|(x, y)| (x - y).powi(2)).sum();
+        let n: f64 = b.iter().map(|y| y * y).sum();
+        (d / n).sqrt()
+    }
+
+    #[test]
+    fn the_polishs_last_newton_factorization_gives_the_derivative_of_a_fresh_one() {
+        // a 24 × 23 sheet under a uniform stretch by 1.1: its polish ends on Newton steps and
+        // keeps the last factorization, one step (9.4e-11 long) from the polished point
+        let (x, f) = grid_sheet(24, 23, 0.55 / 23.0);
+        let layer =
+            InextensibilityLayer::from_rest_mesh(&x, &f, 1.0, InextensibleParams::default())
+                .unwrap();
+        let rh = uniform_stretch(&x, 1.1, 0.05, 0.55, 3);
+        let sol = layer.forward(&rh).unwrap();
+        assert_eq!(sol.stats.status, SolverStatus::Polished);
+        let Derivative::Active {
+            x: xa,
+            active,
+            pattern,
+            kept: Some(k),
+        } = &sol.deriv
+        else {
+            panic!("no kept factorization: {:?}", sol.stats);
+        };
+        // the same solution differentiated with K factored at the polished point
+        let fresh = InextensibleSolution {
+            layer: &layer,
+            r_star: sol.r_star.clone(),
+            stats: sol.stats.clone(),
+            deriv: Derivative::Active {
+                x: xa.clone(),
+                active: active.clone(),
+                pattern: pattern.clone(),
+                kept: None,
+            },
+            factor: OnceLock::new(),
+        };
+        let g = random_vec(rh.len(), 5);
+        let dg = rel(&sol.vjp(&g).unwrap(), &fresh.vjp(&g).unwrap());
+        // and against central differences
+        let v = random_vec(rh.len(), 6);
+        let jv = sol.jvp(&v).unwrap();
+        let h = 1e-6 * 0.55 / 23.0;
+        let at = |s: f64| -> Vec<f64> {
+            let p: Vec<f64> = rh.iter().zip(&v).map(|(a, d)| a + s * h * d).collect();
+            layer.forward(&p).unwrap().r_star
+        };
+        let (p, m) = (at(1.0), at(-1.0));
+        let fd: Vec<f64> = p.iter().zip(&m).map(|(a, b)| (a - b) / (2.0 * h)).collect();
+        let derr = rel(&jv, &fd);
+        let ferr = rel(&fresh.jvp(&v).unwrap(), &fd);
+        println!("VJP {dg:.1e} from a fresh factorization's; JVP {derr:.1e} from differences (fresh {ferr:.1e}), kept one step of {:.1e} away", k.step);
+        assert!(k.step <= 5e-9, "{}", k.step);
+        assert!(dg <= 1e-7, "{dg:e}");
+        assert!(derr <= 1e-5, "{derr:e}");
     }
 }

@@ -167,10 +167,12 @@ impl InextensibilityLayer {
                 x: xa,
                 active,
                 pattern,
+                kept,
             } => Derivative::Active {
                 x: xa,
                 active: active.into_iter().map(|(e, l)| (ws[e], l)).collect(),
                 pattern: pattern.renumbered(ws, self.edges.len()),
+                kept,
             },
             // The polish did not pass its check (a degenerate active set, on which it can
             // cycle), so the working set's interior point is the answer. Every omitted

@@ -311,6 +311,7 @@ impl InextensibilityLayer {
             pattern: it.ap.clone(),
             constraint_residual: kkt.constraint,
             stationarity: kkt.stationarity,
+            kept: None,
         };
         if lam_min < -NEGATIVE_MULTIPLIER {
             let before = pol.stationarity;
@@ -341,6 +342,7 @@ impl InextensibilityLayer {
                 x: pol.x,
                 active: pol.active,
                 pattern,
+                kept: None,
             },
             st,
         })

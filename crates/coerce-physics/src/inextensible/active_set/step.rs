@@ -11,6 +11,7 @@ use super::super::ipm::Work;
 use super::super::layer::InextensibilityLayer;
 use super::super::polish::ActivePattern;
 use super::Kkt;
+use crate::linalg::Llt;
 use crate::Result;
 
 /// The inner iteration stops once a solve no longer halves the constraint residual (its
@@ -27,6 +28,8 @@ pub(crate) struct Step {
     pub lambda: Vec<f64>,
     /// Solves with the factorization.
     pub solves: usize,
+    /// The factorization of `K` at the step's starting point.
+    pub llt: Llt,
 }
 
 impl InextensibilityLayer {
@@ -93,6 +96,7 @@ impl InextensibilityLayer {
             dx,
             lambda: mu,
             solves,
+            llt,
         })
     }
 

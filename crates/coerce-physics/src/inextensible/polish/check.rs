@@ -3,8 +3,10 @@
 
 use super::super::ipm::Work;
 use super::super::layer::InextensibilityLayer;
-use super::{ActivePattern, Polished};
+use super::{ActivePattern, KeptFactor, Polished};
+use crate::linalg::max_abs;
 use std::collections::HashSet;
+use std::sync::Arc;
 
 /// An inactive edge longer than this times its bound violates the check (round-off of the
 /// polished lengths).
@@ -14,6 +16,13 @@ const VIOLATION_SLACK: f64 = 1.0 + 1e-13;
 const FIRST_STEP_GROWTH: f64 = 1e3;
 /// A multiplier below minus this fails the check.
 const NEGATIVE_MULTIPLIER: f64 = 1e-12;
+/// The last Newton step's factorization is kept for the backward pass ([`KeptFactor`]) only
+/// where that step is at most this long (`max |Δx|`, scaled units): its derivative differs
+/// from the polished point's by about the step's length times the tangent system's
+/// sensitivity, 20–60 in the cases measured (2.6e-6 relative after a step of 4.9e-8 on a
+/// 16 × 15 sheet under the uniform stretch; below 2e-8 after 1.1e-9 on the SNUG T-shirt under
+/// it), so at most about 3e-7 here.
+const KEEP_STEP_BELOW: f64 = 5e-9;
 /// See [`InextensibilityLayer::attempt_pattern`].
 const PATTERN_SLACK: f64 = 1.1;
 
@@ -168,6 +177,7 @@ impl InextensibilityLayer {
             let step = self
                 .newton_step(xh, &x, &act, &ap, kkt.merit(), work)
                 .ok()?;
+            let (at, at_step) = (x.clone(), max_abs(&step.dx));
             let next = self.apply_step(xh, &mut x, &mut act, &step);
             tracing::trace!(
                 "polish by Newton {k}: |c| {:.2e} stationarity {:.2e}",
@@ -189,6 +199,13 @@ impl InextensibilityLayer {
                     pattern: ap,
                     constraint_residual: kkt.constraint,
                     stationarity: kkt.stationarity,
+                    kept: (at_step <= KEEP_STEP_BELOW).then(|| {
+                        Arc::new(KeptFactor {
+                            x: at,
+                            llt: step.llt,
+                            step: at_step,
+                        })
+                    }),
                 });
             }
         }
@@ -207,6 +224,8 @@ impl InextensibilityLayer {
             && pol.stationarity <= p.refit_below
         {
             let before = pol.stationarity;
+            // the kept factorization holds the multipliers before the refit
+            pol.kept = None;
             let after = self.refit_multipliers(xh, pol);
             tracing::debug!("refit multipliers: stationarity {before:.1e} -> {after:.1e}");
         }

@@ -36,7 +36,7 @@ pub(crate) mod tangent;
 use super::ipm::Work;
 use super::layer::InextensibilityLayer;
 use super::params::PolishParams;
-use crate::linalg::{max_abs, BlockPattern, SymbolicLlt};
+use crate::linalg::{max_abs, BlockPattern, Llt, SymbolicLlt};
 use crate::Result;
 use minimize::AlState;
 use std::sync::Arc;
@@ -105,6 +105,20 @@ impl ActivePattern {
     }
 }
 
+/// The factorization of `K = H + ρ CᵀC` (ρ = [`super::ActiveSetParams::rho`]) that the last
+/// Newton step of a polish made at `x`, one step from the polished point: the backward pass
+/// solves its tangent system with it and with `C` at `x`, instead of factoring `K` at the
+/// polished point. The derivative is then the one at `x`, whose distance from the polished
+/// point is that last step's (kept only where it is at most 5e-9, `check.rs`); using `C` of
+/// the polished point instead would leave `ρ (C − C_x) y`, about 1e7 times that distance, in
+/// the tangent equation.
+pub(crate) struct KeptFactor {
+    pub x: Vec<f64>,
+    pub llt: Llt,
+    /// `max |Δx|` of the step from `x`.
+    pub step: f64,
+}
+
 /// The polished solution.
 pub(crate) struct Polished {
     pub x: Vec<f64>,
@@ -116,6 +130,9 @@ pub(crate) struct Polished {
     pub constraint_residual: f64,
     /// ‖P (x − x̂) + Σ λ_e ∇c_e‖∞ / (1 + ‖P(x − x̂)‖∞).
     pub stationarity: f64,
+    /// The last Newton step's factorization, where the polish ended on Newton steps with
+    /// the multipliers they made.
+    pub kept: Option<Arc<KeptFactor>>,
 }
 
 /// When a polish stops early: the best round so far by its merit (1 where both of the
@@ -267,6 +284,7 @@ impl InextensibilityLayer {
             pattern: ap,
             constraint_residual: best.0,
             stationarity: best.1,
+            kept: None,
         })
     }
 
