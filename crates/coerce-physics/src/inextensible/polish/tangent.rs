@@ -6,8 +6,10 @@ use super::super::layer::InextensibilityLayer;
 use super::ActivePattern;
 use crate::linalg::{max_abs, Llt};
 
-/// The iteration has converged once `max |C y| ≤ CONVERGED max |y|`…
-const CONVERGED: f64 = 1e-15;
+/// The iteration has converged once `max |C y| ≤ CONVERGED max |y|` (1e-13: one solve fewer
+/// than at 1e-15 on the SNUG T-shirt under the uniform stretch, six instead of seven, and
+/// every JVP error of the benchmark's families the same to two digits)…
+const CONVERGED: f64 = 1e-13;
 /// …or is at the round-off floor of the solves once two solves in a row have not brought it
 /// below this fraction of its best (conjugate gradients need not shrink it every step); the
 /// best iterate is the answer.
@@ -24,7 +26,7 @@ impl InextensibilityLayer {
     /// Conjugate gradients on that system, one solve with `K` each: the augmented-Lagrangian
     /// update `ν ← ν + ρ C y` is Richardson's iteration on it, which converges linearly at the
     /// rate of `S`'s smallest eigenvalue on the range of `C` (on the SNUG T-shirt under the
-    /// uniform stretch about 0.07 a solve: ten solves; conjugate gradients take seven).
+    /// uniform stretch about 0.07 a solve: ten solves; conjugate gradients take six).
     pub(crate) fn tangent_solve(
         &self,
         x: &[f64],
