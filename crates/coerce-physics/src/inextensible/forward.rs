@@ -246,10 +246,12 @@ impl InextensibilityLayer {
                 failed = Some(edges);
             }
             // An answer whose active set no polish has been tried on (not identified yet)
-            // stops at the answer gap; after a polish that failed, a tighter interior point
-            // can still certify (the 4× grid stretched by 60 %, at 1e-12).
+            // stops at the answer gap, if it is feasible to the tightest tolerance (not a
+            // best iterate kept through a breakdown); after a polish that failed, a tighter
+            // interior point can still certify (the 4× grid stretched by 60 %, at 1e-12).
             let gap = self.relative_gap(xh, &st);
-            if tightest || (failed.is_none() && gap <= p.answer_gap) {
+            let feasible = st.primal_residual <= p.tightest_tolerance;
+            if tightest || (failed.is_none() && feasible && gap <= p.answer_gap) {
                 tracing::debug!(
                     "interior-point answer at tolerance {tol:.0e}: relative gap {gap:.2e}"
                 );

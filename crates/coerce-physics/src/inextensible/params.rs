@@ -117,16 +117,16 @@ pub struct IpmParams {
     pub tightening: f64,
     /// Where no polish has been tried (the active set not identified,
     /// [`PolishParams::max_ambiguous_fraction`]), the interior point's iterate is the answer
-    /// as soon as its bound on the objective's relative distance to the optimum, `sᵀz / f(x)`
-    /// (primal residual at round-off, so `x` is feasible), is at most this: it resumes to
-    /// tighter tolerances only while the bound is above it. After a polish that failed it
-    /// goes on to [`IpmParams::tightest_tolerance`], where a polish can still certify (the
-    /// 4× grid stretched by 60 %). Default 1e-9, ten
-    /// times Clarabel's default relative gap (which Clarabel measures against an objective
-    /// without the constant `½ r̂ᵀ P r̂`, so several orders looser in `f`). On the uniform
-    /// stretches of the benchmark, whose degenerate active sets no polish certifies, the
-    /// bound is 2–4e-8 at 1e-8 and 1–7e-10 at 1e-10: two interior-point iterations and a
-    /// failing polish fewer. 0 runs it to the tightest tolerance.
+    /// as soon as its bound on the objective's relative distance to the optimum, `sᵀz / f(x)`,
+    /// is at most this and its primal residual at most [`IpmParams::tightest_tolerance`] (so
+    /// `x` is feasible): it resumes to tighter tolerances only while the bound is above it.
+    /// After a polish that failed it goes on to the tightest tolerance, where a polish can
+    /// still certify (the 4× grid stretched by 60 %). Default 1e-9, ten times Clarabel's
+    /// default relative gap (which Clarabel measures against an objective without the
+    /// constant `½ r̂ᵀ P r̂`, so several orders looser in `f`). On the uniform stretches of the
+    /// benchmark, whose degenerate active sets no polish certifies, the bound is 2–4e-8 at
+    /// 1e-8 and 1–7e-10 at 1e-10: two interior-point iterations and a failing polish fewer.
+    /// 0 runs it to the tightest tolerance.
     pub answer_gap: f64,
     /// The dual residual may be this many times the primal tolerance at convergence (the
     /// polish restores stationarity exactly). Default 1e3.
