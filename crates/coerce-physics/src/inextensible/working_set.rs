@@ -175,10 +175,10 @@ impl InextensibilityLayer {
                 kept,
             },
             // The polish did not pass its check (a degenerate active set, on which it can
-            // cycle), so the working set's interior point is the answer. Every omitted
-            // edge is strictly feasible there: its constraint is
-            // inactive, with a zero multiplier, so solving again on every edge would repeat
-            // the same interior point and the same failing polish, at about 20× the cost.
+            // cycle), so the working set's interior point is the answer. Every omitted edge is
+            // strictly feasible there: its constraint is inactive, with a zero multiplier, so
+            // solving again on every edge would repeat the same interior point and the same
+            // failing polish, at about 20× the cost.
             // (a factorization of the working set's M is not one of this layer's)
             Derivative::Interior(nt, z0, _) => {
                 let (nt, z0) = self.interior_on_every_edge(&x, ws, nt, z0);

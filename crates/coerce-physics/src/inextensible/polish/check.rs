@@ -177,7 +177,9 @@ impl InextensibilityLayer {
             let step = self
                 .newton_step(xh, &x, &act, &ap, kkt.merit(), work)
                 .ok()?;
-            let (at, at_step) = (x.clone(), max_abs(&step.dx));
+            // the step's starting point, for the backward pass where the step is short
+            let at_step = max_abs(&step.dx);
+            let at = (at_step <= KEEP_STEP_BELOW).then(|| x.clone());
             let next = self.apply_step(xh, &mut x, &mut act, &step);
             tracing::trace!(
                 "polish by Newton {k}: |c| {:.2e} stationarity {:.2e}",
@@ -199,9 +201,9 @@ impl InextensibilityLayer {
                     pattern: ap,
                     constraint_residual: kkt.constraint,
                     stationarity: kkt.stationarity,
-                    kept: (at_step <= KEEP_STEP_BELOW).then(|| {
+                    kept: at.map(|x| {
                         Arc::new(KeptFactor {
-                            x: at,
+                            x,
                             llt: step.llt,
                             step: at_step,
                         })
