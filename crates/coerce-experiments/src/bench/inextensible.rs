@@ -422,11 +422,15 @@ fn summary(rows: &[Row]) -> String {
             .filter(|r| r.vertices <= 4500)
             .map(|r| r.backward_seconds)
             .fold(f64::NAN, f64::max);
+        // (no instance of the family that small, as in `size`: a dash, not NaN)
+        let slowest = match slowest.is_nan() {
+            true => "–".to_string(),
+            false => format!("{:.2} ms", slowest * 1e3),
+        };
         out += &format!(
-            "\n| {family:?} | {:.1}× ({}) | {:.2} ms |",
+            "\n| {family:?} | {:.1}× ({}) | {slowest} |",
             worst.speedup(),
             worst.instance,
-            slowest * 1e3
         );
     }
     out

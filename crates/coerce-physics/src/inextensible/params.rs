@@ -35,9 +35,9 @@ pub struct ActiveSetParams {
     /// multiplier) of the start; the edges with a positive multiplier after them are the first
     /// active set. Default 50.
     pub sweeps: usize,
-    /// Edges within this fraction of their bound after the sweeps (or at r̂) join the pattern
-    /// the Newton matrix is factored on, so that edges joining the active set later rarely
-    /// need a new symbolic analysis. Default 0.05.
+    /// Edges within this fraction of their bound after the sweeps join the pattern the Newton
+    /// matrix is factored on (with every edge of a positive multiplier there), so that edges
+    /// joining the active set later rarely need a new symbolic analysis. Default 0.05.
     pub pattern_margin: f64,
     /// A pattern holding more than this fraction of the edges is replaced by every edge.
     /// Default 0.6.

@@ -51,8 +51,8 @@ pub(crate) struct Guess {
     pub x: Vec<f64>,
     /// Edges with a positive multiplier there, ascending, with it.
     pub active: Vec<(usize, f64)>,
-    /// Edges of the Newton matrix's pattern: those within `pattern_margin` of their bound
-    /// there or at r̂.
+    /// Edges of the Newton matrix's pattern: those with a positive multiplier or within
+    /// `pattern_margin` of their bound there.
     pub in_pattern: Vec<bool>,
 }
 
@@ -68,9 +68,13 @@ impl InextensibilityLayer {
             .map(|e| (e, lam[e]))
             .collect();
         let near = 1.0 - p.pattern_margin;
-        // every edge with a positive multiplier is in the pattern, wherever its length ended
+        // every edge with a positive multiplier is in the pattern, wherever its length ended;
+        // not the edges near their bound only at r̂, which the sweeps let go: on the shirt
+        // stretched by 50 % they put the first correction's pattern past
+        // `full_pattern_fraction`, and each later Newton step's factorization on every edge
+        // (122 M flops instead of 6)
         let in_pattern = (0..m)
-            .map(|e| lam[e] > 0.0 || self.ratio(&x, e) > near || self.ratio(xh, e) > near)
+            .map(|e| lam[e] > 0.0 || self.ratio(&x, e) > near)
             .collect();
         Guess {
             x,
@@ -212,5 +216,29 @@ mod tests {
                 .zip(plam)
                 .all(|(a, b)| a.to_bits() == b.to_bits()));
         }
+    }
+
+    #[test]
+    fn the_newton_pattern_leaves_out_edges_near_their_bound_only_at_the_prediction() {
+        // a strong stretch: many edges near their bound at r̂ end well inside it after the
+        // sweeps, with no multiplier
+        let (x0, f) = grid_sheet(20, 18, 0.1);
+        let layer =
+            InextensibilityLayer::from_rest_mesh(&x0, &f, 1.0, InextensibleParams::default())
+                .unwrap();
+        let (xh, _) = layer.scale(&smooth_displacement(&x0, 1.4, 0.5, 3));
+        let g = layer.active_guess(&xh);
+        let near = 1.0 - layer.params.active_set.pattern_margin;
+        let mut multiplier = vec![false; layer.edges.len()];
+        for &(e, _) in &g.active {
+            multiplier[e] = true;
+        }
+        let mut left_out = 0;
+        for e in 0..layer.edges.len() {
+            let wanted = multiplier[e] || layer.ratio(&g.x, e) > near;
+            assert_eq!(g.in_pattern[e], wanted, "edge {e}");
+            left_out += usize::from(!wanted && layer.ratio(&xh, e) > near);
+        }
+        assert!(left_out > 10, "{left_out} edges near their bound only at r̂");
     }
 }

@@ -164,10 +164,11 @@ impl InextensibilityLayer {
         let g = self.active_guess(xh);
         let ap = self.newton_pattern(&g.in_pattern)?;
         tracing::debug!(
-            "dual ascent and pattern: {:.2} ms, {} edges with a positive multiplier, {} in the pattern",
+            "dual ascent and pattern: {:.2} ms, {} edges with a positive multiplier, {} in the pattern, {:.0} M flops",
             t.elapsed().as_secs_f64() * 1e3,
             g.active.len(),
-            ap.pattern_edges()
+            ap.pattern_edges(),
+            ap.symbolic.factor_flops() / 1e6
         );
         let gave_up = Outcome::GaveUp(self.warm_state(&g.x, &g.active, p.warm_shift));
         let mut it = Iterate {
@@ -257,6 +258,11 @@ impl InextensibilityLayer {
         if violated.iter().any(|&e| !it.in_pattern[e]) {
             self.grow_pattern(&mut it.in_pattern, &it.x, violated);
             it.ap = self.newton_pattern(&it.in_pattern)?;
+            tracing::debug!(
+                "active-set Newton: pattern grown to {} edges, {:.0} M flops",
+                it.ap.pattern_edges(),
+                it.ap.symbolic.factor_flops() / 1e6
+            );
         }
         it.active.extend(violated.iter().map(|&e| (e, 0.0)));
         it.active.sort_unstable_by_key(|a| a.0);
