@@ -417,16 +417,13 @@ fn summary(rows: &[Row]) -> String {
         let Some(worst) = of.iter().min_by(|a, b| a.speedup().total_cmp(&b.speedup())) else {
             continue;
         };
+        // (no instance of the family that small, as in `size`: a dash)
         let slowest = of
             .iter()
             .filter(|r| r.vertices <= 4500)
             .map(|r| r.backward_seconds)
-            .fold(f64::NAN, f64::max);
-        // (no instance of the family that small, as in `size`: a dash, not NaN)
-        let slowest = match slowest.is_nan() {
-            true => "–".to_string(),
-            false => format!("{:.2} ms", slowest * 1e3),
-        };
+            .reduce(f64::max)
+            .map_or_else(|| "–".to_string(), |s| format!("{:.2} ms", s * 1e3));
         out += &format!(
             "\n| {family:?} | {:.1}× ({}) | {slowest} |",
             worst.speedup(),

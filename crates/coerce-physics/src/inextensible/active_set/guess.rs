@@ -195,12 +195,18 @@ mod tests {
         x
     }
 
-    #[test]
-    fn passing_over_clearly_short_edges_changes_no_bit_of_the_dual_ascent() {
-        let (x0, f) = grid_sheet(14, 12, 0.1);
+    /// The layer of an `nx × ny` grid sheet with default parameters, and its rest positions.
+    fn grid_layer(nx: usize, ny: usize) -> (InextensibilityLayer, Vec<f64>) {
+        let (x0, f) = grid_sheet(nx, ny, 0.1);
         let layer =
             InextensibilityLayer::from_rest_mesh(&x0, &f, 1.0, InextensibleParams::default())
                 .unwrap();
+        (layer, x0)
+    }
+
+    #[test]
+    fn passing_over_clearly_short_edges_changes_no_bit_of_the_dual_ascent() {
+        let (layer, x0) = grid_layer(14, 12);
         for (amp, seed) in [(0.3, 1), (0.6, 2)] {
             let (xh, _) = layer.scale(&smooth_displacement(&x0, 1.4, amp, seed));
             let (x, lam) = layer.dual_ascent(&xh, 50);
@@ -222,10 +228,7 @@ mod tests {
     fn the_newton_pattern_leaves_out_edges_near_their_bound_only_at_the_prediction() {
         // a strong stretch: many edges near their bound at r̂ end well inside it after the
         // sweeps, with no multiplier
-        let (x0, f) = grid_sheet(20, 18, 0.1);
-        let layer =
-            InextensibilityLayer::from_rest_mesh(&x0, &f, 1.0, InextensibleParams::default())
-                .unwrap();
+        let (layer, x0) = grid_layer(20, 18);
         let (xh, _) = layer.scale(&smooth_displacement(&x0, 1.4, 0.5, 3));
         let g = layer.active_guess(&xh);
         let near = 1.0 - layer.params.active_set.pattern_margin;
