@@ -298,10 +298,13 @@ fn a_network_output_whose_set_settles_after_five_steps_is_certified_without_inte
 
 #[test]
 fn a_residual_far_above_any_certified_path_gives_up_at_once_with_the_same_answer() {
-    // a uniform stretch on a 20 × 19 sheet: the Newton residual passes abandon_above within
-    // a few steps, and giving up then leaves the interior point the same start, so the same
-    // answer bit for bit, for fewer steps
-    let (x, layer, patient) = sheet_and_changed(|p| p.active_set.abandon_above = 1e300);
+    // a uniform stretch on a 20 × 19 sheet (tried although every edge starts near its
+    // bound): the Newton residual passes abandon_above within a few steps, and giving up then
+    // leaves the interior point the same start, so the same answer bit for bit, for fewer
+    // steps
+    let mut always = InextensibleParams::default().with_working_set(false);
+    always.active_set.full_pattern_fraction = 1.0;
+    let (x, layer, patient) = sheets(20, always, |p| p.active_set.abandon_above = 1e300);
     let rh = uniform_stretch(&x, 1.15, 0.05, 0.55, 7);
     let (a, b) = (layer.forward(&rh).unwrap(), patient.forward(&rh).unwrap());
     println!(
@@ -312,6 +315,28 @@ fn a_residual_far_above_any_certified_path_gives_up_at_once_with_the_same_answer
         b.stats.iterations
     );
     assert!(a.stats.active_set_iterations < b.stats.active_set_iterations);
+    assert_eq!(a.stats.iterations, b.stats.iterations);
+    assert_eq!(a.r_star, b.r_star);
+}
+
+#[test]
+fn where_most_edges_start_near_their_bound_the_interior_point_starts_at_once_with_the_same_answer()
+{
+    // the same uniform stretch: after the sweeps nearly every edge is near its bound, so the
+    // method is not tried, and the interior point's start and answer are those it has after
+    // the method gives up
+    let (x, layer, tried) = sheet_and_changed(|p| p.active_set.full_pattern_fraction = 1.0);
+    let rh = uniform_stretch(&x, 1.15, 0.05, 0.55, 7);
+    let (a, b) = (layer.forward(&rh).unwrap(), tried.forward(&rh).unwrap());
+    println!(
+        "active-set steps {} (tried {}), interior-point iterations {} ({})",
+        a.stats.active_set_iterations,
+        b.stats.active_set_iterations,
+        a.stats.iterations,
+        b.stats.iterations
+    );
+    assert_eq!(a.stats.active_set_iterations, 0);
+    assert!(b.stats.active_set_iterations > 0);
     assert_eq!(a.stats.iterations, b.stats.iterations);
     assert_eq!(a.r_star, b.r_star);
 }

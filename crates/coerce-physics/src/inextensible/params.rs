@@ -40,7 +40,15 @@ pub struct ActiveSetParams {
     /// joining the active set later rarely need a new symbolic analysis. Default 0.05.
     pub pattern_margin: f64,
     /// A pattern holding more than this fraction of the edges is replaced by every edge.
-    /// Default 0.6.
+    /// Where the first pattern (the edges with a positive multiplier or within
+    /// [`ActiveSetParams::pattern_margin`] of their bound after the sweeps) already holds more,
+    /// the method is not tried: the interior point starts at once from the sweeps' point, as
+    /// it would after giving up (the same answer). Each step would factor every edge's
+    /// pattern, the cost of an interior-point iteration, and the active edges are then mostly
+    /// dependent, so the corrections cycle: on the benchmark the stretches by 60–70 % (60–63 %
+    /// of the edges in the first pattern) and the uniform ones (99 %) gave up after 1–6 steps,
+    /// and every input the method certified started at 52 % or less. Default 0.6; 1 always
+    /// tries it, on the pattern it starts with.
     pub full_pattern_fraction: f64,
     /// Newton steps at most from the dual-ascent start; a harder problem goes to the
     /// interior point. Default 12.
@@ -458,13 +466,15 @@ impl ActiveSetParams {
     fn validate(&self) -> Result<()> {
         for (name, v) in [
             ("active_set.pattern_margin", self.pattern_margin),
-            (
-                "active_set.full_pattern_fraction",
-                self.full_pattern_fraction,
-            ),
             ("active_set.inner_tolerance", self.inner_tolerance),
         ] {
             unit_open(name, v)?;
+        }
+        if !(self.full_pattern_fraction > 0.0 && self.full_pattern_fraction <= 1.0) {
+            return Err(PhysicsError::Param(format!(
+                "active_set.full_pattern_fraction = {} must be in (0, 1]",
+                self.full_pattern_fraction
+            )));
         }
         positive("active_set.rho", self.rho)?;
         positive("active_set.divergence", self.divergence)?;

@@ -18,7 +18,9 @@
 //! dual coordinate ascent from r̂ ([`guess`]), whose edges with a positive multiplier are the
 //! first set. When the KKT conditions of the full problem (Eq. 2) hold to the polish's
 //! tolerances, the answer is certified as the polish's is, and the backward pass is the same.
-//! Otherwise (the residual still large after the correcting steps, or above
+//! Where most edges are near their bound after the sweeps
+//! ([`super::ActiveSetParams::full_pattern_fraction`]) it is not tried at all. Otherwise (the
+//! residual still large after the correcting steps, or above
 //! [`super::ActiveSetParams::abandon_above`] after any step, a diverging step, a set
 //! seen before, the iterations run out) the method gives up and the interior point solves the
 //! problem, started from the dual ascent's point and multipliers
@@ -162,15 +164,24 @@ impl InextensibilityLayer {
         let p = &self.params.active_set;
         let t = Instant::now();
         let g = self.active_guess(xh);
+        let gave_up = Outcome::GaveUp(self.warm_state(&g.x, &g.active, p.warm_shift));
+        let start = g.in_pattern.iter().filter(|&&e| e).count();
+        if start as f64 > p.full_pattern_fraction * self.edges.len() as f64 {
+            tracing::debug!(
+                "dual ascent: {:.2} ms, {start} of {} edges near their bound: the interior point at once",
+                t.elapsed().as_secs_f64() * 1e3,
+                self.edges.len()
+            );
+            return Ok(gave_up);
+        }
         let ap = self.newton_pattern(&g.in_pattern)?;
         tracing::debug!(
-            "dual ascent and pattern: {:.2} ms, {} edges with a positive multiplier, {} in the pattern, {:.0} M flops",
+            "dual ascent and pattern: {:.2} ms, {} edges with a positive multiplier, {start} near their bound, {} in the pattern, {:.0} M flops",
             t.elapsed().as_secs_f64() * 1e3,
             g.active.len(),
             ap.pattern_edges(),
             ap.symbolic.factor_flops() / 1e6
         );
-        let gave_up = Outcome::GaveUp(self.warm_state(&g.x, &g.active, p.warm_shift));
         let mut it = Iterate {
             x: g.x,
             active: g.active,
