@@ -306,17 +306,8 @@ fn a_residual_far_above_any_certified_path_gives_up_at_once_with_the_same_answer
     always.active_set.full_pattern_fraction = 1.0;
     let (x, layer, patient) = sheets(20, always, |p| p.active_set.abandon_above = 1e300);
     let rh = uniform_stretch(&x, 1.15, 0.05, 0.55, 7);
-    let (a, b) = (layer.forward(&rh).unwrap(), patient.forward(&rh).unwrap());
-    println!(
-        "active-set steps {} (patient {}), interior-point iterations {} ({})",
-        a.stats.active_set_iterations,
-        b.stats.active_set_iterations,
-        a.stats.iterations,
-        b.stats.iterations
-    );
-    assert!(a.stats.active_set_iterations < b.stats.active_set_iterations);
-    assert_eq!(a.stats.iterations, b.stats.iterations);
-    assert_eq!(a.r_star, b.r_star);
+    let (a, b) = same_answer_in_fewer_steps(&layer, &patient, &rh);
+    assert!(a < b);
 }
 
 #[test]
@@ -327,18 +318,29 @@ fn where_most_edges_start_near_their_bound_the_interior_point_starts_at_once_wit
     // the method gives up
     let (x, layer, tried) = sheet_and_changed(|p| p.active_set.full_pattern_fraction = 1.0);
     let rh = uniform_stretch(&x, 1.15, 0.05, 0.55, 7);
-    let (a, b) = (layer.forward(&rh).unwrap(), tried.forward(&rh).unwrap());
+    let (a, b) = same_answer_in_fewer_steps(&layer, &tried, &rh);
+    assert_eq!(a, 0);
+    assert!(b > 0);
+}
+
+/// Both layers project `rh` to the same answer, bit for bit, after the same interior-point
+/// iterations; their active-set Newton steps.
+fn same_answer_in_fewer_steps(
+    layer: &InextensibilityLayer,
+    other: &InextensibilityLayer,
+    rh: &[f64],
+) -> (usize, usize) {
+    let (a, b) = (layer.forward(rh).unwrap(), other.forward(rh).unwrap());
     println!(
-        "active-set steps {} (tried {}), interior-point iterations {} ({})",
+        "active-set steps {} (other {}), interior-point iterations {} ({})",
         a.stats.active_set_iterations,
         b.stats.active_set_iterations,
         a.stats.iterations,
         b.stats.iterations
     );
-    assert_eq!(a.stats.active_set_iterations, 0);
-    assert!(b.stats.active_set_iterations > 0);
     assert_eq!(a.stats.iterations, b.stats.iterations);
     assert_eq!(a.r_star, b.r_star);
+    (a.stats.active_set_iterations, b.stats.active_set_iterations)
 }
 
 /// Both layers polish `rh` to the same projection, `layer` with fewer factorizations on the
