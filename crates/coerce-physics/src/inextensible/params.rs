@@ -183,6 +183,16 @@ pub struct PolishParams {
     /// Once `max |c_e|` has reached the tolerance, this many rounds without a better merit
     /// end the polish (a degenerate active set whose multipliers wander). Default 3.
     pub stall_rounds: usize,
+    /// A multiplier below minus this after the first round (scaled units), with the
+    /// constraints not yet met, ends the polish as not converged: an edge of the set pushes
+    /// where it should pull, so the set holds edges that must leave, and the check does not
+    /// adjust the set of an unconverged polish. The interior point then goes on to its
+    /// tightest tolerance, as after any polish that did not converge. On the benchmark every
+    /// polish that certified had a smallest first-round multiplier of −1.3e-2 or more; the 4×
+    /// grid stretched by 60 % had −0.14 and ran 412 ms before failing (32 factorizations of the
+    /// active pattern against 10 with this rule, the same answer). Default 0.05; infinity never
+    /// ends a polish this way.
+    pub wrong_set_multiplier: f64,
     /// Polish attempts on an adjusted active set (negative multipliers dropped, violated
     /// edges added) after a converged polish fails the KKT check. Default 4.
     pub attempts: usize,
@@ -341,6 +351,7 @@ impl Default for PolishParams {
             newton_steps: 8,
             line_search_halvings: 30,
             stall_rounds: 3,
+            wrong_set_multiplier: 0.05,
             attempts: 4,
             newton_retry_steps: 6,
             newton_finish_below: 1e-6,
@@ -434,6 +445,7 @@ impl PolishParams {
             positive(name, v)?;
         }
         nonnegative("polish.supernodal_threshold", self.supernodal_threshold)?;
+        nonnegative("polish.wrong_set_multiplier", self.wrong_set_multiplier)?;
         nonnegative("polish.newton_finish_below", self.newton_finish_below)?;
         nonnegative("polish.max_ambiguous_fraction", self.max_ambiguous_fraction)?;
         if !(self.ambiguity_ratio >= 1.0) {

@@ -200,6 +200,13 @@ impl Stall {
     }
 }
 
+/// Whether the multipliers after a polish's first round, with `max |c_e|` at `cres`, show a
+/// wrong set ([`PolishParams::wrong_set_multiplier`]).
+fn wrong_set(active: &[(usize, f64)], cres: f64, p: &PolishParams) -> bool {
+    let lam_min = active.iter().map(|a| a.1).fold(f64::INFINITY, f64::min);
+    cres > p.constraint_tolerance && lam_min < -p.wrong_set_multiplier
+}
+
 impl InextensibilityLayer {
     /// Polishes `x0` on the active set `active` (edge, initial multiplier), on the pattern
     /// `ap` (which holds every edge of the set).
@@ -246,6 +253,13 @@ impl InextensibilityLayer {
             if !(cres.is_finite() && stat.is_finite())
                 || stall.stalled(cres, stat, st.rho, p.max_rounds - rounds, p)
             {
+                break;
+            }
+            if round == 0 && wrong_set(&st.active, cres, p) {
+                tracing::debug!(
+                    "polish: a multiplier below −{} after the first round: a wrong set",
+                    p.wrong_set_multiplier
+                );
                 break;
             }
             let done = cres <= DONE_CONSTRAINT && stat <= DONE_STATIONARITY;
@@ -367,6 +381,22 @@ mod tests {
             c *= rate;
         }
         None
+    }
+
+    #[test]
+    fn a_strongly_negative_first_round_multiplier_short_of_the_constraints_is_a_wrong_set() {
+        let p = PolishParams::default();
+        // the 4× grid stretched by 60 %: −0.14 with |c| 1.4e-5
+        assert!(wrong_set(&[(0, 0.3), (1, -0.14)], 1.4e-5, &p));
+        // the SNUG T-shirt under the uniform stretch, which certified: −1.3e-2
+        assert!(!wrong_set(&[(0, 0.3), (1, -1.32e-2)], 1.3e-6, &p));
+        // the constraints already met: the check adjusts the set instead
+        assert!(!wrong_set(&[(0, 0.3), (1, -0.14)], 1e-13, &p));
+        let never = PolishParams {
+            wrong_set_multiplier: f64::INFINITY,
+            ..Default::default()
+        };
+        assert!(!wrong_set(&[(1, -1e9)], 1.0, &never));
     }
 
     #[test]
