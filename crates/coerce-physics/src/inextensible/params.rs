@@ -190,8 +190,8 @@ pub struct PolishParams {
     /// tightest tolerance, as after any polish that did not converge. On the benchmark every
     /// polish that certified had a smallest first-round multiplier of −1.3e-2 or more; the 4×
     /// grid stretched by 60 % had −0.14 and ran 412 ms before failing (32 factorizations of the
-    /// active pattern against 10 with this rule, the same answer). Default 0.05; infinity never
-    /// ends a polish this way.
+    /// active pattern against 10 with this rule, the same answer). Default 0.05; a huge value
+    /// (1e300: every setting must be finite) never ends a polish this way.
     pub wrong_set_multiplier: f64,
     /// Polish attempts on an adjusted active set (negative multipliers dropped, violated
     /// edges added) after a converged polish fails the KKT check. Default 4.

@@ -393,7 +393,7 @@ mod tests {
         // the constraints already met: the check adjusts the set instead
         assert!(!wrong_set(&[(0, 0.3), (1, -0.14)], 1e-13, &p));
         let never = PolishParams {
-            wrong_set_multiplier: f64::INFINITY,
+            wrong_set_multiplier: 1e300,
             ..Default::default()
         };
         assert!(!wrong_set(&[(1, -1e9)], 1.0, &never));
