@@ -33,6 +33,16 @@ pub fn unit_open(name: &str, v: f64) -> Result<()> {
     )))
 }
 
+/// `v` in (0, 1].
+pub fn unit_half_open(name: &str, v: f64) -> Result<()> {
+    if v > 0.0 && v <= 1.0 {
+        return Ok(());
+    }
+    Err(PhysicsError::Param(format!(
+        "{name} = {v} must be in (0, 1]"
+    )))
+}
+
 /// `v` ≥ 1.
 pub fn at_least_one(name: &str, v: usize) -> Result<()> {
     if v >= 1 {

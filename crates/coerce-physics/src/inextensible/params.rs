@@ -4,7 +4,7 @@
 //! The figures quoted with the defaults were measured with `coerce bench inextensible` and
 //! `coerce bench inext-sweep`; docs/BENCHMARKS.md holds the tables.
 
-use crate::validate::{at_least_one, nonnegative, positive, unit_open};
+use crate::validate::{at_least_one, nonnegative, positive, unit_half_open, unit_open};
 use crate::{PhysicsError, Result};
 
 /// Parameters of the inextensibility projection (Eq. 1).
@@ -482,12 +482,10 @@ impl ActiveSetParams {
         ] {
             unit_open(name, v)?;
         }
-        if !(self.full_pattern_fraction > 0.0 && self.full_pattern_fraction <= 1.0) {
-            return Err(PhysicsError::Param(format!(
-                "active_set.full_pattern_fraction = {} must be in (0, 1]",
-                self.full_pattern_fraction
-            )));
-        }
+        unit_half_open(
+            "active_set.full_pattern_fraction",
+            self.full_pattern_fraction,
+        )?;
         positive("active_set.rho", self.rho)?;
         positive("active_set.divergence", self.divergence)?;
         positive("active_set.warm_shift", self.warm_shift)?;

@@ -136,12 +136,17 @@ impl InextensibilityLayer {
     pub(crate) fn newton_pattern(&self, in_pattern: &[bool]) -> Result<ActivePattern> {
         let edges: Vec<usize> = (0..self.edges.len()).filter(|&e| in_pattern[e]).collect();
         let threshold = self.params.polish.supernodal_threshold;
-        if edges.len() as f64
-            > self.params.active_set.full_pattern_fraction * in_pattern.len() as f64
-        {
+        if self.past_full_pattern(edges.len()) {
             return self.full_active_pattern();
         }
         ActivePattern::new(self.n, &self.edges, &edges, threshold)
+    }
+
+    /// Whether `count` edges are more than
+    /// [`super::super::ActiveSetParams::full_pattern_fraction`] of the layer's: past that, a
+    /// pattern is every edge's.
+    pub(crate) fn past_full_pattern(&self, count: usize) -> bool {
+        count as f64 > self.params.active_set.full_pattern_fraction * self.edges.len() as f64
     }
 
     /// The pattern of every edge, analysed once per layer.

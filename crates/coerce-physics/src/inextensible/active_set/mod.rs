@@ -166,7 +166,7 @@ impl InextensibilityLayer {
         let g = self.active_guess(xh);
         let gave_up = Outcome::GaveUp(self.warm_state(&g.x, &g.active, p.warm_shift));
         let start = g.in_pattern.iter().filter(|&&e| e).count();
-        if start as f64 > p.full_pattern_fraction * self.edges.len() as f64 {
+        if self.past_full_pattern(start) {
             tracing::debug!(
                 "dual ascent: {:.2} ms, {start} of {} edges near their bound: the interior point at once",
                 t.elapsed().as_secs_f64() * 1e3,
