@@ -415,3 +415,19 @@ fn a_polish_converging_linearly_at_the_largest_penalty_finishes_by_newton_steps(
     let rh = uniform_stretch(&x, 1.15, 0.05, 0.55, 3);
     polished_alike_for_fewer_factorizations(&layer, &rounds, &rh);
 }
+
+#[test]
+fn where_most_edges_start_near_their_bound_no_working_set_is_tried() {
+    // a strong stretch of a 20 × 19 sheet: after the sweeps most edges are near their bound,
+    // so neither the active-set Newton method nor a working set (which would be as large) is
+    // tried: the interior point on every edge, the answer of the layer without working set
+    let (x, layer, every_edge) = sheets(20, InextensibleParams::default(), |p| {
+        p.working_set.enabled = false
+    });
+    let rh = smooth_displacement(&x, 0.55, 0.8, 5);
+    let (a, b) = same_answer_in_fewer_steps(&layer, &every_edge, &rh);
+    assert_eq!((a, b), (0, 0), "the active-set Newton method is not tried");
+    let sol = layer.forward(&rh).unwrap();
+    assert_eq!(sol.stats.working_set_edges, layer.edges().len());
+    assert!(sol.stats.iterations > 0);
+}

@@ -80,6 +80,10 @@ impl InextensibilityLayer {
         let (core, working_set_edges) = match outcome {
             Some(Outcome::Certified(core)) => (core, 0),
             Some(Outcome::GaveUp(start)) => self.solve_interior(&xh, Some(start), &mut work)?,
+            Some(Outcome::NotTried(start)) => (
+                self.solve_core(&xh, Some(start), &mut work)?,
+                self.edges.len(),
+            ),
             None => self.solve_interior(&xh, None, &mut work)?,
         };
         let mut stats = self.solve_stats(&core, &work, working_set_edges);

@@ -19,7 +19,9 @@
 //! first set. When the KKT conditions of the full problem (Eq. 2) hold to the polish's
 //! tolerances, the answer is certified as the polish's is, and the backward pass is the same.
 //! Where most edges are near their bound after the sweeps
-//! ([`super::ActiveSetParams::full_pattern_fraction`]) it is not tried at all. Otherwise (the
+//! ([`super::ActiveSetParams::full_pattern_fraction`]) it is not tried at all, and the
+//! interior point starts there on every edge (no working set: one would be as large).
+//! Otherwise (the
 //! residual still large after the correcting steps, or above
 //! [`super::ActiveSetParams::abandon_above`] after any step, a diverging step, a set
 //! seen before, the iterations run out) the method gives up and the interior point solves the
@@ -83,6 +85,9 @@ pub(crate) enum Outcome {
     Certified(Core),
     /// It gave up: the interior point's start built from the dual-ascent guess.
     GaveUp(IpmState),
+    /// It was not tried: most edges start near their bound. The interior point's start as for
+    /// [`Outcome::GaveUp`], on every edge (a working set would be as large).
+    NotTried(IpmState),
 }
 
 /// Which steps are followed by a correction of the set: the first
@@ -164,7 +169,7 @@ impl InextensibilityLayer {
         let p = &self.params.active_set;
         let t = Instant::now();
         let g = self.active_guess(xh);
-        let gave_up = Outcome::GaveUp(self.warm_state(&g.x, &g.active, p.warm_shift));
+        let warm = self.warm_state(&g.x, &g.active, p.warm_shift);
         let start = g.in_pattern.iter().filter(|&&e| e).count();
         if self.past_full_pattern(start) {
             tracing::debug!(
@@ -172,8 +177,9 @@ impl InextensibilityLayer {
                 t.elapsed().as_secs_f64() * 1e3,
                 self.edges.len()
             );
-            return Ok(gave_up);
+            return Ok(Outcome::NotTried(warm));
         }
+        let gave_up = Outcome::GaveUp(warm);
         let ap = self.newton_pattern(&g.in_pattern)?;
         tracing::debug!(
             "dual ascent and pattern: {:.2} ms, {} edges with a positive multiplier, {start} near their bound, {} in the pattern, {:.0} M flops",
