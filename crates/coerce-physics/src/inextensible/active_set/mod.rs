@@ -21,10 +21,9 @@
 //! Where most edges are near their bound after the sweeps
 //! ([`super::ActiveSetParams::full_pattern_fraction`]) it is not tried at all, and the
 //! interior point starts there on every edge (no working set: one would be as large).
-//! Otherwise (the
-//! residual still large after the correcting steps, or above
-//! [`super::ActiveSetParams::abandon_above`] after any step, a diverging step, a set
-//! seen before, the iterations run out) the method gives up and the interior point solves the
+//! Otherwise (the residual still large after the correcting steps, or above
+//! [`super::ActiveSetParams::abandon_above`] after any step, a diverging step, a set seen
+//! before, the iterations run out) the method gives up and the interior point solves the
 //! problem, started from the dual ascent's point and multipliers
 //! ([`super::ActiveSetParams::warm_shift`]): on strong stretches with most edges active the
 //! corrections cycle among dependent edges.
