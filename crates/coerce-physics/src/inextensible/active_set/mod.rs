@@ -39,7 +39,7 @@ pub(crate) mod step;
 use super::forward::Core;
 use super::ipm::{IpmState, Work};
 use super::layer::InextensibilityLayer;
-use super::polish::{ActivePattern, Polished};
+use super::polish::{min_multiplier, ActivePattern, Polished};
 use super::solution::Derivative;
 use crate::linalg::max_abs;
 use crate::Result;
@@ -326,7 +326,7 @@ impl InextensibilityLayer {
     /// solution when the multipliers are non-negative, or once a non-negative refit of them
     /// keeps it stationary (dependent active edges: the multipliers are not unique).
     fn accept(&self, xh: &[f64], it: &Iterate, kkt: Kkt) -> Option<Core> {
-        let lam_min = it.active.iter().map(|a| a.1).fold(f64::INFINITY, f64::min);
+        let lam_min = min_multiplier(&it.active);
         let mut pol = Polished {
             x: it.x.clone(),
             active: it.active.clone(),
@@ -339,7 +339,7 @@ impl InextensibilityLayer {
             let before = pol.stationarity;
             pol.stationarity = f64::INFINITY;
             let after = self.refit_multipliers(xh, &mut pol);
-            let lam_min = pol.active.iter().map(|a| a.1).fold(f64::INFINITY, f64::min);
+            let lam_min = min_multiplier(&pol.active);
             tracing::debug!("active-set Newton refit: stationarity {before:.1e} -> {after:.1e}");
             if !(after <= self.params.polish.stationarity_tolerance && lam_min >= 0.0) {
                 return None;

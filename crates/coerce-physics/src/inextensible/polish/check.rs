@@ -3,7 +3,7 @@
 
 use super::super::ipm::Work;
 use super::super::layer::InextensibilityLayer;
-use super::{ActivePattern, KeptFactor, Polished};
+use super::{min_multiplier, ActivePattern, KeptFactor, Polished};
 use crate::linalg::max_abs;
 use std::collections::HashSet;
 use std::sync::Arc;
@@ -74,7 +74,7 @@ impl InextensibilityLayer {
                 return Err(PolishFailure::NotConverged);
             };
             self.refit_if_short(xh, &mut pol);
-            let lam_min = pol.active.iter().map(|a| a.1).fold(f64::INFINITY, f64::min);
+            let lam_min = min_multiplier(&pol.active);
             let violated = self.inactive_violated(&pol);
             // (NaN compares false: a non-finite polish never passes)
             let converged = pol.constraint_residual <= p.constraint_tolerance

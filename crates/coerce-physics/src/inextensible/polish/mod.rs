@@ -200,11 +200,15 @@ impl Stall {
     }
 }
 
+/// The smallest multiplier of an active set (edge, multiplier); +∞ for an empty one.
+pub(crate) fn min_multiplier(active: &[(usize, f64)]) -> f64 {
+    active.iter().map(|a| a.1).fold(f64::INFINITY, f64::min)
+}
+
 /// Whether the multipliers after a polish's first round, with `max |c_e|` at `cres`, show a
 /// wrong set ([`PolishParams::wrong_set_multiplier`]).
 fn wrong_set(active: &[(usize, f64)], cres: f64, p: &PolishParams) -> bool {
-    let lam_min = active.iter().map(|a| a.1).fold(f64::INFINITY, f64::min);
-    cres > p.constraint_tolerance && lam_min < -p.wrong_set_multiplier
+    cres > p.constraint_tolerance && min_multiplier(active) < -p.wrong_set_multiplier
 }
 
 impl InextensibilityLayer {
