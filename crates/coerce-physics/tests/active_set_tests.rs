@@ -252,8 +252,12 @@ fn an_answer_without_polish_stops_once_its_gap_bounds_the_objective_to_the_answe
     // the default answer gap (1e-9) the interior point stops where sᵀz / f(x) ≤ 1e-9; with
     // none (0) it runs to its tightest tolerance. Both are feasible, the looser one's
     // objective is within its bound of the tighter one's, and it needs fewer iterations.
-    let (x, layer) = sheet(20, InextensibleParams::default().with_working_set(false));
-    let mut tight = InextensibleParams::default().with_working_set(false);
+    // (The set by the dual-over-margin ratio: at the tightest tolerance the indicators' set
+    // certifies this sheet.)
+    let mut base = InextensibleParams::default().with_working_set(false);
+    base.polish.by_indicators = false;
+    let (x, layer) = sheet(20, base.clone());
+    let mut tight = base;
     tight.ipm.answer_gap = 0.0;
     let (_, tight) = sheet(20, tight);
     let rh = uniform_stretch(&x, 1.15, 0.05, 0.55, 7);
@@ -368,8 +372,11 @@ fn polished_alike_for_fewer_factorizations(
 fn a_later_polish_attempt_by_newton_steps_finds_the_same_projection_for_fewer_factorizations() {
     // a 20 × 19 sheet stretched by up to 60 % (every edge, no working set): the first polish
     // converges with negative multipliers on dependent edges, and the attempts on the adjusted
-    // sets start from its point; Newton steps there instead of the augmented Lagrangian
-    let (x, layer, al) = sheet_and_changed(|p| p.polish.newton_retry_steps = 0);
+    // sets start from its point; Newton steps there instead of the augmented Lagrangian (the
+    // first set by the dual-over-margin ratio: the indicators' set certifies at once)
+    let mut base = InextensibleParams::default().with_working_set(false);
+    base.polish.by_indicators = false;
+    let (x, layer, al) = sheets(20, base, |p| p.polish.newton_retry_steps = 0);
     let rh = smooth_displacement(&x, 0.55, 0.6, 5);
     polished_alike_for_fewer_factorizations(&layer, &al, &rh);
 }
@@ -430,4 +437,17 @@ fn where_most_edges_start_near_their_bound_no_working_set_is_tried() {
     let sol = layer.forward(&rh).unwrap();
     assert_eq!(sol.stats.working_set_edges, layer.edges().len());
     assert!(sol.stats.iterations > 0);
+}
+
+#[test]
+fn the_polish_on_the_indicators_set_certifies_the_same_projection_for_fewer_factorizations() {
+    // a 20 × 19 sheet stretched by up to 70 %: the interior point's last step tells the
+    // active edges apart better than its dual-over-margin ratio, so the polish certifies in
+    // fewer factorizations, with the projection of the ratio's set (and Clarabel's, the KKT
+    // conditions and differences)
+    let (x, layer, ratio) = sheets(20, InextensibleParams::default(), |p| {
+        p.polish.by_indicators = false
+    });
+    let rh = smooth_displacement(&x, 0.55, 0.7, 5);
+    polished_alike_for_fewer_factorizations(&layer, &ratio, &rh);
 }

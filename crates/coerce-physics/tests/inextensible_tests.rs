@@ -629,7 +629,13 @@ fn regression_dependent_active_constraints_left_the_polish_short_of_stationarity
 #[test]
 fn regression_degenerate_polish_was_repeated_on_every_edge() {
     let (x, f, rh) = stretched_grid(55, 0.3);
-    let (all, ws) = every_edge_and_working_set(&x, &f);
+    // the polish's set by the dual-over-margin ratio: the indicators' set certifies this grid
+    let layer = |working_set| {
+        let mut p = InextensibleParams::default().with_working_set(working_set);
+        p.polish.by_indicators = false;
+        InextensibilityLayer::from_rest_mesh(&x, &f, 0.15, p).unwrap()
+    };
+    let (all, ws) = (layer(false), layer(true));
     let a = all.forward(&rh).unwrap();
     let b = ws.forward(&rh).unwrap();
     let (_, dref) = against_clarabel(&ws, &rh, b.stats.objective);

@@ -206,20 +206,17 @@ impl InextensibilityLayer {
             self.edges.len(),
             t_ipm.elapsed().as_secs_f64() * 1e3
         );
-        // the active set of the last polish that failed, and whether one did not converge
-        let mut failed: Option<Vec<usize>> = None;
+        // the active sets of the polishes that failed, and whether one did not converge
+        let mut failed: Vec<Vec<usize>> = Vec::new();
         let mut unconverged = false;
         loop {
-            let active = st.active_set();
+            let pp = &self.params.polish;
+            // the polish's set: by Tapia's indicators where the setting says so, else by the
+            // dual-over-margin ratio
+            let active = st.active_set(pp.by_indicators.then_some(pp.indicator_clear_ratio));
             let edges: Vec<usize> = active.iter().map(|a| a.0).collect();
-            // A tighter interior point with the same active set gives the polish the same
-            // problem from a nearer start, and it fails the same way (seen on degenerate
-            // active sets: the same rounds, to the digit): skip it. After a polish that did
-            // not converge, the next waits for the tightest interior point (a tighter one can
-            // still certify, as on the foreign garment under a uniform stretch).
             let tightest = tol <= p.tightest_tolerance;
             // an active set that strict complementarity does not identify yet: tighter first
-            let pp = &self.params.polish;
             let ambiguous = st.ambiguous_fraction(pp.ambiguity_ratio);
             let identified = tightest || ambiguous <= pp.max_ambiguous_fraction;
             if !identified {
@@ -233,7 +230,15 @@ impl InextensibilityLayer {
                     100.0 * ambiguous
                 );
             }
-            if identified && failed.as_ref() != Some(&edges) && (!unconverged || tightest) {
+            // A set that failed before fails the same way from a nearer start (seen on
+            // degenerate active sets: the same rounds, to the digit): skip it, except at the
+            // tightest tolerance, whose start can bring the constraints within the refit's
+            // reach (the 55 × 53 grid stretched by 20 %: |c| 1.5e-10 from the 1e-10 point,
+            // certified from the 1e-12 one). After a polish that did not converge, the next
+            // waits for the tightest interior point (a tighter one can still certify, as on
+            // the foreign garment under a uniform stretch).
+            let retry = !failed.contains(&edges) || tightest;
+            if identified && retry && (!unconverged || tightest) {
                 let t_pol = Instant::now();
                 let polished = self.polish_checked(xh, &st.x, active, work);
                 let ms = t_pol.elapsed().as_secs_f64() * 1e3;
@@ -247,7 +252,7 @@ impl InextensibilityLayer {
                         unconverged |= f == PolishFailure::NotConverged;
                     }
                 }
-                failed = Some(edges);
+                failed.push(edges);
             }
             // An answer whose active set no polish has been tried on (not identified yet)
             // stops at the answer gap, if it is feasible to the tightest tolerance (not a
@@ -255,7 +260,7 @@ impl InextensibilityLayer {
             // interior point can still certify (the 4× grid stretched by 60 %, at 1e-12).
             let gap = self.relative_gap(xh, &st);
             let feasible = st.primal_residual <= p.tightest_tolerance;
-            if tightest || (failed.is_none() && feasible && gap <= p.answer_gap) {
+            if tightest || (failed.is_empty() && feasible && gap <= p.answer_gap) {
                 tracing::debug!(
                     "interior-point answer at tolerance {tol:.0e}: relative gap {gap:.2e}"
                 );

@@ -225,6 +225,26 @@ pub struct PolishParams {
     /// there after four attempts and 26 factorizations; at the next tolerance 0.2 %, two
     /// attempts and 13), 6–9 % on the uniform shirt and grid (never certified). Default 0.01.
     pub max_ambiguous_fraction: f64,
+    /// The polish's first active set from an interior-point iterate by Tapia's indicators
+    /// where the interior point took a step to reach it: an edge whose ratio `z_e₀ / m_e`
+    /// (dual over slack margin) is within [`PolishParams::indicator_clear_ratio`] of 1 is
+    /// active when its dual fell less, relatively, than its margin over that step
+    /// (`z₀ / z₀⁻ > m / m⁻`: on an active edge the margin shrinks like μ while the dual
+    /// settles, on an inactive one the reverse); every other edge by the ratio alone. The
+    /// ambiguity test ([`PolishParams::max_ambiguous_fraction`]) stays the ratio's. On the
+    /// strong stretches of the benchmark the indicators err on 0–8 edges two iterations
+    /// before the ratio does on 16–17. `false`: the ratio alone. Default `true`.
+    pub by_indicators: bool,
+    /// See [`PolishParams::by_indicators`]. Default 100.
+    pub indicator_clear_ratio: f64,
+    /// After a polish certified on its augmented-Lagrangian rounds, one Newton step of the
+    /// active-set method from its point at the tangent penalty
+    /// [`PolishParams::rho_tangent`]: where the point certifies again, that step's
+    /// factorization serves the backward pass, which otherwise factors `H + ρCᵀC` afresh.
+    /// The forward pass then pays the factorization instead; on the SNUG T-shirt's uniform
+    /// stretch the backward pass stays on one factorization and its tangent solves. Default
+    /// `true`.
+    pub end_on_newton_step: bool,
     /// Passes of the non-negative multiplier refit (each fixes the negative multipliers at
     /// zero and fits the others again). Default 6.
     pub refit_passes: usize,
@@ -358,6 +378,9 @@ impl Default for PolishParams {
             refit_below: 1e-5,
             ambiguity_ratio: 10.0,
             max_ambiguous_fraction: 0.01,
+            by_indicators: true,
+            indicator_clear_ratio: 100.0,
+            end_on_newton_step: true,
             refit_passes: 6,
             cgls_max_iterations: 500,
             cgls_stall: 100,
@@ -448,6 +471,12 @@ impl PolishParams {
         nonnegative("polish.wrong_set_multiplier", self.wrong_set_multiplier)?;
         nonnegative("polish.newton_finish_below", self.newton_finish_below)?;
         nonnegative("polish.max_ambiguous_fraction", self.max_ambiguous_fraction)?;
+        if !(self.indicator_clear_ratio >= 1.0 && self.indicator_clear_ratio.is_finite()) {
+            return Err(PhysicsError::Param(format!(
+                "polish.indicator_clear_ratio = {} must be finite and ≥ 1",
+                self.indicator_clear_ratio
+            )));
+        }
         if !(self.ambiguity_ratio >= 1.0) {
             return Err(PhysicsError::Param(format!(
                 "polish.ambiguity_ratio = {} must be ≥ 1",

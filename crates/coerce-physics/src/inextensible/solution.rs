@@ -225,7 +225,7 @@ impl InextensibleSolution<'_> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::bench::{grid_sheet, random_vec, uniform_stretch};
+    use crate::bench::{grid_sheet, random_vec, smooth_displacement, uniform_stretch};
     use crate::inextensible::InextensibleParams;
 
     fn rel(a: &[f64], b: &[f64]) -> f64 {
@@ -285,5 +285,47 @@ mod tests {
         assert!(k.step <= 5e-9, "{}", k.step);
         assert!(dg <= 1e-7, "{dg:e}");
         assert!(derr <= 1e-5, "{derr:e}");
+    }
+
+    #[test]
+    fn a_polish_certified_on_its_rounds_ends_on_a_newton_step_whose_factorization_the_backward_pass_keeps(
+    ) {
+        // a 16 × 15 sheet stretched by up to 80 %: the polish certifies on its
+        // augmented-Lagrangian rounds; one Newton step more costs one factorization in the
+        // forward pass and gives the backward pass its factorization, with the derivative of
+        // a fresh one
+        let (x, f) = grid_sheet(16, 15, 0.55 / 15.0);
+        let at = |end: bool| {
+            let mut p = InextensibleParams::default();
+            p.polish.end_on_newton_step = end;
+            InextensibilityLayer::from_rest_mesh(&x, &f, 1.0, p).unwrap()
+        };
+        let (layer, without) = (at(true), at(false));
+        let rh = smooth_displacement(&x, 0.55, 0.8, 5);
+        let (sol, other) = (layer.forward(&rh).unwrap(), without.forward(&rh).unwrap());
+        println!("{:?}\n{:?}", sol.stats, other.stats);
+        assert_eq!(sol.stats.status, SolverStatus::Polished);
+        assert!(matches!(other.deriv, Derivative::Active { kept: None, .. }));
+        let Derivative::Active { kept: Some(k), .. } = &sol.deriv else {
+            panic!("no kept factorization: {:?}", sol.stats);
+        };
+        assert_eq!(
+            sol.stats.polish_factorizations,
+            other.stats.polish_factorizations + 1
+        );
+        let dx = sol
+            .r_star
+            .iter()
+            .zip(&other.r_star)
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0, f64::max);
+        assert!(dx <= 1e-12, "{dx:e}");
+        let g = random_vec(rh.len(), 5);
+        let dg = rel(&sol.vjp(&g).unwrap(), &other.vjp(&g).unwrap());
+        println!(
+            "VJP {dg:.1e} from the fresh factorization's, kept one step of {:.1e} away",
+            k.step
+        );
+        assert!(dg <= 1e-7, "{dg:e}");
     }
 }

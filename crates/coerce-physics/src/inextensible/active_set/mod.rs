@@ -355,6 +355,7 @@ impl InextensibilityLayer {
             dual_residual: pol.stationarity,
             gap: 0.0,
             factor: None,
+            previous: Vec::new(),
         };
         let pattern = self.derivative_pattern(&pol.active, pol.pattern);
         Some(Core {

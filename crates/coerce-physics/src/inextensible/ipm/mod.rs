@@ -50,6 +50,9 @@ pub(crate) struct IpmState {
     /// The factorization of `M` of the step that led here (at the previous iterate), kept
     /// for the backward pass of an answer without polish.
     pub factor: Option<Arc<Llt>>,
+    /// Per edge, the dual `z_e₀` and the slack's margin of the iterate before this one (for
+    /// Tapia's indicators, [`IpmState::active_set`]); empty where no step led here.
+    pub previous: Vec<[f64; 2]>,
 }
 
 impl IpmState {
@@ -64,6 +67,7 @@ impl IpmState {
             dual_residual: f64::NAN,
             gap: f64::NAN,
             factor: None,
+            previous: Vec::new(),
         }
     }
 
@@ -76,11 +80,23 @@ impl IpmState {
         self
     }
 
-    /// The edges whose dual exceeds the slack's distance to the cone boundary, with their
-    /// duals `z_e₀`: the active set the polish starts from.
-    pub fn active_set(&self) -> Vec<(usize, f64)> {
+    /// The active set the polish starts from, with the edges' duals `z_e₀`: the edges whose
+    /// dual exceeds the slack's distance to the cone boundary, or, with `indicators` (the
+    /// clear ratio of [`super::PolishParams::by_indicators`]) where a step led here, by
+    /// Tapia's indicators wherever that ratio is within the clear ratio of 1.
+    pub fn active_set(&self, indicators: Option<f64>) -> Vec<(usize, f64)> {
+        let clear = indicators.filter(|_| self.previous.len() == self.s.len());
         (0..self.s.len())
-            .filter(|&e| self.z[e][0] > cone::margin(&self.s[e]))
+            .filter(|&e| {
+                let (z, m) = (self.z[e][0], cone::margin(&self.s[e]));
+                match clear {
+                    Some(c) if z < c * m && m < c * z => {
+                        let [z0, m0] = self.previous[e];
+                        z * m0 > z0 * m
+                    }
+                    _ => z > m,
+                }
+            })
             .map(|e| (e, self.z[e][0]))
             .collect()
     }
@@ -245,6 +261,9 @@ impl InextensibilityLayer {
                 let residual = res.pres.max(res.dres);
                 return best.or(failure(SolverStatus::StepTooShort, it, residual));
             }
+            cur.previous = (cur.z.iter().zip(&cur.s))
+                .map(|(z, s)| [z[0], cone::margin(s)])
+                .collect();
             cur.advance(&dir);
             cur.factor = Some(Arc::new(dir.llt));
         }
@@ -299,10 +318,36 @@ mod tests {
         let st = IpmState::resumed(vec![0.0; 3], s, z);
         // active (z₀ > margin): the second and the fourth; ambiguous edges are counted on either
         // side, as a fraction of the active ones
-        assert_eq!(st.active_set().len(), 2);
+        assert_eq!(st.active_set(None).len(), 2);
         let within_ten = st.ambiguous_fraction(10.0);
         assert!((within_ten - 1.0).abs() < 1e-12, "{within_ten}");
         let within_two = st.ambiguous_fraction(2.0);
         assert!((within_two - 0.5).abs() < 1e-12, "{within_two}");
+    }
+
+    #[test]
+    fn tapia_indicators_take_an_edge_whose_margin_falls_faster_than_its_dual_as_active() {
+        // margins 1e-6, 1e-6, 1e-6, 1e-3 and duals 1e-9, 6e-7, 2e-6, 5e-3 (ratios 1e-3, 0.6, 2,
+        // 5); over the last step the second edge's margin fell tenfold and its dual held
+        // (active, though its dual is below its margin), the third's dual fell tenfold and its
+        // margin held (inactive, though its dual is above it); the first edge's ratio is past
+        // the clear ratio of 100 (inactive whatever its history), and the fourth's indicators
+        // agree with its ratio (its margin halved, its dual fell by a sixth)
+        let m = |x: f64| [1.0 + x, 1.0, 0.0, 0.0];
+        let s = vec![m(1e-6), m(1e-6), m(1e-6), m(1e-3)];
+        let z = [1e-9, 6e-7, 2e-6, 5e-3]
+            .map(|v| [v, 0.0, 0.0, 0.0])
+            .to_vec();
+        let mut st = IpmState::resumed(vec![0.0; 3], s, z);
+        let edges = |set: Vec<(usize, f64)>| set.iter().map(|a| a.0).collect::<Vec<_>>();
+        // without a step that led here: the ratio alone
+        assert_eq!(edges(st.active_set(Some(100.0))), vec![2, 3]);
+        st.previous = vec![[1e-6, 1e-6], [6e-7, 1e-5], [2e-5, 1e-6], [6e-3, 2e-3]];
+        let margins: Vec<f64> = st.s.iter().map(cone::margin).collect();
+        assert!((margins[1] - 1e-6).abs() < 1e-12);
+        assert_eq!(edges(st.active_set(None)), vec![2, 3]);
+        assert_eq!(edges(st.active_set(Some(100.0))), vec![1, 3]);
+        // a clear ratio of 1 leaves every edge to the ratio
+        assert_eq!(edges(st.active_set(Some(1.0))), vec![2, 3]);
     }
 }

@@ -87,7 +87,10 @@ impl InextensibilityLayer {
                 violated.len()
             );
             if converged && violated.is_empty() && !(lam_min < -NEGATIVE_MULTIPLIER) {
-                return Ok(pol);
+                return Ok(match pol.kept.is_none() && p.end_on_newton_step {
+                    true => self.end_on_newton_step(xh, &pol, work).unwrap_or(pol),
+                    false => pol,
+                });
             }
             // An unconverged polish's multipliers and constraint values say little about
             // which edges to drop or add: on 136 strongly stretched instances no adjustment
@@ -101,6 +104,18 @@ impl InextensibilityLayer {
             pattern = Some(pol.pattern);
         }
         Err(PolishFailure::Rejected)
+    }
+
+    /// One Newton step from a certified polish `pol` ([`super::super::PolishParams::end_on_newton_step`]):
+    /// the point it reaches where that passes the check again with the step's factorization
+    /// kept for the backward pass, else `None` (`pol` stands).
+    fn end_on_newton_step(&self, xh: &[f64], pol: &Polished, work: &mut Work) -> Option<Polished> {
+        let next = self.newton_polish(xh, &pol.x, &pol.active, pol.pattern.clone(), 1.0, work)?;
+        let passes = next.kept.is_some()
+            && self.inactive_violated(&next).is_empty()
+            && !(min_multiplier(&next.active) < -NEGATIVE_MULTIPLIER);
+        tracing::debug!("polish's Newton step to end on: kept {passes}");
+        passes.then_some(next)
     }
 
     /// The pattern of an attempt on `active`: the previous attempt's, `prev`, where it holds
