@@ -257,6 +257,14 @@ pub struct PolishParams {
     /// Solves at most of the backward pass's conjugate-gradient iteration on the tangent
     /// system. Default 30.
     pub tangent_max_solves: usize,
+    /// The backward pass's conjugate-gradient iteration on the tangent system has converged
+    /// once `max |C y| ≤ tangent_tolerance · max |y|`: the derivative `y` lies in the
+    /// tangent space of the active constraints to that relative accuracy (Eq. 7–11). Each
+    /// solve takes the residual down 20–100× on the benchmark's hardest rows; on the SNUG
+    /// T-shirt under the uniform stretch 1e-11 takes five solves where 1e-13 took six, and
+    /// its VJP is within 1.1e-10 (relative) of the one at 1e-15, 2.2e-11 on it stretched by
+    /// 50 %. Default 1e-11.
+    pub tangent_tolerance: f64,
     /// Supernodal factorization of the active pattern from this many flops per nonzero of L
     /// on (large active sets factor 1.6× faster; small ones stay simplicial). Default 0.25
     /// (in units of 40 flops per nonzero, see [`crate::linalg::SymbolicLlt`]).
@@ -385,6 +393,7 @@ impl Default for PolishParams {
             cgls_max_iterations: 500,
             cgls_stall: 100,
             tangent_max_solves: 30,
+            tangent_tolerance: 1e-11,
             supernodal_threshold: 0.25,
         }
     }
@@ -471,6 +480,12 @@ impl PolishParams {
         nonnegative("polish.wrong_set_multiplier", self.wrong_set_multiplier)?;
         nonnegative("polish.newton_finish_below", self.newton_finish_below)?;
         nonnegative("polish.max_ambiguous_fraction", self.max_ambiguous_fraction)?;
+        if !(self.tangent_tolerance > 0.0 && self.tangent_tolerance < 1.0) {
+            return Err(PhysicsError::Param(format!(
+                "polish.tangent_tolerance = {} must be in (0, 1)",
+                self.tangent_tolerance
+            )));
+        }
         if !(self.indicator_clear_ratio >= 1.0 && self.indicator_clear_ratio.is_finite()) {
             return Err(PhysicsError::Param(format!(
                 "polish.indicator_clear_ratio = {} must be finite and ≥ 1",

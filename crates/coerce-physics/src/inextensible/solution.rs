@@ -328,4 +328,32 @@ mod tests {
         );
         assert!(dg <= 1e-7, "{dg:e}");
     }
+
+    #[test]
+    fn the_tangent_tolerance_bounds_how_far_the_derivative_is_from_a_fully_converged_one() {
+        // a 24 × 23 sheet under a uniform stretch (nearly every edge active, a degenerate set
+        // whose tangent iteration needs several solves): the default tolerance's VJP is
+        // within about its tolerance (times the system's sensitivity) of one converged to
+        // round-off, and a tolerance of 1e-3 visibly farther
+        let (x, f) = grid_sheet(24, 23, 0.55 / 23.0);
+        let rh = uniform_stretch(&x, 1.1, 0.05, 0.55, 3);
+        let g = random_vec(rh.len(), 5);
+        let vjp = |tol: f64| {
+            let mut p = InextensibleParams::default();
+            p.polish.tangent_tolerance = tol;
+            let layer = InextensibilityLayer::from_rest_mesh(&x, &f, 1.0, p).unwrap();
+            let sol = layer.forward(&rh).unwrap();
+            assert_eq!(sol.stats.status, SolverStatus::Polished);
+            sol.vjp(&g).unwrap()
+        };
+        let exact = vjp(1e-15);
+        let d_default = rel(
+            &vjp(InextensibleParams::default().polish.tangent_tolerance),
+            &exact,
+        );
+        let d_loose = rel(&vjp(1e-3), &exact);
+        println!("VJP at the default tolerance {d_default:.1e} from the converged one, at 1e-3 {d_loose:.1e}");
+        assert!(d_default <= 1e-8, "{d_default:e}");
+        assert!(d_loose > d_default, "{d_loose:e} {d_default:e}");
+    }
 }

@@ -6,13 +6,10 @@ use super::super::layer::InextensibilityLayer;
 use super::ActivePattern;
 use crate::linalg::{max_abs, Llt};
 
-/// The iteration has converged once `max |C y| ≤ CONVERGED max |y|` (1e-13: one solve fewer
-/// than at 1e-15 on the SNUG T-shirt under the uniform stretch, six instead of seven, and
-/// every JVP error of the benchmark's families the same to two digits)…
-const CONVERGED: f64 = 1e-13;
-/// …or is at the round-off floor of the solves once two solves in a row have not brought it
-/// below this fraction of its best (conjugate gradients need not shrink it every step); the
-/// best iterate is the answer.
+/// The iteration has converged at its tolerance
+/// ([`super::super::PolishParams::tangent_tolerance`]), or is at the round-off floor of the
+/// solves once two solves in a row have not brought it below this fraction of its best
+/// (conjugate gradients need not shrink it every step); the best iterate is the answer.
 const NO_PROGRESS: f64 = 0.5;
 /// See [`NO_PROGRESS`].
 const NO_PROGRESS_SOLVES: usize = 2;
@@ -61,7 +58,8 @@ impl InextensibilityLayer {
                     best.copy_from_slice(&y);
                 }
             }
-            let done = cmax <= CONVERGED * ymax || since_best >= NO_PROGRESS_SOLVES;
+            let done = cmax <= self.params.polish.tangent_tolerance * ymax
+                || since_best >= NO_PROGRESS_SOLVES;
             if done || solves >= self.params.polish.tangent_max_solves {
                 tracing::debug!(
                     "tangent solve: {solves} solves, |Cy| {best_cmax:.1e} (|y| {ymax:.1e}), {:.2} ms",
