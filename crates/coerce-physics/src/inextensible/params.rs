@@ -225,7 +225,7 @@ pub struct PolishParams {
     /// there after four attempts and 26 factorizations; at the next tolerance 0.2 %, two
     /// attempts and 13), 6–9 % on the uniform shirt and grid (never certified). Default 0.01.
     pub max_ambiguous_fraction: f64,
-    /// The polish's first active set from an interior-point iterate by Tapia's indicators
+    /// The polish's active set from an interior-point iterate by Tapia's indicators
     /// where the interior point took a step to reach it: an edge whose ratio `z_e₀ / m_e`
     /// (dual over slack margin) is within [`PolishParams::indicator_clear_ratio`] of 1 is
     /// active when its dual fell less, relatively, than its margin over that step

@@ -106,9 +106,10 @@ impl InextensibilityLayer {
         Err(PolishFailure::Rejected)
     }
 
-    /// One Newton step from a certified polish `pol` ([`super::super::PolishParams::end_on_newton_step`]):
-    /// the point it reaches where that passes the check again with the step's factorization
-    /// kept for the backward pass, else `None` (`pol` stands).
+    /// One Newton step from a certified polish `pol`
+    /// ([`super::super::PolishParams::end_on_newton_step`]): the point it reaches where that
+    /// passes the check again with the step's factorization kept for the backward pass, else
+    /// `None` (`pol` stands).
     fn end_on_newton_step(&self, xh: &[f64], pol: &Polished, work: &mut Work) -> Option<Polished> {
         let next = self.newton_polish(xh, &pol.x, &pol.active, pol.pattern.clone(), 1.0, work)?;
         let passes = next.kept.is_some()
