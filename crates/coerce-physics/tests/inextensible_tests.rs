@@ -13,19 +13,16 @@ fn layer_for(x: &[f64], f: &[[usize; 3]]) -> InextensibilityLayer {
     InextensibilityLayer::from_rest_mesh(x, f, 1.0, InextensibleParams::default()).unwrap()
 }
 
-/// The layer of a rest mesh (density 0.15) solved on every edge, and with the working set.
+/// The layer of a rest mesh (density 0.15) with `params`, solved on every edge, and with the
+/// working set.
 fn every_edge_and_working_set(
     x: &[f64],
     f: &[[usize; 3]],
+    params: InextensibleParams,
 ) -> (InextensibilityLayer, InextensibilityLayer) {
     let layer = |working_set| {
-        InextensibilityLayer::from_rest_mesh(
-            x,
-            f,
-            0.15,
-            InextensibleParams::default().with_working_set(working_set),
-        )
-        .unwrap()
+        let p = params.clone().with_working_set(working_set);
+        InextensibilityLayer::from_rest_mesh(x, f, 0.15, p).unwrap()
     };
     (layer(false), layer(true))
 }
@@ -502,7 +499,11 @@ fn regression_dual_residual_grew_until_the_iterate_was_nan_and_nan_was_returned(
         .collect();
     let g = tshirt(TShirtPreset::Paper).unwrap();
     assert_eq!(rh.len(), 3 * g.n_vertices);
-    let (all, ws) = every_edge_and_working_set(&g.pressed_flat_positions(), &g.faces);
+    let (all, ws) = every_edge_and_working_set(
+        &g.pressed_flat_positions(),
+        &g.faces,
+        InextensibleParams::default(),
+    );
     let a = all.forward(&rh).unwrap();
     let b = ws.forward(&rh).unwrap();
     println!(
@@ -630,12 +631,9 @@ fn regression_dependent_active_constraints_left_the_polish_short_of_stationarity
 fn regression_degenerate_polish_was_repeated_on_every_edge() {
     let (x, f, rh) = stretched_grid(55, 0.3);
     // the polish's set by the dual-over-margin ratio: the indicators' set certifies this grid
-    let layer = |working_set| {
-        let mut p = InextensibleParams::default().with_working_set(working_set);
-        p.polish.by_indicators = false;
-        InextensibilityLayer::from_rest_mesh(&x, &f, 0.15, p).unwrap()
-    };
-    let (all, ws) = (layer(false), layer(true));
+    let mut ratio = InextensibleParams::default();
+    ratio.polish.by_indicators = false;
+    let (all, ws) = every_edge_and_working_set(&x, &f, ratio);
     let a = all.forward(&rh).unwrap();
     let b = ws.forward(&rh).unwrap();
     let (_, dref) = against_clarabel(&ws, &rh, b.stats.objective);

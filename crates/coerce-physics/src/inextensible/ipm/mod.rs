@@ -261,9 +261,13 @@ impl InextensibilityLayer {
                 let residual = res.pres.max(res.dres);
                 return best.or(failure(SolverStatus::StepTooShort, it, residual));
             }
-            cur.previous = (cur.z.iter().zip(&cur.s))
-                .map(|(z, s)| [z[0], cone::margin(s)])
-                .collect();
+            let previous = cur
+                .z
+                .iter()
+                .zip(&cur.s)
+                .map(|(z, s)| [z[0], cone::margin(s)]);
+            cur.previous.clear();
+            cur.previous.extend(previous);
             cur.advance(&dir);
             cur.factor = Some(Arc::new(dir.llt));
         }

@@ -87,10 +87,10 @@ impl InextensibilityLayer {
                 violated.len()
             );
             if converged && violated.is_empty() && !(lam_min < -NEGATIVE_MULTIPLIER) {
-                return Ok(match pol.kept.is_none() && p.end_on_newton_step {
-                    true => self.end_on_newton_step(xh, &pol, work).unwrap_or(pol),
-                    false => pol,
-                });
+                if pol.kept.is_none() && p.end_on_newton_step {
+                    return Ok(self.end_on_newton_step(xh, &pol, work).unwrap_or(pol));
+                }
+                return Ok(pol);
             }
             // An unconverged polish's multipliers and constraint values say little about
             // which edges to drop or add: on 136 strongly stretched instances no adjustment
