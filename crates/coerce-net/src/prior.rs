@@ -12,7 +12,9 @@
 use crate::{NetError, Result};
 use coerce_mesh::{RestState, Topology};
 use coerce_physics::inextensible::{InextensibilityLayer, InextensibleParams};
-use coerce_physics::quasistatic::{LinearSolver, QuasistaticParams, QuasistaticSolution, Start};
+use coerce_physics::quasistatic::{
+    LinearSolver, Preconditioner, QuasistaticParams, QuasistaticSolution, Start,
+};
 use coerce_physics::{Mu, QuasistaticLayer};
 use rayon::prelude::*;
 use std::path::Path;
@@ -302,18 +304,20 @@ impl Prior {
         Ok(Prior::Inextensible(Box::new(l)))
     }
 
-    /// The quasistatic layer with the default material and the given linear solver for the
-    /// Newton iterations, solved to a relative force residual of 1e-8 (ample for a loss in
-    /// millimetres).
+    /// The quasistatic layer with the default material and the given linear solver and PCG
+    /// preconditioner for the Newton iterations, solved to a relative force residual of 1e-8
+    /// (ample for a loss in millimetres).
     pub fn quasistatic(
         topo: &Topology,
         rest: &RestState,
         masses: &[f64],
         solver: LinearSolver,
+        preconditioner: Preconditioner,
     ) -> Result<Prior> {
         let params = QuasistaticParams {
             tolerance: 1e-8,
             solver,
+            newton_preconditioner: preconditioner,
             ..QuasistaticParams::default()
         };
         let l = QuasistaticLayer::new(topo, rest, masses, params)?;

@@ -7,7 +7,7 @@ use burn::module::{Module, ModuleVisitor, Param};
 use burn::prelude::*;
 use coerce_net::train::{Checkpoint, Mode, MuLearning, Through, TrainConfig, Trainer};
 use coerce_net::PatternMap;
-use coerce_physics::quasistatic::LinearSolver;
+use coerce_physics::quasistatic::{LinearSolver, Preconditioner};
 use coerce_physics::Mu;
 use common::*;
 
@@ -300,36 +300,54 @@ fn the_quasistatic_solver_option_changes_the_cost_not_the_result() {
     let _ = std::fs::remove_dir_all(&base);
     let data = synthetic(6, 3);
     let mut vals = Vec::new();
-    for solver in [LinearSolver::Cholesky, LinearSolver::Auto] {
+    let (jacobi, ic0) = (
+        Preconditioner::BlockJacobi,
+        Preconditioner::IncompleteCholesky,
+    );
+    for (solver, pc) in [
+        (LinearSolver::Cholesky, jacobi),
+        (LinearSolver::Auto, jacobi),
+        (LinearSolver::Auto, ic0),
+    ] {
         let mut cfg = tiny(Mode::Quasistatic);
         cfg.epochs = 1;
         cfg.mu = 0.1;
         cfg.quasistatic_solver = solver;
+        cfg.quasistatic_preconditioner = pc;
         let json = serde_json::to_string(&cfg).unwrap();
         let back: TrainConfig = serde_json::from_str(&json).unwrap();
         assert_eq!(back.quasistatic_solver, solver);
+        assert_eq!(back.quasistatic_preconditioner, pc);
         let mut t = Trainer::new(cfg, data.clone()).unwrap();
         let mut l = Vec::new();
         t.fit(
-            &base.join(format!("{solver:?}")),
+            &base.join(format!("{solver:?}-{}", pc.name())),
             &mut |e| l.push(e.clone()),
             &mut |_, _| {},
         )
         .unwrap();
-        println!("{solver:?}: {:?}", l[0]);
+        println!("{solver:?}, {}: {:?}", pc.name(), l[0]);
         vals.push(l[0].val_sqrt_mse_mm);
     }
-    let rel = (vals[0] - vals[1]).abs() / vals[0];
-    println!(
-        "validation SqrtMSE {:.6} / {:.6} mm, relative difference {rel:.1e}",
-        vals[0], vals[1]
-    );
-    assert!(rel < 1e-4, "{rel:e}");
-    // an old config: no `quasistatic_solver` field
+    for (k, v) in vals.iter().enumerate().skip(1) {
+        let rel = (vals[0] - v).abs() / vals[0];
+        println!(
+            "validation SqrtMSE {:.6} / {v:.6} mm, relative difference {rel:.1e}",
+            vals[0]
+        );
+        assert!(rel < 1e-4, "run {k}: {rel:e}");
+    }
+    // an old config: no `quasistatic_solver` or `quasistatic_preconditioner` field
     let mut v = serde_json::to_value(tiny(Mode::Quasistatic)).unwrap();
     v.as_object_mut().unwrap().remove("quasistatic_solver");
+    v.as_object_mut()
+        .unwrap()
+        .remove("quasistatic_preconditioner");
     let old: TrainConfig = serde_json::from_value(v).unwrap();
     assert_eq!(old.quasistatic_solver, LinearSolver::Auto);
+    assert_eq!(old.quasistatic_preconditioner, jacobi);
+    assert_eq!(serde_json::to_value(ic0).unwrap(), "ic0");
+    assert_eq!("ic0".parse::<Preconditioner>().unwrap(), ic0);
     assert!("lu".parse::<LinearSolver>().is_err());
     // the names in config.json are the command line's
     for (solver, name) in [

@@ -4,7 +4,8 @@
 mod common;
 use coerce_mesh::garment::{tshirt, TShirtPreset};
 use coerce_physics::quasistatic::{
-    AdjointPreconditioner, AdjointSolve, Curvature, LinearSolver, Material, Start, Stiffness,
+    AdjointSolve, Curvature, LinearSolver, Material, Preconditioner, Start, Stiffness,
+    IC_ITERATION_COST,
 };
 use coerce_physics::{Mu, QuasistaticLayer, QuasistaticParams, SolverStatus};
 
@@ -104,14 +105,27 @@ fn solution_is_stationary_and_solvers_agree() {
     let rest = g.rest_state(&topo).unwrap();
     // (lumping converges linearly in the bending terms: meant for a large μ, as in the
     // simulator's time steps, μ = 1/dt²)
-    for (name, solver, lump_bending, mu) in [
-        ("pcg", LinearSolver::Pcg, false, 0.1),
-        ("cholesky-reuse", LinearSolver::CholeskyReuse, false, 0.1),
-        ("auto", LinearSolver::Auto, false, 0.1),
-        ("auto, small μ", LinearSolver::Auto, false, 0.001),
+    let (jacobi, ic0) = (
+        Preconditioner::BlockJacobi,
+        Preconditioner::IncompleteCholesky,
+    );
+    for (name, solver, newton_preconditioner, lump_bending, mu) in [
+        ("pcg", LinearSolver::Pcg, jacobi, false, 0.1),
+        ("pcg by IC(0)", LinearSolver::Pcg, ic0, false, 0.1),
+        (
+            "cholesky-reuse",
+            LinearSolver::CholeskyReuse,
+            jacobi,
+            false,
+            0.1,
+        ),
+        ("auto", LinearSolver::Auto, jacobi, false, 0.1),
+        ("auto by IC(0)", LinearSolver::Auto, ic0, false, 0.1),
+        ("auto, small μ", LinearSolver::Auto, jacobi, false, 0.001),
         (
             "cholesky, lumped bending",
             LinearSolver::Cholesky,
+            jacobi,
             true,
             100.0,
         ),
@@ -123,6 +137,7 @@ fn solution_is_stationary_and_solvers_agree() {
             layer.masses(),
             QuasistaticParams {
                 solver,
+                newton_preconditioner,
                 lump_bending,
                 ..Default::default()
             },
@@ -171,6 +186,63 @@ fn auto_solver_keeps_pcg_while_it_is_cheap_and_hands_over_to_cholesky() {
     assert!(b.stats.factorizations >= b.stats.newton_iterations - k);
     assert!(b.stats.cg_iterations <= budget * (k + 1));
     assert!(b.stats.residual <= 1e-10);
+}
+
+#[test]
+fn newton_steps_by_ic0_pcg_take_fewer_cg_iterations_within_autos_budget_in_its_cost() {
+    let rh_of = |x: &[f64]| prediction(x, 3);
+    let mut cg = Vec::new();
+    for pc in [
+        Preconditioner::BlockJacobi,
+        Preconditioner::IncompleteCholesky,
+    ] {
+        let (layer, x) = shirt_layer(QuasistaticParams {
+            solver: LinearSolver::Pcg,
+            newton_preconditioner: pc,
+            ..Default::default()
+        });
+        let a = layer.forward(&rh_of(&x), &Mu::Global(0.1)).unwrap();
+        println!("pcg, {}: {:?}", pc.name(), a.stats);
+        assert!(a.stats.residual <= 1e-10 && a.stats.factorizations == 0);
+        cg.push(a.stats.cg_iterations);
+    }
+    assert!(
+        2 * cg[1] < cg[0],
+        "IC(0) {} against block Jacobi {}",
+        cg[1],
+        cg[0]
+    );
+    // Auto's budget is in block-Jacobi iterations: IC(0) gets a share by its cost
+    let (layer, x) = shirt_layer(QuasistaticParams {
+        newton_preconditioner: Preconditioner::IncompleteCholesky,
+        ..Default::default()
+    });
+    let share = (layer.auto_cg_budget() as f64 / IC_ITERATION_COST).ceil() as usize;
+    let b = layer.forward(&rh_of(&x), &Mu::Global(1e-3)).unwrap();
+    println!("auto, ic0, μ = 0.001 (share {share}): {:?}", b.stats);
+    let k = b.stats.switched_to_cholesky.expect("a switch to Cholesky");
+    assert!(b.stats.cg_iterations <= share * (k + 1));
+    assert!(b.stats.residual <= 1e-10);
+    // where the forward pass ends on IC(0) PCG, the adjoint's PCG matches a factored adjoint
+    let c = layer.forward(&rh_of(&x), &Mu::Global(10.0)).unwrap();
+    assert_eq!(c.stats.factorizations, 0, "{:?}", c.stats);
+    let g: Vec<f64> = c.r_star.iter().zip(&x).map(|(p, q)| p - q).collect();
+    let gc = c.vjp(&g).unwrap();
+    let (factored, _) = shirt_layer(QuasistaticParams {
+        newton_preconditioner: Preconditioner::IncompleteCholesky,
+        adjoint_flop_ratio: 0.0,
+        ..Default::default()
+    });
+    let d = factored.forward(&rh_of(&x), &Mu::Global(10.0)).unwrap();
+    let gd = d.vjp(&g).unwrap();
+    assert_eq!(gd.adjoint, AdjointSolve::Factorization);
+    let rel = max_abs_diff(&gc.r_hat, &gd.r_hat) / max_abs(&gd.r_hat);
+    println!("adjoint {:?}: {rel:.2e} from the factored one", gc.adjoint);
+    assert!(matches!(gc.adjoint, AdjointSolve::IncompleteCholesky(_)));
+    assert!(
+        rel <= 20.0 * layer.params().adjoint_pcg_tolerance,
+        "{rel:.2e}"
+    );
 }
 
 #[test]
@@ -329,8 +401,8 @@ fn adjoint_by_pcg_where_the_forward_pass_left_no_factor_matches_the_factored_one
     assert_eq!(gb.adjoint, AdjointSolve::Factorization);
     let mut iterations = Vec::new();
     for pc in [
-        AdjointPreconditioner::IncompleteCholesky,
-        AdjointPreconditioner::BlockJacobi,
+        Preconditioner::IncompleteCholesky,
+        Preconditioner::BlockJacobi,
     ] {
         let (layer, _) = shirt_layer(QuasistaticParams {
             adjoint_preconditioner: pc,
@@ -347,8 +419,8 @@ fn adjoint_by_pcg_where_the_forward_pass_left_no_factor_matches_the_factored_one
             gb.adjoint
         );
         let k = match (pc, ga.adjoint) {
-            (AdjointPreconditioner::IncompleteCholesky, AdjointSolve::IncompleteCholesky(k)) => k,
-            (AdjointPreconditioner::BlockJacobi, AdjointSolve::BlockJacobi(k)) => k,
+            (Preconditioner::IncompleteCholesky, AdjointSolve::IncompleteCholesky(k)) => k,
+            (Preconditioner::BlockJacobi, AdjointSolve::BlockJacobi(k)) => k,
             (_, other) => panic!("{pc:?}: expected the adjoint by its PCG, got {other:?}"),
         };
         assert!(k <= layer.adjoint_cg_budget() * 5 / 4);

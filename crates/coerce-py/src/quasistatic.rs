@@ -4,7 +4,7 @@
 use crate::arrays::{mesh, obj_mesh, positions, shaped, Batch};
 use crate::{stats, to_py};
 use coerce_physics as phys;
-use coerce_physics::quasistatic::{LinearSolver, Material, Start, Stiffness};
+use coerce_physics::quasistatic::{LinearSolver, Material, Preconditioner, Start, Stiffness};
 use numpy::{PyArrayDyn, PyReadonlyArrayDyn, PyUntypedArrayMethods};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
@@ -29,10 +29,12 @@ self_cell::self_cell!(
 /// springs plus zero-length springs `μ_i m_i` to the prediction.
 ///
 /// `QuasistaticLayer(rest, faces, *, density=1.0, k_edge=None, k_bend=None, k_axial=None,
-/// tolerance=1e-10, solver="auto", max_iterations=200)`: uniform spring
-/// constants where given (default: 10, 1 and 1 s⁻² × the mean vertex mass), Newton to a
+/// tolerance=1e-10, solver="auto", max_iterations=200, preconditioner="jacobi")`: uniform
+/// spring constants where given (default: 10, 1 and 1 s⁻² × the mean vertex mass), Newton to a
 /// relative force residual of `tolerance`, the linear solver `auto`, `cholesky`, `pcg` or
-/// `reuse`. A forward call given example `ids` starts each solve from that example's last
+/// `reuse`, the Newton steps' CG preconditioned by `jacobi` (block Jacobi) or `ic0`
+/// (incomplete Cholesky: cheaper warm-started solves, but other local minima are more often
+/// found from a cold start). A forward call given example `ids` starts each solve from that example's last
 /// equilibrium (falling back to the prediction when that fails) and keeps the new one.
 #[pyclass(frozen, module = "coerce_cloth._native")]
 pub struct QuasistaticLayer {
@@ -48,17 +50,19 @@ struct Settings {
     tolerance: f64,
     solver: LinearSolver,
     max_iterations: usize,
+    preconditioner: Preconditioner,
 }
 
+/// `k`: the edge, bending and axial spring constants where given.
 fn settings(
     density: f64,
-    k_edge: Option<f64>,
-    k_bend: Option<f64>,
-    k_axial: Option<f64>,
+    (k_edge, k_bend, k_axial): (Option<f64>, Option<f64>, Option<f64>),
     tolerance: f64,
     solver: &str,
     max_iterations: usize,
+    preconditioner: &str,
 ) -> PyResult<Settings> {
+    let value_error = |e: phys::PhysicsError| PyValueError::new_err(e.to_string());
     let d = Material::default();
     let pick = |k: Option<f64>, def: Stiffness| k.map(Stiffness::Uniform).unwrap_or(def);
     Ok(Settings {
@@ -69,10 +73,9 @@ fn settings(
             axial: pick(k_axial, d.axial),
         },
         tolerance,
-        solver: solver
-            .parse()
-            .map_err(|e: phys::PhysicsError| PyValueError::new_err(e.to_string()))?,
+        solver: solver.parse().map_err(value_error)?,
         max_iterations,
+        preconditioner: preconditioner.parse().map_err(value_error)?,
     })
 }
 
@@ -86,6 +89,7 @@ fn build(
         tolerance: s.tolerance,
         solver: s.solver,
         max_iterations: s.max_iterations,
+        newton_preconditioner: s.preconditioner,
         ..Default::default()
     };
     let layer = phys::QuasistaticLayer::from_rest_mesh(&x, &f, s.density, params)
@@ -116,7 +120,7 @@ fn mu_of(mu: &Bound<'_, PyAny>, n: usize) -> PyResult<phys::Mu> {
 #[pymethods]
 impl QuasistaticLayer {
     #[new]
-    #[pyo3(signature = (rest, faces, *, density=1.0, k_edge=None, k_bend=None, k_axial=None, tolerance=1e-10, solver="auto", max_iterations=200))]
+    #[pyo3(signature = (rest, faces, *, density=1.0, k_edge=None, k_bend=None, k_axial=None, tolerance=1e-10, solver="auto", max_iterations=200, preconditioner="jacobi"))]
     #[allow(clippy::too_many_arguments)]
     fn new(
         py: Python<'_>,
@@ -129,22 +133,22 @@ impl QuasistaticLayer {
         tolerance: f64,
         solver: &str,
         max_iterations: usize,
+        preconditioner: &str,
     ) -> PyResult<Self> {
         let s = settings(
             density,
-            k_edge,
-            k_bend,
-            k_axial,
+            (k_edge, k_bend, k_axial),
             tolerance,
             solver,
             max_iterations,
+            preconditioner,
         )?;
         build(py, mesh(&rest, &faces)?, s)
     }
 
     /// The layer of the mesh in an OBJ file (its positions are the rest state).
     #[staticmethod]
-    #[pyo3(signature = (path, *, density=1.0, k_edge=None, k_bend=None, k_axial=None, tolerance=1e-10, solver="auto", max_iterations=200))]
+    #[pyo3(signature = (path, *, density=1.0, k_edge=None, k_bend=None, k_axial=None, tolerance=1e-10, solver="auto", max_iterations=200, preconditioner="jacobi"))]
     #[allow(clippy::too_many_arguments)]
     fn from_obj(
         py: Python<'_>,
@@ -156,15 +160,15 @@ impl QuasistaticLayer {
         tolerance: f64,
         solver: &str,
         max_iterations: usize,
+        preconditioner: &str,
     ) -> PyResult<Self> {
         let s = settings(
             density,
-            k_edge,
-            k_bend,
-            k_axial,
+            (k_edge, k_bend, k_axial),
             tolerance,
             solver,
             max_iterations,
+            preconditioner,
         )?;
         build(py, obj_mesh(path)?, s)
     }

@@ -105,6 +105,22 @@ def test_warm_starts_by_example_id_reach_the_same_equilibrium(mesh):
     assert sum(its(warm)) < sum(its(fresh))
 
 
+def test_the_ic0_preconditioner_reaches_the_block_jacobi_equilibrium_in_fewer_cg_iterations(mesh):
+    x, f = mesh
+    r = stretched(x, 5, amp=0.1)
+    g = np.random.default_rng(3).standard_normal(r.shape)
+    out = {}
+    for pc in ["jacobi", "ic0"]:
+        layer = cc.QuasistaticLayer(x, f, density=0.15, tolerance=1e-12, solver="pcg", preconditioner=pc)
+        res = layer.forward(r, 0.1)
+        out[pc] = (res.r_star, res.stats["cg_iterations"], res.vjp(g)[0])
+    dr = np.abs(out["ic0"][0] - out["jacobi"][0]).max()
+    dg = np.abs(out["ic0"][2] - out["jacobi"][2]).max() / np.abs(out["jacobi"][2]).max()
+    print(f"CG iterations jacobi {out['jacobi'][1]}, ic0 {out['ic0'][1]}; |dr*| {dr:.1e}, gradient {dg:.1e}")
+    assert dr < 1e-8 and dg < 1e-6
+    assert out["ic0"][1] < out["jacobi"][1]
+
+
 def test_results_equal_the_cli_files(tmp_path, mesh, coerce_bin):
     x, f = mesh
     rest, pred, target = tmp_path / "rest.obj", tmp_path / "pred.obj", tmp_path / "target.obj"
@@ -148,6 +164,8 @@ def test_bad_input_raises_value_errors_and_failed_solves_solver_errors(mesh):
         cc.InextensibilityLayer(x, f, eps=-0.1)
     with pytest.raises(ValueError, match="solver"):
         cc.QuasistaticLayer(x, f, solver="lu")
+    with pytest.raises(ValueError, match="preconditioner"):
+        cc.QuasistaticLayer(x, f, preconditioner="ilu")
     q = cc.QuasistaticLayer(x, f)
     with pytest.raises(ValueError, match="mu"):
         q.forward(x, np.ones(3))

@@ -4,7 +4,7 @@
 use super::Terminal;
 use coerce_experiments::bench::{self, sweep};
 use coerce_experiments::files::write_json;
-use coerce_physics::quasistatic::{AdjointPreconditioner, LinearSolver};
+use coerce_physics::quasistatic::{LinearSolver, Preconditioner};
 use std::path::PathBuf;
 
 /// The benchmarks.
@@ -90,7 +90,11 @@ pub enum Bench {
         /// QuasistaticParams::adjoint_preconditioner: `ic0` (incomplete Cholesky) or `jacobi`
         /// (block Jacobi); default the library's.
         #[arg(long)]
-        adjoint_preconditioner: Option<AdjointPreconditioner>,
+        adjoint_preconditioner: Option<Preconditioner>,
+        /// QuasistaticParams::newton_preconditioner: the Newton steps' PCG preconditioner,
+        /// `jacobi` (block Jacobi) or `ic0` (incomplete Cholesky); default the library's.
+        #[arg(long)]
+        newton_preconditioner: Option<Preconditioner>,
         /// Turn off the extrapolation of full Newton steps (QuasistaticParams::extrapolate).
         #[arg(long)]
         no_extrapolate: bool,
@@ -254,6 +258,7 @@ pub fn run(b: Bench) -> anyhow::Result<()> {
             tolerance,
             adjoint_pcg_tolerance,
             adjoint_preconditioner,
+            newton_preconditioner,
             no_extrapolate,
             shifted,
             lump_bending,
@@ -278,6 +283,9 @@ pub fn run(b: Bench) -> anyhow::Result<()> {
             }
             if let Some(a) = adjoint_preconditioner {
                 params.adjoint_preconditioner = a;
+            }
+            if let Some(a) = newton_preconditioner {
+                params.newton_preconditioner = a;
             }
             let o = bench::quasistatic::Options {
                 repeat,

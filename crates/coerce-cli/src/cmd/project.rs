@@ -2,7 +2,7 @@
 //! ([`coerce_experiments::project`], whose documentation states the contract).
 
 use coerce_experiments::project::{self, material, Files};
-use coerce_physics::quasistatic::LinearSolver;
+use coerce_physics::quasistatic::{LinearSolver, Preconditioner};
 use coerce_physics::{InextensibleParams, QuasistaticParams};
 use std::path::PathBuf;
 
@@ -47,6 +47,12 @@ pub enum Project {
         /// by measurement: docs/BENCHMARKS.md).
         #[arg(long, default_value = "auto")]
         solver: LinearSolver,
+        /// Preconditioner of the Newton steps' CG (pcg, and auto while on it): jacobi (block
+        /// Jacobi, the default) or ic0 (incomplete Cholesky: fewer, costlier iterations and a
+        /// different Newton path, which on network outputs often ends in another local
+        /// minimum; docs/BENCHMARKS.md, "The Newton steps' PCG by IC(0)").
+        #[arg(long, default_value = "jacobi")]
+        preconditioner: Preconditioner,
         /// Convergence (0 < TOL < 1): largest residual force ≤ TOL × the force scale (largest per-vertex
         /// stiffness × mean rest edge length). Tighter than the library's default (1e-10,
         /// for training): a solve that stops just under 1e-10 can leave r* off by that
@@ -134,12 +140,14 @@ pub fn run(p: Project) -> anyhow::Result<()> {
             k_bend,
             k_axial,
             solver,
+            preconditioner,
             tolerance,
             init,
         } => {
             let params = QuasistaticParams {
                 material: material(k_edge, k_bend, k_axial),
                 solver,
+                newton_preconditioner: preconditioner,
                 tolerance,
                 ..Default::default()
             };

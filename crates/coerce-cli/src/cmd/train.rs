@@ -7,7 +7,7 @@ use coerce_experiments::runs::{
     Postprocess,
 };
 use coerce_net::train::{Mode, MuLearning, TrainConfig};
-use coerce_physics::quasistatic::LinearSolver;
+use coerce_physics::quasistatic::{LinearSolver, Preconditioner};
 use coerce_sim::data::DataSet;
 use std::path::PathBuf;
 use std::sync::Arc;
@@ -78,6 +78,12 @@ pub struct TrainArgs {
     /// reuse; see `coerce project quasistatic --solver`).
     #[arg(long, default_value = "auto")]
     qs_solver: LinearSolver,
+    /// Quasistatic prior: preconditioner of the Newton steps' CG, jacobi (block Jacobi) or
+    /// ic0 (incomplete Cholesky: about half the physics time of warm-started solves at μ = 0.1
+    /// on the `paper` shirt, but solves may end in other local minima; docs/BENCHMARKS.md,
+    /// "The Newton steps' PCG by IC(0)").
+    #[arg(long, default_value = "jacobi")]
+    qs_preconditioner: Preconditioner,
 }
 
 /// Runs `coerce train`.
@@ -107,6 +113,7 @@ pub fn train(a: TrainArgs) -> anyhow::Result<()> {
         max_train: a.max_train,
         warm_start: !a.cold_start,
         quasistatic_solver: a.qs_solver,
+        quasistatic_preconditioner: a.qs_preconditioner,
         ..TrainConfig::default()
     };
     cfg.net.resolution = a.resolution;

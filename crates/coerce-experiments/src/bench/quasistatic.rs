@@ -7,7 +7,9 @@ use super::{from_obj, median, paper_shirt, Instance};
 use crate::{ExperimentError, Progress, Result};
 use coerce_mesh::garment::{tshirt, TShirtPreset};
 use coerce_physics::bench::smooth_displacement;
-use coerce_physics::quasistatic::{AdjointSolve, LinearSolver, NewtonMatrix, QuasistaticStats};
+use coerce_physics::quasistatic::{
+    AdjointSolve, LinearSolver, NewtonMatrix, Preconditioner, QuasistaticStats,
+};
 use coerce_physics::{Mu, QuasistaticLayer, QuasistaticParams};
 use serde::Serialize;
 use std::path::PathBuf;
@@ -61,6 +63,8 @@ pub struct Row {
     pub input: String,
     /// The linear solver.
     pub solver: LinearSolver,
+    /// The preconditioner of the Newton steps' PCG.
+    pub newton_preconditioner: Preconditioner,
     /// μ.
     pub mu: f64,
     /// The last repetition's figures (`forward_seconds` the median), absent on failure.
@@ -315,6 +319,7 @@ fn one(
     let mut row = Row {
         input: String::new(),
         solver,
+        newton_preconditioner: layer.params().newton_preconditioner,
         mu,
         stats: None,
         auto_cg_budget: layer.auto_cg_budget(),

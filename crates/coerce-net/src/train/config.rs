@@ -2,7 +2,7 @@
 
 use crate::model::NetConfig;
 use crate::{NetError, Result};
-use coerce_physics::quasistatic::LinearSolver;
+use coerce_physics::quasistatic::{LinearSolver, Preconditioner};
 use serde::{Deserialize, Serialize};
 
 /// Which loss the network trains with.
@@ -86,10 +86,18 @@ pub struct TrainConfig {
     /// Linear solver of the quasistatic prior's Newton iterations.
     #[serde(default)]
     pub quasistatic_solver: LinearSolver,
+    /// Preconditioner of the quasistatic prior's Newton steps by PCG
+    /// ([`coerce_physics::QuasistaticParams::newton_preconditioner`]).
+    #[serde(default = "block_jacobi")]
+    pub quasistatic_preconditioner: Preconditioner,
 }
 
 fn yes() -> bool {
     true
+}
+
+fn block_jacobi() -> Preconditioner {
+    Preconditioner::BlockJacobi
 }
 
 impl Default for TrainConfig {
@@ -117,6 +125,7 @@ impl Default for TrainConfig {
             f64: false,
             warm_start: true,
             quasistatic_solver: LinearSolver::Auto,
+            quasistatic_preconditioner: Preconditioner::BlockJacobi,
         }
     }
 }

@@ -111,9 +111,13 @@ fn prior_for(cfg: &TrainConfig, data: &DataSet) -> Result<Prior> {
     Ok(match cfg.mode {
         Mode::Baseline => Prior::None,
         Mode::Inextensible => Prior::inextensible(&topo, &rest, &data.masses, cfg.eps)?,
-        Mode::Quasistatic => {
-            Prior::quasistatic(&topo, &rest, &data.masses, cfg.quasistatic_solver)?
-        }
+        Mode::Quasistatic => Prior::quasistatic(
+            &topo,
+            &rest,
+            &data.masses,
+            cfg.quasistatic_solver,
+            cfg.quasistatic_preconditioner,
+        )?,
     })
 }
 

@@ -30,7 +30,8 @@ pub use crate::springs::{Curvature, EnergyTerms, Material, Stiffness};
 pub use external::{Both, ExternalPotential};
 pub use layer::{QuasistaticLayer, Start};
 pub use params::{
-    AdjointPreconditioner, LinearSolver, NewtonMatrix, OnIterationLimit, QuasistaticParams,
+    LinearSolver, NewtonMatrix, OnIterationLimit, Preconditioner, QuasistaticParams,
+    IC_ITERATION_COST,
 };
 pub use solution::{AdjointSolve, QuasistaticGrad, QuasistaticSolution, QuasistaticStats};
 

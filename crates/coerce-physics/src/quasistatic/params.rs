@@ -104,16 +104,16 @@ pub enum OnIterationLimit {
     ReturnLast,
 }
 
-/// The preconditioner of the adjoint's conjugate gradients where the forward pass kept no
-/// factorization (see [`QuasistaticParams::adjoint_flop_ratio`]). On the command line and in
-/// configuration files: `ic0`, `jacobi`.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
-pub enum AdjointPreconditioner {
+/// A preconditioner of the layer's conjugate gradients: of the Newton steps' PCG
+/// ([`QuasistaticParams::newton_preconditioner`]) and of the adjoint's where the forward pass
+/// kept no factorization ([`QuasistaticParams::adjoint_preconditioner`]). On the command line
+/// and in configuration files: `ic0`, `jacobi`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Preconditioner {
     /// Incomplete Cholesky without fill in 3×3 blocks, in reverse Cuthill–McKee order
     /// ([`crate::linalg::IncompleteLlt`]): on the `paper` shirt's H(r*) at trained-network
-    /// outputs (μ = 1), 23–34 CG iterations instead of 99–170, each about 2.5 times as
-    /// costly, plus one incomplete factorization (1–3 ms).
-    #[default]
+    /// outputs (μ = 1), 23–34 CG iterations instead of 99–170, each about
+    /// [`IC_ITERATION_COST`] times as costly, plus one incomplete factorization (1–3 ms).
     #[serde(rename = "ic0")]
     IncompleteCholesky,
     /// The 3×3 diagonal blocks.
@@ -121,14 +121,39 @@ pub enum AdjointPreconditioner {
     BlockJacobi,
 }
 
-impl std::str::FromStr for AdjointPreconditioner {
+/// The cost of one CG iteration preconditioned by IC(0) (a product and two triangular sweeps
+/// over the same blocks) in block-Jacobi iterations (a product and the 3×3 diagonal blocks):
+/// the unit of [`QuasistaticParams::auto_flop_ratio`]'s and
+/// [`QuasistaticParams::adjoint_flop_ratio`]'s budgets. Measured on the `paper` shirt's
+/// Hessians at ten trained-network outputs' equilibria (μ = 0.1): 0.23 ms against 0.13 ms.
+pub const IC_ITERATION_COST: f64 = 1.8;
+
+impl Preconditioner {
+    /// The cost of one CG iteration with this preconditioner, in block-Jacobi iterations.
+    pub fn iteration_cost(self) -> f64 {
+        match self {
+            Preconditioner::IncompleteCholesky => IC_ITERATION_COST,
+            Preconditioner::BlockJacobi => 1.0,
+        }
+    }
+
+    /// The command line's name.
+    pub fn name(self) -> &'static str {
+        match self {
+            Preconditioner::IncompleteCholesky => "ic0",
+            Preconditioner::BlockJacobi => "jacobi",
+        }
+    }
+}
+
+impl std::str::FromStr for Preconditioner {
     type Err = PhysicsError;
     fn from_str(s: &str) -> Result<Self> {
         match s {
-            "ic0" => Ok(AdjointPreconditioner::IncompleteCholesky),
-            "jacobi" => Ok(AdjointPreconditioner::BlockJacobi),
+            "ic0" => Ok(Preconditioner::IncompleteCholesky),
+            "jacobi" => Ok(Preconditioner::BlockJacobi),
             _ => Err(PhysicsError::Param(format!(
-                "unknown adjoint preconditioner {s:?} (ic0, jacobi)"
+                "unknown preconditioner {s:?} (ic0, jacobi)"
             ))),
         }
     }
@@ -254,8 +279,18 @@ pub struct QuasistaticParams {
     /// iterations on the `paper` shirt, where one CG iteration took 0.19 ms and one
     /// factorization 35–60 ms.
     pub adjoint_flop_ratio: f64,
-    /// The adjoint PCG's preconditioner. Default [`AdjointPreconditioner::IncompleteCholesky`].
-    pub adjoint_preconditioner: AdjointPreconditioner,
+    /// The adjoint PCG's preconditioner. Default [`Preconditioner::IncompleteCholesky`].
+    pub adjoint_preconditioner: Preconditioner,
+    /// The preconditioner of the Newton steps' PCG ([`LinearSolver::Pcg`], and
+    /// [`LinearSolver::Auto`] while on PCG, whose budget is then
+    /// `auto_cg_budget / IC_ITERATION_COST` iterations of IC(0)). Default
+    /// [`Preconditioner::BlockJacobi`]. IC(0) halves the quasistatic prior's cost in training
+    /// at μ = 0.1 (warm-started solves: 234 → 114 ms an example on the small `paper` set, the
+    /// validation error within 0.04 mm), but its different Newton path ends cold solves of
+    /// network outputs in other local minima (8, 10 and 9 of ten at μ = 1, 0.1, 0.01; at 0.01
+    /// mostly of higher energy, up to +16 %; docs/BENCHMARKS.md, "The Newton steps' PCG by
+    /// IC(0)"), so it is the user's choice.
+    pub newton_preconditioner: Preconditioner,
 }
 
 impl Default for QuasistaticParams {
@@ -290,7 +325,8 @@ impl Default for QuasistaticParams {
             adjoint_cg_iterations: 20,
             adjoint_pcg_tolerance: 1e-8,
             adjoint_flop_ratio: 0.16,
-            adjoint_preconditioner: AdjointPreconditioner::default(),
+            adjoint_preconditioner: Preconditioner::IncompleteCholesky,
+            newton_preconditioner: Preconditioner::BlockJacobi,
         }
     }
 }

@@ -1,7 +1,7 @@
 //! The result of a quasistatic solve, its figures, and the adjoint (Eq. 12–16).
 
 use super::layer::QuasistaticLayer;
-use super::params::AdjointPreconditioner;
+use super::params::Preconditioner;
 use crate::error::check_input;
 use crate::linalg::{pcg, pcg_with, IncompleteLlt, Llt};
 use crate::springs::{Curvature, EnergyTerms};
@@ -74,7 +74,7 @@ pub enum AdjointSolve {
     /// Block-Jacobi PCG, without a factorization, in this many iterations
     /// ([`super::QuasistaticParams::adjoint_pcg_tolerance`]).
     BlockJacobi(usize),
-    /// PCG with an incomplete Cholesky factor of H(r*) ([`AdjointPreconditioner`]), without
+    /// PCG with an incomplete Cholesky factor of H(r*) ([`Preconditioner`]), without
     /// a factorization, in this many iterations.
     IncompleteCholesky(usize),
     /// A factorization of `H(r*)` (exact, or definiteness-fixed when the exact one is not
@@ -94,10 +94,10 @@ pub struct QuasistaticSolution<'a> {
     /// Exact-Hessian factorization from the last Newton step, when it was taken close enough
     /// to r* to precondition the adjoint solve.
     pub(crate) last_exact: Option<Llt>,
-    /// The residual reduction per CG iteration of the last Newton step's block-Jacobi PCG
-    /// solve, when it was one: predicts the cost of the adjoint by PCG.
+    /// The residual reduction per block-Jacobi iteration's worth of work of the last Newton
+    /// step's PCG solve, when it was one: predicts the cost of the adjoint by PCG.
     pub(crate) pcg_rate: Option<f64>,
-    /// The adjoint by block-Jacobi PCG did not converge once: factor from then on.
+    /// The adjoint by PCG did not converge once: factor from then on.
     pub(crate) pcg_failed: AtomicBool,
     /// The exact Hessian at r* (values), for the preconditioned adjoint solve.
     pub(crate) hessian_at_solution: OnceLock<Vec<f64>>,
@@ -141,8 +141,9 @@ impl QuasistaticSolution<'_> {
     /// - with the last Newton iterate's exact-Hessian factorization at hand (a matrix close to,
     ///   but not equal to, H(r*): using it directly left gradient errors of order 1e-5), CG on
     ///   the exact H(r*) preconditioned with it, which converges in a few iterations;
-    /// - where the last Newton step was a block-Jacobi PCG solve whose convergence rate
-    ///   predicts at most [`QuasistaticLayer::adjoint_cg_budget`] iterations, PCG on H(r*)
+    /// - where the last Newton step was a PCG solve whose convergence rate predicts at most
+    ///   [`QuasistaticLayer::adjoint_cg_budget`] block-Jacobi iterations' worth of work (an
+    ///   IC(0) iteration counts [`super::IC_ITERATION_COST`]), PCG on H(r*)
     ///   to [`super::QuasistaticParams::adjoint_pcg_tolerance`], within 5/4 of that budget,
     ///   preconditioned by [`super::QuasistaticParams::adjoint_preconditioner`] (block
     ///   Jacobi where the incomplete factorization fails at every shift);
@@ -175,7 +176,7 @@ impl QuasistaticSolution<'_> {
     }
 
     /// The adjoint by PCG on the exact H(r*), and how it was solved, when the forward pass's
-    /// last (block-Jacobi) PCG solve predicts that block Jacobi converges within the budget
+    /// last PCG solve predicts that block Jacobi converges within the budget
     /// (`None`: not tried, or it did not converge).
     fn pcg_solve(&self, b: &[f64]) -> Option<(Vec<f64>, AdjointSolve)> {
         let l = self.layer;
@@ -190,11 +191,11 @@ impl QuasistaticSolution<'_> {
         let limit = budget + budget / 4;
         let (pattern, h) = (&l.model.pattern, self.hessian_values());
         let incomplete = match l.params.adjoint_preconditioner {
-            AdjointPreconditioner::IncompleteCholesky => self
+            Preconditioner::IncompleteCholesky => self
                 .incomplete
                 .get_or_init(|| IncompleteLlt::new(pattern, &l.incomplete, h))
                 .as_ref(),
-            AdjointPreconditioner::BlockJacobi => None,
+            Preconditioner::BlockJacobi => None,
         };
         let (x, info, how): (_, _, fn(usize) -> AdjointSolve) = match incomplete {
             Some(ic) => {

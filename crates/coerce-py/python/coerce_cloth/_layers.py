@@ -187,7 +187,10 @@ class QuasistaticLayer:
 
     Uniform spring constants ``k_edge``, ``k_bend``, ``k_axial`` where given (default: 10, 1
     and 1 s⁻² times the mean vertex mass); Newton to a relative force residual of
-    ``tolerance``; ``solver``: ``auto`` (default), ``cholesky``, ``pcg`` or ``reuse``.
+    ``tolerance``; ``solver``: ``auto`` (default), ``cholesky``, ``pcg`` or ``reuse``;
+    ``preconditioner`` of the Newton steps' CG: ``jacobi`` (default) or ``ic0`` (incomplete
+    Cholesky: about half the cost of warm-started solves at mu = 0.1 on the paper's shirt, but
+    cold solves of network outputs end in other local minima more often).
     """
 
     def __init__(
@@ -202,6 +205,7 @@ class QuasistaticLayer:
         tolerance: float = 1e-10,
         solver: str = "auto",
         max_iterations: int = 200,
+        preconditioner: str = "jacobi",
     ):
         self._native = _native.QuasistaticLayer(
             as_positions(rest),
@@ -213,6 +217,7 @@ class QuasistaticLayer:
             tolerance=tolerance,
             solver=solver,
             max_iterations=max_iterations,
+            preconditioner=preconditioner,
         )
 
     @classmethod

@@ -83,6 +83,7 @@ class QuasistaticLayer:
         tolerance: float = 1e-10,
         solver: str = "auto",
         max_iterations: int = 200,
+        preconditioner: str = "jacobi",
     ) -> None: ...
     @staticmethod
     def from_obj(
@@ -95,6 +96,7 @@ class QuasistaticLayer:
         tolerance: float = 1e-10,
         solver: str = "auto",
         max_iterations: int = 200,
+        preconditioner: str = "jacobi",
     ) -> "QuasistaticLayer": ...
     @property
     def n_vertices(self) -> int: ...

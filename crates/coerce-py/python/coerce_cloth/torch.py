@@ -131,6 +131,7 @@ class QuasistaticSolve(torch.nn.Module):
         tolerance: float = 1e-10,
         solver: str = "auto",
         max_iterations: int = 200,
+        preconditioner: str = "jacobi",
     ):
         super().__init__()
         self.layer = QuasistaticLayer(
@@ -143,6 +144,7 @@ class QuasistaticSolve(torch.nn.Module):
             tolerance=tolerance,
             solver=solver,
             max_iterations=max_iterations,
+            preconditioner=preconditioner,
         )
         self.last_stats = None
 

@@ -1,12 +1,12 @@
 //! The Newton direction `d = −H⁻¹ g` of one iteration, by the linear solver the parameters
-//! name: block-Jacobi PCG, a fresh sparse Cholesky factorization (exact Hessian when tried
-//! and positive definite, a shifted exact Hessian, or the definiteness fix), or CG
+//! name: PCG (block Jacobi or IC(0)), a fresh sparse Cholesky factorization (exact Hessian
+//! when tried and positive definite, a shifted exact Hessian, or the definiteness fix), or CG
 //! preconditioned with a kept factorization.
 
-use super::super::params::{LinearSolver, NewtonMatrix};
+use super::super::params::{LinearSolver, NewtonMatrix, Preconditioner};
 use super::super::QuasistaticLayer;
 use super::{Iterate, Problem};
-use crate::linalg::{pcg, pcg_with, Llt};
+use crate::linalg::{pcg, pcg_with, IncompleteLlt, Llt, PcgInfo};
 use crate::springs::Curvature;
 use crate::Result;
 
@@ -89,10 +89,10 @@ impl QuasistaticLayer {
             _ => return None,
         };
         let vals = self.hessian_values(&s.x, pb.mu, Curvature::exact_if(exact), pb.ext);
-        let (sol, info) = pcg(&self.model.pattern, &vals, rhs, cg_tol, cap);
+        let (sol, info, pc) = self.newton_pcg(&vals, rhs, cg_tol, cap);
         s.stats.cg_iterations += info.iterations;
         if p.solver == LinearSolver::Pcg || info.breakdown || info.residual <= cg_tol {
-            s.last_pcg = (!info.breakdown).then_some((info.iterations, info.residual));
+            s.last_pcg = (!info.breakdown).then_some((info.iterations, info.residual, pc));
             return Some(sol);
         }
         // out of budget: this step by Cholesky; the remaining ones too close to r* (or after
@@ -105,6 +105,43 @@ impl QuasistaticLayer {
             s.auto_retried += 1;
         }
         None
+    }
+
+    /// PCG on the Newton matrix `vals` with
+    /// [`super::super::QuasistaticParams::newton_preconditioner`] (block Jacobi where the
+    /// incomplete factorization fails at every shift), within `cap` block-Jacobi iterations'
+    /// worth of work for [`LinearSolver::Auto`] (`cap` iterations for [`LinearSolver::Pcg`]);
+    /// the solution, the solve's figures and its preconditioner.
+    fn newton_pcg(
+        &self,
+        vals: &[f64],
+        rhs: &[f64],
+        tol: f64,
+        cap: usize,
+    ) -> (Vec<f64>, PcgInfo, Preconditioner) {
+        let p = &self.params;
+        let pattern = &self.model.pattern;
+        let incomplete = match p.newton_preconditioner {
+            Preconditioner::IncompleteCholesky => {
+                IncompleteLlt::new(pattern, &self.incomplete, vals)
+            }
+            Preconditioner::BlockJacobi => None,
+        };
+        match incomplete {
+            Some(f) => {
+                let pc = Preconditioner::IncompleteCholesky;
+                let cap = match p.solver {
+                    LinearSolver::Pcg => cap,
+                    _ => ((cap as f64 / pc.iteration_cost()).ceil() as usize).max(1),
+                };
+                let (x, info) = f.pcg(&self.incomplete, rhs, tol, cap);
+                (x, info, pc)
+            }
+            None => {
+                let (x, info) = pcg(pattern, vals, rhs, tol, cap);
+                (x, info, Preconditioner::BlockJacobi)
+            }
+        }
     }
 
     /// [`LinearSolver::CholeskyReuse`]: CG preconditioned with the kept factorization, a fresh

@@ -18,7 +18,7 @@ mod line_energy;
 mod line_search;
 
 use super::layer::{Ext, QuasistaticLayer};
-use super::params::OnIterationLimit;
+use super::params::{OnIterationLimit, Preconditioner};
 use super::solution::QuasistaticStats;
 use crate::linalg::{max_abs, Llt};
 use crate::{PhysicsError, Result, SolverStatus};
@@ -55,9 +55,9 @@ pub(crate) struct Iterate {
     pub auto_pcg: bool,
     /// [`super::LinearSolver::Auto`]: steps far from r* redone by Cholesky so far.
     pub auto_retried: usize,
-    /// The last step's block-Jacobi PCG solve, `(iterations, relative residual)`; `None`
+    /// The last step's PCG solve, `(iterations, relative residual, preconditioner)`; `None`
     /// when it was solved by a factorization.
-    pub last_pcg: Option<(usize, f64)>,
+    pub last_pcg: Option<(usize, f64, Preconditioner)>,
 }
 
 /// The result of the iterations.
@@ -65,7 +65,8 @@ pub(crate) struct NewtonOutcome {
     pub x: Vec<f64>,
     pub stats: QuasistaticStats,
     pub last_exact: Option<Llt>,
-    /// The residual reduction per CG iteration of the last step's block-Jacobi PCG solve.
+    /// The residual reduction per block-Jacobi iteration's worth of work of the last step's
+    /// PCG solve.
     pub pcg_rate: Option<f64>,
 }
 
@@ -75,10 +76,12 @@ fn within_acceleration(f: &[f64], m: f64, a: f64) -> bool {
     f.iter().all(|v| v.abs() <= a * m)
 }
 
-/// The residual reduction per iteration of a CG solve that reached relative residual `r` in
-/// `k` iterations; `None` when that says nothing (no iteration, or no reduction).
-fn rate(k: usize, r: f64) -> Option<f64> {
-    (k > 0 && r > 0.0 && r < 1.0).then(|| r.powf(1.0 / k as f64))
+/// The residual reduction per block-Jacobi iteration's worth of work of a CG solve that
+/// reached relative residual `r` in `k` iterations of `cost` each
+/// ([`Preconditioner::iteration_cost`]); `None` when that says nothing (no iteration, or no
+/// reduction).
+fn rate(k: usize, r: f64, cost: f64) -> Option<f64> {
+    (k > 0 && r > 0.0 && r < 1.0).then(|| r.powf(1.0 / (k as f64 * cost)))
 }
 
 fn failure(status: SolverStatus, iterations: usize, residual: f64) -> PhysicsError {
@@ -206,7 +209,9 @@ impl QuasistaticLayer {
             x: s.x,
             stats,
             last_exact: s.last_exact,
-            pcg_rate: s.last_pcg.and_then(|(k, r)| rate(k, r)),
+            pcg_rate: s
+                .last_pcg
+                .and_then(|(k, r, pc)| rate(k, r, pc.iteration_cost())),
         }
     }
 
