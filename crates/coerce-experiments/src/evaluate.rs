@@ -4,7 +4,7 @@
 use crate::{ExperimentError, Progress, Result};
 use coerce_net::prior::Prior;
 use coerce_net::train::{errors, Mode, Trainer};
-use coerce_physics::quasistatic::{LinearSolver, Material, Preconditioner};
+use coerce_physics::quasistatic::Material;
 use coerce_physics::springs::SpringModel;
 use coerce_physics::Mu;
 use coerce_sim::data::{Split, SplitName};
@@ -93,13 +93,7 @@ impl Measures {
         Ok(Measures {
             springs: SpringModel::new(&topo, &rest, masses, &Material::default())?,
             inext: Prior::inextensible(&topo, &rest, masses, t.cfg.eps)?,
-            qs: Prior::quasistatic(
-                &topo,
-                &rest,
-                masses,
-                LinearSolver::default(),
-                Preconditioner::BlockJacobi,
-            )?,
+            qs: Prior::default_quasistatic(&topo, &rest, masses)?,
         })
     }
 

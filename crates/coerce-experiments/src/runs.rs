@@ -7,7 +7,6 @@ use coerce_body::placement::Outfit;
 use coerce_body::{Body, BodyModel, Pose};
 use coerce_net::prior::Prior;
 use coerce_net::train::{read_json, Checkpoint, EpochLog, TrainConfig, Trainer};
-use coerce_physics::quasistatic::{LinearSolver, Preconditioner};
 use coerce_sim::data::{npy, DataSet};
 use std::path::Path;
 use std::sync::Arc;
@@ -292,13 +291,7 @@ impl<'a> Predictor<'a> {
                 Prior::inextensible(topo, rest, masses, t.cfg.eps)
             })?),
             Some(Postprocess::Quasistatic) => Some(get_or_build(&self.quasistatic, || {
-                Prior::quasistatic(
-                    topo,
-                    rest,
-                    masses,
-                    LinearSolver::default(),
-                    Preconditioner::BlockJacobi,
-                )
+                Prior::default_quasistatic(topo, rest, masses)
             })?),
         };
         let x = match prior {

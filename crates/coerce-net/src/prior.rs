@@ -324,6 +324,13 @@ impl Prior {
         Ok(Prior::Quasistatic(Box::new(l)))
     }
 
+    /// [`Prior::quasistatic`] with the default linear solver and preconditioner, as the
+    /// postprocess of evaluations and reports.
+    pub fn default_quasistatic(topo: &Topology, rest: &RestState, masses: &[f64]) -> Result<Prior> {
+        let d = QuasistaticParams::default();
+        Self::quasistatic(topo, rest, masses, d.solver, d.newton_preconditioner)
+    }
+
     /// Applies the layer to one prediction without gradients.
     pub fn apply(&self, r_hat: &[f64], mu: &Mu) -> Result<Vec<f64>> {
         Ok(self.apply_from(r_hat, mu, Start::default())?.0)

@@ -7,7 +7,6 @@ use crate::Result;
 use coerce_body::{Body, BodyModel, Pose};
 use coerce_mesh::garment::Garment;
 use coerce_net::prior::Prior;
-use coerce_physics::quasistatic::{LinearSolver, Preconditioner};
 use coerce_physics::Mu;
 use coerce_render::{strip, vertex_stretch_colors, Camera, Image, Paint, View};
 use coerce_sim::data::{self, DataSet};
@@ -62,13 +61,7 @@ pub fn first_test_sample(
     let topo = garment.topology()?;
     let rest = garment.rest_state(&topo)?;
     let inext = Prior::inextensible(&topo, &rest, &ds.masses, 0.1)?;
-    let qs = Prior::quasistatic(
-        &topo,
-        &rest,
-        &ds.masses,
-        LinearSolver::default(),
-        Preconditioner::BlockJacobi,
-    )?;
+    let qs = Prior::default_quasistatic(&topo, &rest, &ds.masses)?;
     let sc = Scene {
         body,
         bx,

@@ -15,7 +15,6 @@ use crate::Result;
 use base64::Engine as _;
 use coerce_body::{Body, BodyModel, Pose};
 use coerce_net::prior::Prior;
-use coerce_physics::quasistatic::{LinearSolver, Preconditioner};
 use coerce_physics::Mu;
 use coerce_render::gltf::{split_at_seams, CornerUvs, SeamSplit};
 use coerce_render::vertex_stretch_colors;
@@ -115,13 +114,7 @@ fn scene_data(
     let topo = garment.topology()?;
     let rest = garment.rest_state(&topo)?;
     let inext = Prior::inextensible(&topo, &rest, &ds.masses, 0.1)?;
-    let qs = Prior::quasistatic(
-        &topo,
-        &rest,
-        &ds.masses,
-        LinearSolver::default(),
-        Preconditioner::BlockJacobi,
-    )?;
+    let qs = Prior::default_quasistatic(&topo, &rest, &ds.masses)?;
     let obj = garment.obj_data(&test.r_t[..3 * ds.meta.n_vertices]);
     let fu = obj
         .face_uvs
