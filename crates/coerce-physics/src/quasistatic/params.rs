@@ -129,6 +129,12 @@ pub enum Preconditioner {
 pub const IC_ITERATION_COST: f64 = 1.8;
 
 impl Preconditioner {
+    /// Every preconditioner.
+    pub const ALL: [Preconditioner; 2] = [
+        Preconditioner::IncompleteCholesky,
+        Preconditioner::BlockJacobi,
+    ];
+
     /// The cost of one CG iteration with this preconditioner, in block-Jacobi iterations.
     pub fn iteration_cost(self) -> f64 {
         match self {
@@ -137,7 +143,7 @@ impl Preconditioner {
         }
     }
 
-    /// The command line's name.
+    /// The name used on the command line and in files.
     pub fn name(self) -> &'static str {
         match self {
             Preconditioner::IncompleteCholesky => "ic0",
@@ -149,13 +155,12 @@ impl Preconditioner {
 impl std::str::FromStr for Preconditioner {
     type Err = PhysicsError;
     fn from_str(s: &str) -> Result<Self> {
-        match s {
-            "ic0" => Ok(Preconditioner::IncompleteCholesky),
-            "jacobi" => Ok(Preconditioner::BlockJacobi),
-            _ => Err(PhysicsError::Param(format!(
-                "unknown preconditioner {s:?} (ic0, jacobi)"
-            ))),
-        }
+        Preconditioner::ALL
+            .into_iter()
+            .find(|p| p.name() == s)
+            .ok_or_else(|| {
+                PhysicsError::Param(format!("unknown preconditioner {s:?} (ic0, jacobi)"))
+            })
     }
 }
 
