@@ -59,6 +59,12 @@ impl LinearSolver {
     }
 }
 
+/// `names` in alphabetical order, comma-separated: the choices an error message lists.
+fn sorted_names<const N: usize>(mut names: [&str; N]) -> String {
+    names.sort_unstable();
+    names.join(", ")
+}
+
 impl std::str::FromStr for LinearSolver {
     type Err = PhysicsError;
     fn from_str(s: &str) -> Result<Self> {
@@ -66,9 +72,8 @@ impl std::str::FromStr for LinearSolver {
             .into_iter()
             .find(|l| l.name() == s)
             .ok_or_else(|| {
-                PhysicsError::Param(format!(
-                    "unknown linear solver {s:?} (auto, cholesky, pcg, reuse)"
-                ))
+                let names = sorted_names(LinearSolver::ALL.map(LinearSolver::name));
+                PhysicsError::Param(format!("unknown linear solver {s:?} ({names})"))
             })
     }
 }
@@ -159,7 +164,8 @@ impl std::str::FromStr for Preconditioner {
             .into_iter()
             .find(|p| p.name() == s)
             .ok_or_else(|| {
-                PhysicsError::Param(format!("unknown preconditioner {s:?} (ic0, jacobi)"))
+                let names = sorted_names(Preconditioner::ALL.map(Preconditioner::name));
+                PhysicsError::Param(format!("unknown preconditioner {s:?} ({names})"))
             })
     }
 }
@@ -374,5 +380,30 @@ impl QuasistaticParams {
             )));
         }
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn solver_and_preconditioner_names_round_trip_and_an_unknown_one_lists_them() {
+        for l in LinearSolver::ALL {
+            assert_eq!(l.name().parse::<LinearSolver>().unwrap(), l);
+        }
+        for p in Preconditioner::ALL {
+            assert_eq!(p.name().parse::<Preconditioner>().unwrap(), p);
+        }
+        let e = "lu".parse::<LinearSolver>().unwrap_err().to_string();
+        assert!(
+            e.ends_with("unknown linear solver \"lu\" (auto, cholesky, pcg, reuse)"),
+            "{e}"
+        );
+        let e = "ilu".parse::<Preconditioner>().unwrap_err().to_string();
+        assert!(
+            e.ends_with("unknown preconditioner \"ilu\" (ic0, jacobi)"),
+            "{e}"
+        );
     }
 }
