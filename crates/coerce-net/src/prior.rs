@@ -305,7 +305,7 @@ impl Prior {
     }
 
     /// The quasistatic layer with the default material and the given linear solver and PCG
-    /// preconditioner for the Newton iterations, solved to a relative force residual of 1e-8
+    /// preconditioner ([`QuasistaticParams::with_preconditioner`]), solved to a relative force residual of 1e-8
     /// (ample for a loss in millimetres).
     pub fn quasistatic(
         topo: &Topology,
@@ -317,9 +317,9 @@ impl Prior {
         let params = QuasistaticParams {
             tolerance: 1e-8,
             solver,
-            newton_preconditioner: preconditioner,
             ..QuasistaticParams::default()
-        };
+        }
+        .with_preconditioner(preconditioner);
         let l = QuasistaticLayer::new(topo, rest, masses, params)?;
         Ok(Prior::Quasistatic(Box::new(l)))
     }

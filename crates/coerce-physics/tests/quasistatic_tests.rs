@@ -246,6 +246,65 @@ fn newton_steps_by_ic0_pcg_take_fewer_cg_iterations_within_autos_budget_in_its_c
 }
 
 #[test]
+fn newton_steps_keep_an_incomplete_factor_across_steps_and_reach_the_same_equilibrium() {
+    // PCG by IC(1) and IC(2): with the factor kept across Newton steps, fewer incomplete
+    // factorizations than steps, the same r* as a factorization at every step, and an
+    // adjoint (from the last step's factor where it is recent) that matches a factored one
+    let rh_of = |x: &[f64]| prediction(x, 3);
+    for pc in [
+        Preconditioner::IncompleteCholeskyLevel1,
+        Preconditioner::IncompleteCholeskyLevel2,
+    ] {
+        let solve = |reuse: bool, mu: f64| {
+            let (layer, x) = shirt_layer(
+                QuasistaticParams {
+                    solver: LinearSolver::Pcg,
+                    reuse_incomplete_factor: reuse,
+                    ..Default::default()
+                }
+                .with_preconditioner(pc),
+            );
+            let sol = layer.forward(&rh_of(&x), &Mu::Global(mu)).unwrap();
+            let g: Vec<f64> = sol.r_star.iter().zip(&x).map(|(p, q)| p - q).collect();
+            let grad = sol.vjp(&g).unwrap();
+            (sol.r_star.clone(), sol.stats.clone(), grad)
+        };
+        let (r_kept, kept, g_kept) = solve(true, 0.1);
+        let (r_each, each, _) = solve(false, 0.1);
+        println!("{}: kept {kept:?}\n  each step {each:?}", pc.name());
+        assert!(kept.residual <= 1e-10 && each.residual <= 1e-10);
+        assert_eq!(each.incomplete_factorizations, each.newton_iterations);
+        assert!(
+            2 * kept.incomplete_factorizations < kept.newton_iterations,
+            "{} factorizations in {} steps",
+            kept.incomplete_factorizations,
+            kept.newton_iterations
+        );
+        let d = max_abs_diff(&r_kept, &r_each);
+        println!("  max |Δr*| {d:.2e} m; adjoint {:?}", g_kept.adjoint);
+        assert!(d < 1e-7, "{d:e}");
+        let g_factored = {
+            let (layer, x) = shirt_layer(QuasistaticParams {
+                solver: LinearSolver::Pcg,
+                adjoint_flop_ratio: 0.0,
+                ..Default::default()
+            });
+            let sol = layer.forward(&rh_of(&x), &Mu::Global(0.1)).unwrap();
+            let g: Vec<f64> = sol.r_star.iter().zip(&x).map(|(p, q)| p - q).collect();
+            sol.vjp(&g).unwrap()
+        };
+        assert_eq!(g_factored.adjoint, AdjointSolve::Factorization);
+        assert!(matches!(
+            g_kept.adjoint,
+            AdjointSolve::IncompleteCholesky(_)
+        ));
+        let rel = max_abs_diff(&g_kept.r_hat, &g_factored.r_hat) / max_abs(&g_factored.r_hat);
+        println!("  adjoint {rel:.2e} from the factored one");
+        assert!(rel <= 1e-6, "{rel:.2e}");
+    }
+}
+
+#[test]
 fn auto_solver_redoes_a_step_far_from_the_solution_by_cholesky_and_returns_to_pcg() {
     // A PCG solve that runs out of budget far from r* (relative residual above
     // auto_final_below) is redone by Cholesky for that step only; with auto_retries = 0 Auto

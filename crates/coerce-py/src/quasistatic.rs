@@ -32,9 +32,9 @@ self_cell::self_cell!(
 /// tolerance=1e-10, solver="auto", max_iterations=200, preconditioner="jacobi")`: uniform
 /// spring constants where given (default: 10, 1 and 1 s⁻² × the mean vertex mass), Newton to a
 /// relative force residual of `tolerance`, the linear solver `auto`, `cholesky`, `pcg` or
-/// `reuse`, the Newton steps' CG preconditioned by `jacobi` (block Jacobi) or `ic0`
-/// (incomplete Cholesky: cheaper warm-started solves, but other local minima are more often
-/// found from a cold start). A forward call given example `ids` starts each solve from that example's last
+/// `reuse`, the Newton steps' CG preconditioned by `jacobi` (block Jacobi) or `ic0`, `ic1`,
+/// `ic2` (incomplete Cholesky with 0, 1, 2 levels of fill, the adjoint's too: cheaper
+/// warm-started solves, but other local minima are more often found from a cold start). A forward call given example `ids` starts each solve from that example's last
 /// equilibrium (falling back to the prediction when that fails) and keeps the new one.
 #[pyclass(frozen, module = "coerce_cloth._native")]
 pub struct QuasistaticLayer {
@@ -89,9 +89,9 @@ fn build(
         tolerance: s.tolerance,
         solver: s.solver,
         max_iterations: s.max_iterations,
-        newton_preconditioner: s.preconditioner,
         ..Default::default()
-    };
+    }
+    .with_preconditioner(s.preconditioner);
     let layer = phys::QuasistaticLayer::from_rest_mesh(&x, &f, s.density, params)
         .map_err(|e| to_py(py, e, None))?;
     Ok(QuasistaticLayer {

@@ -105,20 +105,21 @@ def test_warm_starts_by_example_id_reach_the_same_equilibrium(mesh):
     assert sum(its(warm)) < sum(its(fresh))
 
 
-def test_the_ic0_preconditioner_reaches_the_block_jacobi_equilibrium_in_fewer_cg_iterations(mesh):
+def test_the_incomplete_cholesky_preconditioners_reach_the_block_jacobi_equilibrium_in_fewer_cg_iterations(mesh):
     x, f = mesh
     r = stretched(x, 5, amp=0.1)
     g = np.random.default_rng(3).standard_normal(r.shape)
     out = {}
-    for pc in ["jacobi", "ic0"]:
+    for pc in ["jacobi", "ic0", "ic1", "ic2"]:
         layer = cc.QuasistaticLayer(x, f, density=0.15, tolerance=1e-12, solver="pcg", preconditioner=pc)
         res = layer.forward(r, 0.1)
         out[pc] = (res.r_star, res.stats["cg_iterations"], res.vjp(g)[0])
-    dr = np.abs(out["ic0"][0] - out["jacobi"][0]).max()
-    dg = np.abs(out["ic0"][2] - out["jacobi"][2]).max() / np.abs(out["jacobi"][2]).max()
-    print(f"CG iterations jacobi {out['jacobi'][1]}, ic0 {out['ic0'][1]}; |dr*| {dr:.1e}, gradient {dg:.1e}")
-    assert dr < 1e-8 and dg < 1e-6
-    assert out["ic0"][1] < out["jacobi"][1]
+    for pc in ["ic0", "ic1", "ic2"]:
+        dr = np.abs(out[pc][0] - out["jacobi"][0]).max()
+        dg = np.abs(out[pc][2] - out["jacobi"][2]).max() / np.abs(out["jacobi"][2]).max()
+        print(f"CG iterations jacobi {out['jacobi'][1]}, {pc} {out[pc][1]}; |dr*| {dr:.1e}, gradient {dg:.1e}")
+        assert dr < 1e-8 and dg < 1e-6
+        assert out[pc][1] < out["jacobi"][1]
 
 
 def test_results_equal_the_cli_files(tmp_path, mesh, coerce_bin):

@@ -87,12 +87,13 @@ pub enum Bench {
         /// block-Jacobi PCG; default the library's.
         #[arg(long)]
         adjoint_pcg_tolerance: Option<f64>,
-        /// QuasistaticParams::adjoint_preconditioner: `ic0` (incomplete Cholesky) or `jacobi`
-        /// (block Jacobi); default the library's.
+        /// QuasistaticParams::adjoint_preconditioner: `ic0`, `ic1`, `ic2` (incomplete Cholesky
+        /// with 0, 1, 2 levels of fill) or `jacobi` (block Jacobi); default the library's.
         #[arg(long)]
         adjoint_preconditioner: Option<Preconditioner>,
         /// QuasistaticParams::newton_preconditioner: the Newton steps' PCG preconditioner,
-        /// `jacobi` (block Jacobi) or `ic0` (incomplete Cholesky); default the library's.
+        /// `jacobi` (block Jacobi) or `ic0`, `ic1`, `ic2` (incomplete Cholesky with 0, 1, 2
+        /// levels of fill, its factor kept across steps); default the library's.
         #[arg(long)]
         newton_preconditioner: Option<Preconditioner>,
         /// Turn off the extrapolation of full Newton steps (QuasistaticParams::extrapolate).

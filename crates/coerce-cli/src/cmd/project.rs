@@ -48,9 +48,11 @@ pub enum Project {
         #[arg(long, default_value = "auto")]
         solver: LinearSolver,
         /// Preconditioner of the Newton steps' CG (pcg, and auto while on it): jacobi (block
-        /// Jacobi, the default) or ic0 (incomplete Cholesky: fewer, costlier iterations and a
-        /// different Newton path, which on network outputs often ends in another local
-        /// minimum; docs/BENCHMARKS.md, "The Newton steps' PCG by IC(0)").
+        /// Jacobi, the default) or ic0, ic1, ic2 (incomplete Cholesky with 0, 1, 2 levels of
+        /// fill, the factor kept across Newton steps, and the adjoint's preconditioner too:
+        /// fewer, costlier iterations and a different Newton path, which on network outputs
+        /// often ends in another local minimum; docs/BENCHMARKS.md, "The Newton steps' PCG by
+        /// IC(0)" and "Incomplete Cholesky with fill").
         #[arg(long, default_value = "jacobi")]
         preconditioner: Preconditioner,
         /// Convergence (0 < TOL < 1): largest residual force ≤ TOL × the force scale (largest per-vertex
@@ -147,10 +149,10 @@ pub fn run(p: Project) -> anyhow::Result<()> {
             let params = QuasistaticParams {
                 material: material(k_edge, k_bend, k_axial),
                 solver,
-                newton_preconditioner: preconditioner,
                 tolerance,
                 ..Default::default()
-            };
+            }
+            .with_preconditioner(preconditioner);
             project::quasistatic(&io.files(), params, mu, init.as_deref())?
         }
     };

@@ -78,10 +78,12 @@ pub struct TrainArgs {
     /// reuse; see `coerce project quasistatic --solver`).
     #[arg(long, default_value = "auto")]
     qs_solver: LinearSolver,
-    /// Quasistatic prior: preconditioner of the Newton steps' CG, jacobi (block Jacobi) or
-    /// ic0 (incomplete Cholesky: about half the physics time of warm-started solves at μ = 0.1
-    /// on the `paper` shirt, but solves may end in other local minima; docs/BENCHMARKS.md,
-    /// "The Newton steps' PCG by IC(0)").
+    /// Quasistatic prior: preconditioner of the Newton steps' CG and of the adjoint's, jacobi
+    /// (block Jacobi for the Newton steps) or ic0, ic1, ic2 (incomplete Cholesky with 0, 1, 2
+    /// levels of fill: about half the physics time of warm-started solves at μ = 0.1 on the
+    /// `paper` shirt, ic1 the least, but solves may end in other local minima;
+    /// docs/BENCHMARKS.md, "The Newton steps' PCG by IC(0)" and "Incomplete Cholesky with
+    /// fill").
     #[arg(long, default_value = "jacobi")]
     qs_preconditioner: Preconditioner,
 }

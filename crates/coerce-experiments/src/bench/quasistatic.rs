@@ -406,7 +406,7 @@ fn adjoint_name(a: Option<AdjointSolve>) -> String {
     match a {
         Some(AdjointSolve::KeptFactor(k)) => format!("kept factor + {k} CG"),
         Some(AdjointSolve::BlockJacobi(k)) => format!("block-Jacobi PCG, {k} its"),
-        Some(AdjointSolve::IncompleteCholesky(k)) => format!("IC(0) PCG, {k} its"),
+        Some(AdjointSolve::IncompleteCholesky(k)) => format!("incomplete Cholesky PCG, {k} its"),
         Some(AdjointSolve::Factorization) => "factorization".into(),
         None => String::new(),
     }

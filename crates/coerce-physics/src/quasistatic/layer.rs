@@ -49,8 +49,9 @@ pub struct QuasistaticLayer {
     pub(crate) auto_cg_budget: usize,
     /// CG iterations the adjoint by block-Jacobi PCG may be predicted to take.
     pub(crate) adjoint_cg_budget: usize,
-    /// The update lists of the adjoint's incomplete Cholesky preconditioner.
-    pub(crate) incomplete: IncompleteSymbolic,
+    /// The symbolic steps of the incomplete Cholesky preconditioners, by level of fill, each
+    /// made the first time it is used.
+    pub(crate) incomplete: [OnceLock<IncompleteSymbolic>; 3],
 }
 
 /// A CG budget in units of one factorization: `κ · flops(L) / nnz(A)`, with
@@ -127,7 +128,6 @@ impl QuasistaticLayer {
         } else {
             0
         };
-        let incomplete = IncompleteSymbolic::new(&model.pattern);
         Ok(QuasistaticLayer {
             model,
             masses,
@@ -138,7 +138,7 @@ impl QuasistaticLayer {
             vertex_stiffness,
             auto_cg_budget,
             adjoint_cg_budget,
-            incomplete,
+            incomplete: Default::default(),
         })
     }
 
@@ -166,6 +166,13 @@ impl QuasistaticLayer {
     /// [`QuasistaticParams::adjoint_flop_ratio`] 0.
     pub fn adjoint_cg_budget(&self) -> usize {
         self.adjoint_cg_budget
+    }
+
+    /// The symbolic step of incomplete Cholesky with `level` levels of fill (at most 2, see
+    /// [`super::Preconditioner::fill_level`]) on the Hessian's pattern.
+    pub(crate) fn incomplete_symbolic(&self, level: usize) -> &IncompleteSymbolic {
+        self.incomplete[level]
+            .get_or_init(|| IncompleteSymbolic::with_level(&self.model.pattern, level))
     }
 
     /// Number of vertices.
@@ -228,6 +235,7 @@ impl QuasistaticLayer {
             pcg_failed: AtomicBool::new(false),
             hessian_at_solution: OnceLock::new(),
             incomplete: OnceLock::new(),
+            newton_incomplete: std::sync::Mutex::new(out.last_incomplete),
             factor: OnceLock::new(),
         })
     }

@@ -112,7 +112,7 @@ pub enum OnIterationLimit {
 /// A preconditioner of the layer's conjugate gradients: of the Newton steps' PCG
 /// ([`QuasistaticParams::newton_preconditioner`]) and of the adjoint's where the forward pass
 /// kept no factorization ([`QuasistaticParams::adjoint_preconditioner`]). On the command line
-/// and in configuration files: `ic0`, `jacobi`.
+/// and in configuration files: `ic0`, `ic1`, `ic2`, `jacobi`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub enum Preconditioner {
     /// Incomplete Cholesky without fill in 3×3 blocks, in reverse Cuthill–McKee order
@@ -121,6 +121,17 @@ pub enum Preconditioner {
     /// [`IC_ITERATION_COST`] times as costly, plus one incomplete factorization (1–3 ms).
     #[serde(rename = "ic0")]
     IncompleteCholesky,
+    /// Incomplete Cholesky with one level of fill ([`crate::linalg::IncompleteSymbolic::with_level`]):
+    /// 1.66× IC(0)'s blocks on the `paper` shirt; on ten trained-network outputs' H(r*), CG
+    /// to 1e-8 in 144 / 403 / 1001 iterations (sums) at μ = 1 / 0.1 / 0.01 against IC(0)'s
+    /// 264 / 865 / 2145, each 1.28× as costly, and a factorization about twice IC(0)'s.
+    #[serde(rename = "ic1")]
+    IncompleteCholeskyLevel1,
+    /// Incomplete Cholesky with two levels of fill (2.58× IC(0)'s blocks): 88 / 213 / 579
+    /// iterations on the same Hessians, each 1.68× as costly as IC(0)'s, and a factorization
+    /// about 2.5–4× IC(0)'s.
+    #[serde(rename = "ic2")]
+    IncompleteCholeskyLevel2,
     /// The 3×3 diagonal blocks.
     #[serde(rename = "jacobi")]
     BlockJacobi,
@@ -135,16 +146,47 @@ pub const IC_ITERATION_COST: f64 = 1.8;
 
 impl Preconditioner {
     /// Every preconditioner.
-    pub const ALL: [Preconditioner; 2] = [
+    pub const ALL: [Preconditioner; 4] = [
         Preconditioner::IncompleteCholesky,
+        Preconditioner::IncompleteCholeskyLevel1,
+        Preconditioner::IncompleteCholeskyLevel2,
         Preconditioner::BlockJacobi,
     ];
 
-    /// The cost of one CG iteration with this preconditioner, in block-Jacobi iterations.
+    /// The level of fill of an incomplete Cholesky preconditioner (`None`: block Jacobi).
+    pub fn fill_level(self) -> Option<usize> {
+        match self {
+            Preconditioner::IncompleteCholesky => Some(0),
+            Preconditioner::IncompleteCholeskyLevel1 => Some(1),
+            Preconditioner::IncompleteCholeskyLevel2 => Some(2),
+            Preconditioner::BlockJacobi => None,
+        }
+    }
+
+    /// The cost of one CG iteration with this preconditioner, in block-Jacobi iterations
+    /// ([`IC_ITERATION_COST`] for IC(0); with fill, its sweeps over more blocks: measured per
+    /// iteration against IC(0) on the ten outputs' H(r*) at μ = 1, 0.1, 0.01, 1.26–1.30× for
+    /// one level and 1.65–1.71× for two).
     pub fn iteration_cost(self) -> f64 {
         match self {
             Preconditioner::IncompleteCholesky => IC_ITERATION_COST,
+            Preconditioner::IncompleteCholeskyLevel1 => 1.28 * IC_ITERATION_COST,
+            Preconditioner::IncompleteCholeskyLevel2 => 1.68 * IC_ITERATION_COST,
             Preconditioner::BlockJacobi => 1.0,
+        }
+    }
+
+    /// The cost of one incomplete factorization, failed shifted attempts included, in this
+    /// preconditioner's own CG iterations: what the Newton steps' PCG weighs against the extra
+    /// iterations of a factor kept from an earlier step. Measured on the ten outputs' H(r*)
+    /// at μ = 1, 0.1, 0.01: 5.5–11 for IC(0), 9–17 for one level of fill, 13–17 for two; 0
+    /// for block Jacobi (nothing to factor).
+    pub fn factorization_cost(self) -> f64 {
+        match self {
+            Preconditioner::IncompleteCholesky => 9.0,
+            Preconditioner::IncompleteCholeskyLevel1 => 13.0,
+            Preconditioner::IncompleteCholeskyLevel2 => 15.0,
+            Preconditioner::BlockJacobi => 0.0,
         }
     }
 
@@ -152,6 +194,8 @@ impl Preconditioner {
     pub fn name(self) -> &'static str {
         match self {
             Preconditioner::IncompleteCholesky => "ic0",
+            Preconditioner::IncompleteCholeskyLevel1 => "ic1",
+            Preconditioner::IncompleteCholeskyLevel2 => "ic2",
             Preconditioner::BlockJacobi => "jacobi",
         }
     }
@@ -294,7 +338,7 @@ pub struct QuasistaticParams {
     pub adjoint_preconditioner: Preconditioner,
     /// The preconditioner of the Newton steps' PCG ([`LinearSolver::Pcg`], and
     /// [`LinearSolver::Auto`] while on PCG, whose budget is then
-    /// `auto_cg_budget / IC_ITERATION_COST` iterations of IC(0)). Default
+    /// `auto_cg_budget / Preconditioner::iteration_cost` iterations). Default
     /// [`Preconditioner::BlockJacobi`]. IC(0) halves the quasistatic prior's cost in training
     /// at μ = 0.1 (warm-started solves: 234 → 114 ms an example on the small `paper` set, the
     /// validation error within 0.04 mm), but its different Newton path ends cold solves of
@@ -302,6 +346,12 @@ pub struct QuasistaticParams {
     /// mostly of higher energy, up to +16 %; docs/BENCHMARKS.md, "The Newton steps' PCG by
     /// IC(0)"), so it is the user's choice.
     pub newton_preconditioner: Preconditioner,
+    /// With an incomplete Cholesky [`QuasistaticParams::newton_preconditioner`]: keep a Newton
+    /// step's incomplete factor as the preconditioner of the next steps' PCG (on their own
+    /// matrices) until its extra CG iterations over a fresh factor's cost more than a
+    /// factorization ([`Preconditioner::factorization_cost`]); `false` factors at every step.
+    /// Default `true`.
+    pub reuse_incomplete_factor: bool,
 }
 
 impl Default for QuasistaticParams {
@@ -338,11 +388,25 @@ impl Default for QuasistaticParams {
             adjoint_flop_ratio: 0.16,
             adjoint_preconditioner: Preconditioner::IncompleteCholesky,
             newton_preconditioner: Preconditioner::BlockJacobi,
+            reuse_incomplete_factor: true,
         }
     }
 }
 
 impl QuasistaticParams {
+    /// These parameters with `pc` as the Newton steps' PCG preconditioner, and, where it is an
+    /// incomplete Cholesky one, as the adjoint's too (whose PCG then takes the Newton steps'
+    /// last factor where it is recent, [`QuasistaticParams::reuse_incomplete_factor`]);
+    /// with block Jacobi the adjoint's stays as it is. What the command line's and the Python
+    /// package's single preconditioner option sets.
+    pub fn with_preconditioner(mut self, pc: Preconditioner) -> Self {
+        self.newton_preconditioner = pc;
+        if pc.fill_level().is_some() {
+            self.adjoint_preconditioner = pc;
+        }
+        self
+    }
+
     /// Checks every field's domain; the layer's constructor calls it.
     pub fn validate(&self) -> Result<()> {
         // a relative force tolerance of 1 or more would accept any starting point
@@ -402,7 +466,7 @@ mod tests {
         );
         let e = "ilu".parse::<Preconditioner>().unwrap_err().to_string();
         assert!(
-            e.ends_with("unknown preconditioner \"ilu\" (ic0, jacobi)"),
+            e.ends_with("unknown preconditioner \"ilu\" (ic0, ic1, ic2, jacobi)"),
             "{e}"
         );
     }

@@ -1,7 +1,6 @@
 //! The result of a quasistatic solve, its figures, and the adjoint (Eq. 12–16).
 
 use super::layer::QuasistaticLayer;
-use super::params::Preconditioner;
 use crate::error::check_input;
 use crate::linalg::{pcg, pcg_with, IncompleteLlt, Llt};
 use crate::springs::{Curvature, EnergyTerms};
@@ -24,6 +23,10 @@ pub struct QuasistaticStats {
     pub factorizations: usize,
     /// Total CG iterations (the PCG solvers).
     pub cg_iterations: usize,
+    /// Incomplete Cholesky factorizations of the Newton steps' PCG (with an incomplete
+    /// Cholesky [`super::QuasistaticParams::newton_preconditioner`]; shifted attempts that
+    /// failed not counted).
+    pub incomplete_factorizations: usize,
     /// With [`super::LinearSolver::Auto`]: the Newton iteration at which PCG was given up for
     /// Cholesky (`None`: PCG throughout, or another solver).
     pub switched_to_cholesky: Option<usize>,
@@ -74,7 +77,7 @@ pub enum AdjointSolve {
     /// Block-Jacobi PCG, without a factorization, in this many iterations
     /// ([`super::QuasistaticParams::adjoint_pcg_tolerance`]).
     BlockJacobi(usize),
-    /// PCG with an incomplete Cholesky factor of H(r*) ([`Preconditioner`]), without
+    /// PCG with an incomplete Cholesky factor of H(r*) ([`super::Preconditioner`]), without
     /// a factorization, in this many iterations.
     IncompleteCholesky(usize),
     /// A factorization of `H(r*)` (exact, or definiteness-fixed when the exact one is not
@@ -103,6 +106,10 @@ pub struct QuasistaticSolution<'a> {
     pub(crate) hessian_at_solution: OnceLock<Vec<f64>>,
     /// Its incomplete Cholesky factor (`None`: not at any shift), for the adjoint's PCG.
     pub(crate) incomplete: OnceLock<Option<IncompleteLlt>>,
+    /// The incomplete factor of the Newton steps' last PCG solve, taken by the adjoint's
+    /// preconditioner (instead of a factorization of H(r*)) when its level of fill is the
+    /// adjoint's.
+    pub(crate) newton_incomplete: std::sync::Mutex<Option<IncompleteLlt>>,
     /// A fresh factorization at r* (exact, or definiteness-fixed when the exact one is not
     /// positive definite).
     pub(crate) factor: OnceLock<Result<(Llt, bool)>>,
@@ -190,16 +197,29 @@ impl QuasistaticSolution<'_> {
         // the prediction is good to about ±20 % (ten network outputs of the `paper` shirt)
         let limit = budget + budget / 4;
         let (pattern, h) = (&l.model.pattern, self.hessian_values());
-        let incomplete = match l.params.adjoint_preconditioner {
-            Preconditioner::IncompleteCholesky => self
-                .incomplete
-                .get_or_init(|| IncompleteLlt::new(pattern, &l.incomplete, h))
-                .as_ref(),
-            Preconditioner::BlockJacobi => None,
-        };
+        let incomplete = l
+            .params
+            .adjoint_preconditioner
+            .fill_level()
+            .and_then(|level| {
+                let sym = l.incomplete_symbolic(level);
+                self.incomplete
+                    .get_or_init(|| {
+                        let kept = self.newton_incomplete.lock().map(|mut k| k.take()).ok();
+                        match kept.flatten() {
+                            Some(mut f) if f.level() == level => {
+                                f.set_matrix(pattern, sym, h);
+                                Some(f)
+                            }
+                            _ => IncompleteLlt::new(pattern, sym, h),
+                        }
+                    })
+                    .as_ref()
+                    .map(|f| (f, sym))
+            });
         let (x, info, how): (_, _, fn(usize) -> AdjointSolve) = match incomplete {
-            Some(ic) => {
-                let (x, info) = ic.pcg(&l.incomplete, b, tol, limit);
+            Some((ic, sym)) => {
+                let (x, info) = ic.pcg(sym, b, tol, limit);
                 (x, info, AdjointSolve::IncompleteCholesky)
             }
             None => {
@@ -220,6 +240,7 @@ impl QuasistaticSolution<'_> {
         let l = self.layer;
         check_input("dE/dr*", g, 3 * l.model.n)?;
         let (eta, exact, adjoint) = self.hessian_solve(g)?;
+        tracing::trace!("adjoint: {adjoint:?}");
         let mut r_hat = vec![0.0; eta.len()];
         let mut mu_i = vec![0.0; l.model.n];
         for i in 0..l.model.n {

@@ -188,9 +188,11 @@ class QuasistaticLayer:
     Uniform spring constants ``k_edge``, ``k_bend``, ``k_axial`` where given (default: 10, 1
     and 1 s⁻² times the mean vertex mass); Newton to a relative force residual of
     ``tolerance``; ``solver``: ``auto`` (default), ``cholesky``, ``pcg`` or ``reuse``;
-    ``preconditioner`` of the Newton steps' CG: ``jacobi`` (default) or ``ic0`` (incomplete
-    Cholesky: about half the cost of warm-started solves at mu = 0.1 on the paper's shirt, but
-    cold solves of network outputs end in other local minima more often).
+    ``preconditioner`` of the Newton steps' CG (and, for an incomplete Cholesky one, of the
+    adjoint's): ``jacobi`` (default) or ``ic0``, ``ic1``, ``ic2`` (incomplete Cholesky with 0,
+    1, 2 levels of fill: about half the cost of warm-started solves at mu = 0.1 on the paper's
+    shirt, ``ic1`` the least, but cold solves of network outputs end in other local minima
+    more often).
     """
 
     def __init__(

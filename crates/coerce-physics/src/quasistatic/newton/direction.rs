@@ -5,7 +5,7 @@
 
 use super::super::params::{LinearSolver, NewtonMatrix, Preconditioner};
 use super::super::QuasistaticLayer;
-use super::{Iterate, Problem};
+use super::{Iterate, KeptIncomplete, Problem};
 use crate::linalg::{pcg, pcg_with, IncompleteLlt, Llt, PcgInfo};
 use crate::springs::Curvature;
 use crate::Result;
@@ -89,7 +89,7 @@ impl QuasistaticLayer {
             _ => return None,
         };
         let vals = self.hessian_values(&s.x, pb.mu, Curvature::exact_if(exact), pb.ext);
-        let (sol, info, pc) = self.newton_pcg(&vals, rhs, cg_tol, cap);
+        let (sol, info, pc) = self.newton_pcg(s, &vals, rhs, cg_tol, cap);
         s.stats.cg_iterations += info.iterations;
         if p.solver == LinearSolver::Pcg || info.breakdown || info.residual <= cg_tol {
             s.last_pcg = (!info.breakdown).then_some((info.iterations, info.residual, pc));
@@ -111,9 +111,11 @@ impl QuasistaticLayer {
     /// [`super::super::QuasistaticParams::newton_preconditioner`] (block Jacobi where the
     /// incomplete factorization fails at every shift), within `cap` block-Jacobi iterations'
     /// worth of work for [`LinearSolver::Auto`] (`cap` iterations for [`LinearSolver::Pcg`]);
-    /// the solution, the solve's figures and its preconditioner.
+    /// the solution, the solve's figures and its preconditioner. An incomplete factor is
+    /// kept for the next steps ([`Self::kept_incomplete_pcg`]).
     fn newton_pcg(
         &self,
+        s: &mut Iterate,
         vals: &[f64],
         rhs: &[f64],
         tol: f64,
@@ -121,27 +123,71 @@ impl QuasistaticLayer {
     ) -> (Vec<f64>, PcgInfo, Preconditioner) {
         let p = &self.params;
         let pattern = &self.model.pattern;
-        let incomplete = match p.newton_preconditioner {
-            Preconditioner::IncompleteCholesky => {
-                IncompleteLlt::new(pattern, &self.incomplete, vals)
-            }
-            Preconditioner::BlockJacobi => None,
+        let pc = p.newton_preconditioner;
+        let Some(level) = pc.fill_level() else {
+            let (x, info) = pcg(pattern, vals, rhs, tol, cap);
+            return (x, info, pc);
         };
-        match incomplete {
-            Some(f) => {
-                let pc = Preconditioner::IncompleteCholesky;
-                let cap = match p.solver {
-                    LinearSolver::Pcg => cap,
-                    _ => ((cap as f64 / pc.iteration_cost()).ceil() as usize).max(1),
-                };
-                let (x, info) = f.pcg(&self.incomplete, rhs, tol, cap);
-                (x, info, pc)
-            }
-            None => {
-                let (x, info) = pcg(pattern, vals, rhs, tol, cap);
-                (x, info, Preconditioner::BlockJacobi)
-            }
+        let ic_cap = match p.solver {
+            LinearSolver::Pcg => cap,
+            _ => ((cap as f64 / pc.iteration_cost()).ceil() as usize).max(1),
+        };
+        if let Some(found) = self.kept_incomplete_pcg(s, vals, rhs, tol, ic_cap) {
+            return (found.0, found.1, pc);
         }
+        let sym = self.incomplete_symbolic(level);
+        let Some(factor) = IncompleteLlt::new(pattern, sym, vals) else {
+            let (x, info) = pcg(pattern, vals, rhs, tol, cap);
+            return (x, info, Preconditioner::BlockJacobi);
+        };
+        s.stats.incomplete_factorizations += 1;
+        let (x, info) = factor.pcg(sym, rhs, tol, ic_cap);
+        let converged = !info.breakdown && info.residual <= tol;
+        if p.reuse_incomplete_factor && converged && info.iterations > 0 && info.residual > 0.0 {
+            s.incomplete = Some(KeptIncomplete {
+                factor,
+                fresh_rate: info.residual.ln() / info.iterations as f64,
+                reuses: 0,
+                extra: 0.0,
+                stale: false,
+            });
+        }
+        (x, info, pc)
+    }
+
+    /// PCG on `vals` preconditioned with the incomplete factor kept from an earlier Newton
+    /// step, when there is one and it is not stale; `None` (the step factors afresh) when
+    /// there is none, or CG with it does not converge within `cap` iterations nor within the
+    /// fresh factor's iterations plus a factorization's worth
+    /// ([`Preconditioner::factorization_cost`]). It goes stale when a solve's extra iterations
+    /// over the fresh factor's rate exceed the mean cost per step since the factorization
+    /// ([`KeptIncomplete::record`]: refactor when the marginal cost exceeds the average).
+    fn kept_incomplete_pcg(
+        &self,
+        s: &mut Iterate,
+        vals: &[f64],
+        rhs: &[f64],
+        tol: f64,
+        cap: usize,
+    ) -> Option<(Vec<f64>, PcgInfo)> {
+        let pc = self.params.newton_preconditioner;
+        let sym = self.incomplete_symbolic(pc.fill_level()?);
+        let mut kept = s.incomplete.take().filter(|k| !k.stale)?;
+        kept.factor.set_matrix(&self.model.pattern, sym, vals);
+        let fresh = tol.ln() / kept.fresh_rate;
+        let limit = cap.min((fresh + pc.factorization_cost()).ceil() as usize);
+        let (x, info) = kept.factor.pcg(sym, rhs, tol, limit);
+        if !info.breakdown && !(info.residual <= tol) {
+            // not worth it: these iterations are lost, the step factors afresh
+            s.stats.cg_iterations += info.iterations;
+            return None;
+        }
+        if !info.breakdown {
+            let predicted = info.residual.max(f64::MIN_POSITIVE).ln() / kept.fresh_rate;
+            kept.record(info.iterations as f64 - predicted, pc.factorization_cost());
+        }
+        s.incomplete = Some(kept);
+        Some((x, info))
     }
 
     /// [`LinearSolver::CholeskyReuse`]: CG preconditioned with the kept factorization, a fresh

@@ -20,7 +20,7 @@ mod line_search;
 use super::layer::{Ext, QuasistaticLayer};
 use super::params::{OnIterationLimit, Preconditioner};
 use super::solution::QuasistaticStats;
-use crate::linalg::{max_abs, Llt};
+use crate::linalg::{max_abs, IncompleteLlt, Llt};
 use crate::{PhysicsError, Result, SolverStatus};
 use std::time::Instant;
 
@@ -58,6 +58,34 @@ pub(crate) struct Iterate {
     /// The last step's PCG solve, `(iterations, relative residual, preconditioner)`; `None`
     /// when it was solved by a factorization.
     pub last_pcg: Option<(usize, f64, Preconditioner)>,
+    /// The incomplete factor of an earlier step's Newton matrix, kept as the preconditioner
+    /// of the next steps' PCG.
+    pub incomplete: Option<KeptIncomplete>,
+}
+
+/// An incomplete Cholesky factor kept across Newton steps ([`Iterate::incomplete`]).
+pub(crate) struct KeptIncomplete {
+    pub factor: IncompleteLlt,
+    /// `ln` of the residual reduction per CG iteration of the solve right after the factor
+    /// was made (negative).
+    pub fresh_rate: f64,
+    /// The steps solved with it since it was made.
+    pub reuses: usize,
+    /// Their CG iterations over what the fresh factor's rate predicts, summed.
+    pub extra: f64,
+    /// The next step factors afresh: the last reuse's extra iterations exceeded the mean cost
+    /// per step since the factorization (the factorization and the extra iterations).
+    pub stale: bool,
+}
+
+impl KeptIncomplete {
+    /// Records a solve with the kept factor that took `extra` iterations over the fresh
+    /// factor's prediction, `factorization` the cost of a new factor (in iterations).
+    pub fn record(&mut self, extra: f64, factorization: f64) {
+        self.reuses += 1;
+        self.extra += extra;
+        self.stale = extra > (factorization + self.extra) / (self.reuses + 1) as f64;
+    }
 }
 
 /// The result of the iterations.
@@ -68,6 +96,9 @@ pub(crate) struct NewtonOutcome {
     /// The residual reduction per block-Jacobi iteration's worth of work of the last step's
     /// PCG solve.
     pub pcg_rate: Option<f64>,
+    /// The incomplete factor that preconditioned the last step's PCG, when it was kept
+    /// ([`Iterate::incomplete`]): the adjoint's preconditioner at the same level of fill.
+    pub last_incomplete: Option<IncompleteLlt>,
 }
 
 /// Whether the force `f` on a vertex of mass `m` is within the acceleration tolerance `a`
@@ -188,6 +219,7 @@ impl QuasistaticLayer {
             auto_pcg: true,
             auto_retried: 0,
             last_pcg: None,
+            incomplete: None,
         }
     }
 
@@ -205,10 +237,18 @@ impl QuasistaticLayer {
         stats.energy = self.energy_terms(&s.x, pb.r_hat, pb.mu);
         stats.forward_seconds = t0.elapsed().as_secs_f64();
         stats.status = status;
+        let last_incomplete = match s.last_pcg {
+            // a factor made at the last step or the one before: of a matrix close to H(r*)
+            Some((_, _, pc)) if pc == self.params.newton_preconditioner => {
+                s.incomplete.filter(|k| k.reuses <= 1).map(|k| k.factor)
+            }
+            _ => None,
+        };
         NewtonOutcome {
             x: s.x,
             stats,
             last_exact: s.last_exact,
+            last_incomplete,
             pcg_rate: s
                 .last_pcg
                 .and_then(|(k, r, pc)| rate(k, r, pc.iteration_cost())),
@@ -290,10 +330,11 @@ impl QuasistaticLayer {
             worst.map_or(0.0, |w| acc[w])
         );
         tracing::trace!(
-            "newton {it}: res {res:.3e} alpha {alpha:.3e} exact {exact} E {:.12e} factorizations {} cg {}",
+            "newton {it}: res {res:.3e} alpha {alpha:.3e} exact {exact} E {:.12e} factorizations {} cg {} incomplete {}",
             s.e,
             s.stats.factorizations,
-            s.stats.cg_iterations
+            s.stats.cg_iterations,
+            s.stats.incomplete_factorizations
         );
     }
 }
