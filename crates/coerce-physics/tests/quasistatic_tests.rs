@@ -616,6 +616,80 @@ fn adjoint_gradients_match_central_finite_differences() {
 }
 
 #[test]
+fn adjoint_by_incomplete_cholesky_with_fill_from_the_newton_steps_factor_matches_central_differences(
+) {
+    // Newton steps by PCG with IC(1) and IC(2), their factor kept across steps and taken by
+    // the adjoint's PCG: dL/dr̂ and dL/dμ against central differences of solves to 1e-13
+    let rh = {
+        let (_, x) = shirt_layer(QuasistaticParams::default());
+        prediction(&x, 5)
+    };
+    let (fd_layer, _) = shirt_layer(QuasistaticParams {
+        tolerance: 1e-13,
+        ..Default::default()
+    });
+    let mu = 0.1;
+    let forward_fd = |r: &[f64], mu: f64| {
+        let s = fd_layer.forward(r, &Mu::Global(mu)).unwrap();
+        assert!(s.stats.residual <= 1e-13, "{:.1e}", s.stats.residual);
+        s.r_star
+    };
+    let r0 = forward_fd(&rh, mu);
+    let target: Vec<f64> = r0
+        .iter()
+        .zip(random_vec(rh.len(), 7))
+        .map(|(a, b)| a + 0.01 * b)
+        .collect();
+    let loss = |r: &[f64]| {
+        0.5 * r
+            .iter()
+            .zip(&target)
+            .map(|(a, b)| (a - b).powi(2))
+            .sum::<f64>()
+    };
+    for pc in [
+        Preconditioner::IncompleteCholeskyLevel1,
+        Preconditioner::IncompleteCholeskyLevel2,
+    ] {
+        let params = QuasistaticParams {
+            solver: LinearSolver::Pcg,
+            ..Default::default()
+        };
+        let (layer, _) = shirt_layer(params.with_preconditioner(pc));
+        let sol = layer.forward(&rh, &Mu::Global(mu)).unwrap();
+        let g: Vec<f64> = sol.r_star.iter().zip(&target).map(|(a, b)| a - b).collect();
+        let grad = sol.vjp(&g).unwrap();
+        println!("{}: {:?}, adjoint {:?}", pc.name(), sol.stats, grad.adjoint);
+        assert!(matches!(grad.adjoint, AdjointSolve::IncompleteCholesky(_)));
+        let mut worst: f64 = 0.0;
+        for s in 0..2 {
+            let v = random_vec(rh.len(), 20 + s);
+            let h = 1e-6;
+            let p: Vec<f64> = rh.iter().zip(&v).map(|(a, b)| a + h * b).collect();
+            let m: Vec<f64> = rh.iter().zip(&v).map(|(a, b)| a - h * b).collect();
+            let fd = (loss(&forward_fd(&p, mu)) - loss(&forward_fd(&m, mu))) / (2.0 * h);
+            let an = dot(&grad.r_hat, &v);
+            let rel = (fd - an).abs() / an.abs();
+            println!("  dL/dr̂ dir {s}: fd {fd:.10e} adjoint {an:.10e} rel {rel:.2e}");
+            worst = worst.max(rel);
+        }
+        let h = 1e-6 * mu;
+        let fd = (loss(&forward_fd(&rh, mu + h)) - loss(&forward_fd(&rh, mu - h))) / (2.0 * h);
+        let rel = (fd - grad.mu).abs() / grad.mu.abs();
+        println!(
+            "  dL/dμ: fd {fd:.10e} adjoint {:.10e} rel {rel:.2e}",
+            grad.mu
+        );
+        worst = worst.max(rel);
+        assert!(
+            worst <= 1e-5,
+            "{}: worst relative error {worst:.2e}",
+            pc.name()
+        );
+    }
+}
+
+#[test]
 fn robust_to_inverted_degenerate_and_overstretched_input() {
     let (layer, x) = shirt_layer(QuasistaticParams::default());
     let n = x.len() / 3;

@@ -81,7 +81,7 @@ pub struct TrainArgs {
     /// Quasistatic prior: preconditioner of the Newton steps' CG and of the adjoint's, jacobi
     /// (block Jacobi for the Newton steps) or ic0, ic1, ic2 (incomplete Cholesky with 0, 1, 2
     /// levels of fill: about half the physics time of warm-started solves at μ = 0.1 on the
-    /// `paper` shirt, ic1 the least, but solves may end in other local minima;
+    /// `paper` shirt, ic1 the least at μ ≤ 0.1, but solves may end in other local minima;
     /// docs/BENCHMARKS.md, "The Newton steps' PCG by IC(0)" and "Incomplete Cholesky with
     /// fill").
     #[arg(long, default_value = "jacobi")]

@@ -59,22 +59,25 @@ impl LinearSolver {
     }
 }
 
-/// `names` in alphabetical order, comma-separated: the choices an error message lists.
-fn sorted_names<const N: usize>(mut names: [&str; N]) -> String {
-    names.sort_unstable();
-    names.join(", ")
+/// The choice among `all` whose `name` is `s`; otherwise an error naming `what` and listing
+/// the names in alphabetical order.
+fn parse_named<T: Copy, const N: usize>(
+    all: [T; N],
+    name: fn(T) -> &'static str,
+    s: &str,
+    what: &str,
+) -> Result<T> {
+    all.into_iter().find(|&c| name(c) == s).ok_or_else(|| {
+        let mut names = all.map(name);
+        names.sort_unstable();
+        PhysicsError::Param(format!("unknown {what} {s:?} ({})", names.join(", ")))
+    })
 }
 
 impl std::str::FromStr for LinearSolver {
     type Err = PhysicsError;
     fn from_str(s: &str) -> Result<Self> {
-        LinearSolver::ALL
-            .into_iter()
-            .find(|l| l.name() == s)
-            .ok_or_else(|| {
-                let names = sorted_names(LinearSolver::ALL.map(LinearSolver::name));
-                PhysicsError::Param(format!("unknown linear solver {s:?} ({names})"))
-            })
+        parse_named(LinearSolver::ALL, LinearSolver::name, s, "linear solver")
     }
 }
 
@@ -204,13 +207,12 @@ impl Preconditioner {
 impl std::str::FromStr for Preconditioner {
     type Err = PhysicsError;
     fn from_str(s: &str) -> Result<Self> {
-        Preconditioner::ALL
-            .into_iter()
-            .find(|p| p.name() == s)
-            .ok_or_else(|| {
-                let names = sorted_names(Preconditioner::ALL.map(Preconditioner::name));
-                PhysicsError::Param(format!("unknown preconditioner {s:?} ({names})"))
-            })
+        parse_named(
+            Preconditioner::ALL,
+            Preconditioner::name,
+            s,
+            "preconditioner",
+        )
     }
 }
 

@@ -191,8 +191,8 @@ class QuasistaticLayer:
     ``preconditioner`` of the Newton steps' CG (and, for an incomplete Cholesky one, of the
     adjoint's): ``jacobi`` (default) or ``ic0``, ``ic1``, ``ic2`` (incomplete Cholesky with 0,
     1, 2 levels of fill: about half the cost of warm-started solves at mu = 0.1 on the paper's
-    shirt, ``ic1`` the least, but cold solves of network outputs end in other local minima
-    more often).
+    shirt, ``ic1`` the least at mu <= 0.1, but cold solves of network outputs end in other
+    local minima more often).
     """
 
     def __init__(
