@@ -511,6 +511,20 @@ fn adjoint_by_pcg_where_the_forward_pass_left_no_factor_matches_the_factored_one
     );
 }
 
+/// A target for the loss of the gradient checks: `r` moved by a fixed random offset of about
+/// a centimetre.
+fn target_near(r: &[f64]) -> Vec<f64> {
+    r.iter()
+        .zip(random_vec(r.len(), 7))
+        .map(|(a, b)| a + 0.01 * b)
+        .collect()
+}
+
+/// The loss `½ ‖r − t‖²`.
+fn half_squared_distance(r: &[f64], t: &[f64]) -> f64 {
+    0.5 * r.iter().zip(t).map(|(a, b)| (a - b).powi(2)).sum::<f64>()
+}
+
 #[test]
 fn adjoint_gradients_match_central_finite_differences() {
     let (layer, x) = shirt_layer(QuasistaticParams::default());
@@ -521,19 +535,8 @@ fn adjoint_gradients_match_central_finite_differences() {
         .map(|i| 0.1 * (1.0 + 0.5 * ((i as f64) * 0.3).sin()))
         .collect();
     let sol = layer.forward(&rh, &Mu::PerVertex(mu0.clone())).unwrap();
-    let target: Vec<f64> = sol
-        .r_star
-        .iter()
-        .zip(random_vec(rh.len(), 7))
-        .map(|(a, b)| a + 0.01 * b)
-        .collect();
-    let loss = |r: &[f64]| {
-        0.5 * r
-            .iter()
-            .zip(&target)
-            .map(|(a, b)| (a - b).powi(2))
-            .sum::<f64>()
-    };
+    let target = target_near(&sol.r_star);
+    let loss = |r: &[f64]| half_squared_distance(r, &target);
     let g: Vec<f64> = sol.r_star.iter().zip(&target).map(|(a, b)| a - b).collect();
     let grad = sol.vjp(&g).unwrap();
     assert!(grad.exact_hessian);
@@ -634,19 +637,8 @@ fn adjoint_by_incomplete_cholesky_with_fill_from_the_newton_steps_factor_matches
         assert!(s.stats.residual <= 1e-13, "{:.1e}", s.stats.residual);
         s.r_star
     };
-    let r0 = forward_fd(&rh, mu);
-    let target: Vec<f64> = r0
-        .iter()
-        .zip(random_vec(rh.len(), 7))
-        .map(|(a, b)| a + 0.01 * b)
-        .collect();
-    let loss = |r: &[f64]| {
-        0.5 * r
-            .iter()
-            .zip(&target)
-            .map(|(a, b)| (a - b).powi(2))
-            .sum::<f64>()
-    };
+    let target = target_near(&forward_fd(&rh, mu));
+    let loss = |r: &[f64]| half_squared_distance(r, &target);
     for pc in [
         Preconditioner::IncompleteCholeskyLevel1,
         Preconditioner::IncompleteCholeskyLevel2,
