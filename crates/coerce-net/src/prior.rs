@@ -305,8 +305,8 @@ impl Prior {
     }
 
     /// The quasistatic layer with the default material and the given linear solver and PCG
-    /// preconditioner ([`QuasistaticParams::with_preconditioner`]), solved to a relative force residual of 1e-8
-    /// (ample for a loss in millimetres).
+    /// preconditioner ([`QuasistaticParams::with_preconditioner`]), solved to a relative force
+    /// residual of 1e-8 (ample for a loss in millimetres).
     pub fn quasistatic(
         topo: &Topology,
         rest: &RestState,

@@ -69,16 +69,18 @@ fn reordered_columns(p: &BlockPattern, perm: &[usize]) -> Vec<Vec<(u32, Source)>
 }
 
 /// The rows, by column, of the level-`level` incomplete factor of a matrix whose lower
-/// off-diagonal rows by column are `a_cols` (reordered): an entry's level is 0 on the
-/// matrix's pattern and `ℓ(i, k) + ℓ(j, k) + 1` (the smallest over `k`) for the fill that the
-/// update of block `(i, j)` by column `k` creates; entries of level at most `level` are kept.
-fn fill_columns(a_cols: &[Vec<u32>], level: usize) -> Vec<Vec<u32>> {
+/// off-diagonal rows of column `k` are `a_row[a_ptr[k]..a_ptr[k + 1]]` (reordered): an
+/// entry's level is 0 on the matrix's pattern and `ℓ(i, k) + ℓ(j, k) + 1` (the smallest over
+/// `k`) for the fill that the update of block `(i, j)` by column `k` creates; entries of level
+/// at most `level` are kept.
+fn fill_columns(a_ptr: &[usize], a_row: &[u32], level: usize) -> Vec<Vec<u32>> {
+    let a_col = |k: usize| &a_row[a_ptr[k]..a_ptr[k + 1]];
+    let n = a_ptr.len() - 1;
     if level == 0 {
-        return a_cols.to_vec();
+        return (0..n).map(|k| a_col(k).to_vec()).collect();
     }
-    let mut cols: Vec<std::collections::BTreeMap<u32, usize>> = a_cols
-        .iter()
-        .map(|c| c.iter().map(|&r| (r, 0)).collect())
+    let mut cols: Vec<std::collections::BTreeMap<u32, usize>> = (0..n)
+        .map(|k| a_col(k).iter().map(|&r| (r, 0)).collect())
         .collect();
     for k in 0..cols.len() {
         let col: Vec<(u32, usize)> = cols[k].iter().map(|(&r, &l)| (r, l)).collect();
@@ -116,13 +118,9 @@ impl IncompleteSymbolic {
             source.extend(c.iter().map(|e| e.1));
             a_ptr.push(a_row.len());
         }
-        let a_cols: Vec<Vec<u32>> = cols
-            .iter()
-            .map(|c| c.iter().map(|e| e.0).collect())
-            .collect();
         let mut ptr = vec![0usize];
         let mut row = Vec::new();
-        for c in fill_columns(&a_cols, level) {
+        for c in fill_columns(&a_ptr, &a_row, level) {
             row.extend(c);
             ptr.push(row.len());
         }

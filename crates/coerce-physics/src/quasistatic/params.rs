@@ -124,8 +124,8 @@ pub enum Preconditioner {
     /// [`IC_ITERATION_COST`] times as costly, plus one incomplete factorization (1–3 ms).
     #[serde(rename = "ic0")]
     IncompleteCholesky,
-    /// Incomplete Cholesky with one level of fill ([`crate::linalg::IncompleteSymbolic::with_level`]):
-    /// 1.66× IC(0)'s blocks on the `paper` shirt; on ten trained-network outputs' H(r*), CG
+    /// Incomplete Cholesky with one level of fill
+    /// ([`crate::linalg::IncompleteSymbolic::with_level`]): 1.66× IC(0)'s blocks on the `paper` shirt; on ten trained-network outputs' H(r*), CG
     /// to 1e-8 in 144 / 403 / 1001 iterations (sums) at μ = 1 / 0.1 / 0.01 against IC(0)'s
     /// 264 / 865 / 2145, each 1.28× as costly, and a factorization about twice IC(0)'s.
     #[serde(rename = "ic1")]
@@ -350,9 +350,10 @@ pub struct QuasistaticParams {
     pub newton_preconditioner: Preconditioner,
     /// With an incomplete Cholesky [`QuasistaticParams::newton_preconditioner`]: keep a Newton
     /// step's incomplete factor as the preconditioner of the next steps' PCG (on their own
-    /// matrices) until its extra CG iterations over a fresh factor's cost more than a
-    /// factorization ([`Preconditioner::factorization_cost`]); `false` factors at every step.
-    /// Default `true`.
+    /// matrices) until one solve's extra CG iterations, over what the fresh factor's rate
+    /// predicts, exceed the mean cost per step since it was made (the factorization,
+    /// [`Preconditioner::factorization_cost`], and the extra iterations); `false` factors at
+    /// every step. Default `true`.
     pub reuse_incomplete_factor: bool,
 }
 

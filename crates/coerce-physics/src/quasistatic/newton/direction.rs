@@ -6,7 +6,7 @@
 use super::super::params::{LinearSolver, NewtonMatrix, Preconditioner};
 use super::super::QuasistaticLayer;
 use super::{Iterate, KeptIncomplete, Problem};
-use crate::linalg::{pcg, pcg_with, IncompleteLlt, Llt, PcgInfo};
+use crate::linalg::{pcg, pcg_with, IncompleteLlt, IncompleteSymbolic, Llt, PcgInfo};
 use crate::springs::Curvature;
 use crate::Result;
 
@@ -132,10 +132,10 @@ impl QuasistaticLayer {
             LinearSolver::Pcg => cap,
             _ => ((cap as f64 / pc.iteration_cost()).ceil() as usize).max(1),
         };
-        if let Some(found) = self.kept_incomplete_pcg(s, vals, rhs, tol, ic_cap) {
+        let sym = self.incomplete_symbolic(level);
+        if let Some(found) = self.kept_incomplete_pcg(s, sym, vals, rhs, tol, ic_cap) {
             return (found.0, found.1, pc);
         }
-        let sym = self.incomplete_symbolic(level);
         let Some(factor) = IncompleteLlt::new(pattern, sym, vals) else {
             let (x, info) = pcg(pattern, vals, rhs, tol, cap);
             return (x, info, Preconditioner::BlockJacobi);
@@ -165,13 +165,13 @@ impl QuasistaticLayer {
     fn kept_incomplete_pcg(
         &self,
         s: &mut Iterate,
+        sym: &IncompleteSymbolic,
         vals: &[f64],
         rhs: &[f64],
         tol: f64,
         cap: usize,
     ) -> Option<(Vec<f64>, PcgInfo)> {
         let pc = self.params.newton_preconditioner;
-        let sym = self.incomplete_symbolic(pc.fill_level()?);
         let mut kept = s.incomplete.take().filter(|k| !k.stale)?;
         kept.factor.set_matrix(&self.model.pattern, sym, vals);
         let fresh = tol.ln() / kept.fresh_rate;
