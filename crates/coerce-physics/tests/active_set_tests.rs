@@ -416,8 +416,10 @@ fn where_the_newton_method_gives_up_the_working_set_starts_from_the_dual_ascent(
 fn a_polish_converging_linearly_at_the_largest_penalty_finishes_by_newton_steps() {
     // a 24 × 23 sheet under a uniform stretch plus a wave: the first polish's augmented
     // Lagrangian reaches the largest penalty and then shrinks |c| about tenfold a round;
-    // Newton steps from there certify the same projection for fewer factorizations
-    let default = InextensibleParams::default();
+    // Newton steps from there certify the same projection for fewer factorizations (the
+    // rounds run only without Newton steps first, which certify this sheet before them)
+    let mut default = InextensibleParams::default();
+    default.polish.newton_first_when_tightened = false;
     let (x, layer, rounds) = sheets(24, default, |p| p.polish.newton_finish_below = 0.0);
     let rh = uniform_stretch(&x, 1.15, 0.05, 0.55, 3);
     polished_alike_for_fewer_factorizations(&layer, &rounds, &rh);

@@ -769,3 +769,44 @@ fn the_working_set_grown_at_the_probe_resumes_with_its_cones_off_the_boundary() 
     let dx = max_abs_diff(&a.r_star, &b.r_star);
     assert!(dx <= 1e-10 * max_abs(&rh), "{dx:e}");
 }
+
+/// A 16 × 15 sheet under the uniform stretch: its polish waits for a tighter interior point
+/// (more than 1 % of the active edges ambiguous at the first tolerance), and from that
+/// iterate Newton steps on the set certify the projection in fewer factorizations than the
+/// augmented Lagrangian's rounds, with the same answer and an exact derivative.
+#[test]
+fn after_an_interior_point_tightened_for_an_ambiguous_set_newton_steps_certify_sooner() {
+    let (x, f) = grid(16, 15, 0.55 / 15.0);
+    let rh = coerce_physics::bench::uniform_stretch(&x, 1.15, 0.05, 0.55, 7);
+    let solve = |newton_first: bool| {
+        let mut p = InextensibleParams::default();
+        p.polish.newton_first_when_tightened = newton_first;
+        let layer = InextensibilityLayer::from_rest_mesh(&x, &f, 0.15, p).unwrap();
+        let sol = layer.forward(&rh).unwrap();
+        let (r, stats) = (sol.r_star.clone(), sol.stats);
+        (layer, r, stats)
+    };
+    let (_, r_al, al) = solve(false);
+    let (layer, r_nt, nt) = solve(true);
+    println!("rounds first: {al:?}\nNewton first: {nt:?}");
+    assert_eq!(al.status, SolverStatus::Polished);
+    assert_eq!(nt.status, SolverStatus::Polished);
+    // the same interior point; then Newton steps alone, without a round of the augmented
+    // Lagrangian
+    assert_eq!(nt.iterations, al.iterations);
+    assert!(al.polish_iterations > 0);
+    assert_eq!(nt.polish_iterations, 0);
+    assert!(
+        nt.polish_factorizations < al.polish_factorizations,
+        "{} polish factorizations against {}",
+        nt.polish_factorizations,
+        al.polish_factorizations
+    );
+    let d = max_abs_diff(&r_nt, &r_al);
+    assert!(d <= 1e-12, "the answers differ by {d:.1e}");
+    let sol = layer.forward(&rh).unwrap();
+    let kkt = kkt_residual(&layer, &rh, &sol.r_star, &sol.multipliers());
+    assert!(kkt <= 1e-9, "KKT residual {kkt:.1e}");
+    let worst = check_gradients(&layer, &rh, 3, "16 × 15 sheet, uniform stretch");
+    assert!(worst <= 1e-5, "worst relative error {worst:.2e}");
+}

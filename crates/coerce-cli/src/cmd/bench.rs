@@ -45,6 +45,10 @@ pub enum Bench {
         /// method) on every instance, in the same run.
         #[arg(long)]
         compare_interior_point: bool,
+        /// Clarabel's timed solves per instance (the median is reported), each right after
+        /// one of ours: with `--repeat` as large, both medians come from the same minutes.
+        #[arg(long, default_value_t = 1)]
+        clarabel_repeat: usize,
         /// Write the figures as JSON.
         #[arg(long)]
         json: Option<PathBuf>,
@@ -233,6 +237,7 @@ pub fn run(b: Bench) -> anyhow::Result<()> {
             foreign,
             family,
             compare_interior_point,
+            clarabel_repeat,
             json,
         } => {
             let network = network_inputs(network, network_rest);
@@ -245,6 +250,7 @@ pub fn run(b: Bench) -> anyhow::Result<()> {
                 foreign,
                 families: family,
                 compare_interior_point,
+                clarabel_repeat,
             };
             let rows = bench::inextensible::run(&o, &p)?;
             save(json, &rows)

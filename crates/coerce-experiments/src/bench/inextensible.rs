@@ -11,7 +11,8 @@
 //! | size | the grid at 4× and 16× the vertices, smooth and strong |
 //!
 //! Clarabel runs at its default tolerances (what its users run) for the time, and at tight
-//! ones for the optimum our objective is compared with.
+//! ones for the optimum our objective is compared with. Its timed solves alternate with ours
+//! (`Options::clarabel_repeat` of them), so a drift of the host's speed moves both medians.
 
 use super::{grid, median, paper_shirt, Instance};
 use crate::{ExperimentError, Progress, Result};
@@ -43,6 +44,9 @@ pub struct Options {
     /// Also time the interior point first (without the active-set Newton method), in the same
     /// run: the solver before it.
     pub compare_interior_point: bool,
+    /// Clarabel's timed solves (default tolerances) per instance, each right after one of
+    /// ours, so that both medians come from the same minutes (at least 1).
+    pub clarabel_repeat: usize,
 }
 
 /// One trained-network output of the network family.
@@ -123,8 +127,11 @@ pub struct Row {
     pub jvp_error: f64,
     /// Clarabel's iterations at its default tolerances.
     pub clarabel_iterations: u32,
-    /// Clarabel's time at its default tolerances (s).
+    /// Clarabel's time at its default tolerances (s), the median of
+    /// [`Row::clarabel_repeats`] solves interleaved with ours.
     pub clarabel_seconds: f64,
+    /// How many solves [`Row::clarabel_seconds`] is the median of.
+    pub clarabel_repeats: usize,
     /// `(ours − Clarabel's) / Clarabel's` objective, Clarabel at tight tolerances.
     pub objective_vs_clarabel: f64,
     /// With the interior point first: median forward time (s), and its factorizations
@@ -300,26 +307,38 @@ fn one(case: &Case, o: &Options) -> Result<Row> {
     let rh = &case.r_hat;
     let st = stretch_ratios(rh, &inst.topo.edges, &inst.rest.edge_lengths);
     let g: Vec<f64> = random_vec(rh.len(), 3);
-    let (mut f, mut bw) = (vec![], vec![]);
+    let (mut f, mut bw, mut peer) = (vec![], vec![], vec![]);
     let mut stats = InextensibleStats::default();
-    for _ in 0..o.repeat.max(1) {
-        let t = Instant::now();
-        let sol = layer.forward(rh)?;
-        f.push(t.elapsed().as_secs_f64());
-        let t = Instant::now();
-        sol.vjp(&g)?;
-        bw.push(t.elapsed().as_secs_f64());
-        stats = sol.stats;
-    }
+    let mut clarabel_iterations = 0;
+    let theirs = o.clarabel_repeat.max(1);
+    alternate(
+        o.repeat.max(1),
+        theirs,
+        || {
+            let t = Instant::now();
+            let sol = layer.forward(rh)?;
+            f.push(t.elapsed().as_secs_f64());
+            let t = Instant::now();
+            sol.vjp(&g)?;
+            bw.push(t.elapsed().as_secs_f64());
+            stats = sol.stats;
+            Ok(())
+        },
+        || {
+            let t = Instant::now();
+            let c =
+                layer.solve_clarabel_with(rh, ConicForm::Quadratic, ClarabelAccuracy::Default)?;
+            peer.push(t.elapsed().as_secs_f64());
+            clarabel_iterations = c.iterations;
+            Ok(())
+        },
+    )?;
     stats.forward_seconds = median(f);
     let jvp_error = jvp_error(&layer, rh)?;
     let interior_point_first = match o.compare_interior_point {
         true => Some(interior_point_first(inst, rh, o)?),
         false => None,
     };
-    let t = Instant::now();
-    let c = layer.solve_clarabel_with(rh, ConicForm::Quadratic, ClarabelAccuracy::Default)?;
-    let clarabel_seconds = t.elapsed().as_secs_f64();
     let tight = layer.solve_clarabel(rh, ConicForm::Quadratic)?;
     Ok(Row {
         family: case.family,
@@ -332,10 +351,30 @@ fn one(case: &Case, o: &Options) -> Result<Row> {
         stats,
         backward_seconds: median(bw),
         jvp_error,
-        clarabel_iterations: c.iterations,
-        clarabel_seconds,
+        clarabel_iterations,
+        clarabel_seconds: median(peer),
+        clarabel_repeats: theirs,
         interior_point_first,
     })
+}
+
+/// Runs `ours` `n_ours` times and `theirs` `n_theirs` times, alternating (ours first; the
+/// longer one's extra runs at the end), so that a drift of the host's speed reaches both.
+fn alternate(
+    n_ours: usize,
+    n_theirs: usize,
+    mut ours: impl FnMut() -> Result<()>,
+    mut theirs: impl FnMut() -> Result<()>,
+) -> Result<()> {
+    for k in 0..n_ours.max(n_theirs) {
+        if k < n_ours {
+            ours()?;
+        }
+        if k < n_theirs {
+            theirs()?;
+        }
+    }
+    Ok(())
 }
 
 /// The forward pass with the interior point first: median time, factorizations.
@@ -431,4 +470,52 @@ fn summary(rows: &[Row]) -> String {
         );
     }
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::cell::RefCell;
+
+    #[test]
+    fn our_runs_and_clarabels_alternate_and_the_longer_one_finishes_last() {
+        for (a, b, want) in [
+            (3, 3, "ababab"),
+            (3, 1, "abaa"),
+            (1, 3, "abbb"),
+            (2, 2, "abab"),
+        ] {
+            let order = RefCell::new(String::new());
+            alternate(
+                a,
+                b,
+                || {
+                    order.borrow_mut().push('a');
+                    Ok(())
+                },
+                || {
+                    order.borrow_mut().push('b');
+                    Ok(())
+                },
+            )
+            .unwrap();
+            assert_eq!(order.into_inner(), want, "{a} of ours, {b} of Clarabel's");
+        }
+    }
+
+    #[test]
+    fn a_failing_run_stops_the_alternation_with_its_error() {
+        let mut runs = 0;
+        let e = alternate(
+            3,
+            3,
+            || {
+                runs += 1;
+                Err(ExperimentError::Input("solver failed".into()))
+            },
+            || unreachable!("Clarabel runs after ours"),
+        );
+        assert!(matches!(e, Err(ExperimentError::Input(_))));
+        assert_eq!(runs, 1);
+    }
 }

@@ -45,12 +45,15 @@ impl InextensibilityLayer {
     /// start with Newton steps on the adjusted set ([`Self::newton_retry`]): from the
     /// previous attempt's point they converge quadratically where the augmented Lagrangian,
     /// restarting at its base penalty, needed about 12 rounds (on the SNUG T-shirt under a
-    /// uniform stretch 3–4 steps instead of about 18 factorizations per attempt).
+    /// uniform stretch 3–4 steps instead of about 18 factorizations per attempt). With
+    /// `newton_first` ([`super::super::PolishParams::newton_first_when_tightened`]) the first
+    /// attempt does too, from `x0` and the duals in `active` (there: 10 → 5 factorizations).
     pub(crate) fn polish_checked(
         &self,
         xh: &[f64],
         x0: &[f64],
         mut active: Vec<(usize, f64)>,
+        newton_first: bool,
         work: &mut Work,
     ) -> Result<Polished, PolishFailure> {
         let p = &self.params.polish;
@@ -61,7 +64,7 @@ impl InextensibilityLayer {
             let Ok(ap) = self.attempt_pattern(&active, pattern.take()) else {
                 return Err(PolishFailure::NotConverged);
             };
-            let retried = if attempt > 0 {
+            let retried = if attempt > 0 || newton_first {
                 self.newton_retry(xh, &start, &active, &ap, work)
             } else {
                 None
