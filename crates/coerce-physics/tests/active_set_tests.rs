@@ -419,7 +419,7 @@ fn a_polish_converging_linearly_at_the_largest_penalty_finishes_by_newton_steps(
     // Newton steps from there certify the same projection for fewer factorizations (the
     // rounds run only without Newton steps first, which certify this sheet before them)
     let mut default = InextensibleParams::default();
-    default.polish.newton_first_when_tightened = false;
+    default.polish.newton_first = false;
     let (x, layer, rounds) = sheets(24, default, |p| p.polish.newton_finish_below = 0.0);
     let rh = uniform_stretch(&x, 1.15, 0.05, 0.55, 3);
     polished_alike_for_fewer_factorizations(&layer, &rounds, &rh);

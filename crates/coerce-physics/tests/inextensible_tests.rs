@@ -96,7 +96,11 @@ fn solution_satisfies_kkt_conditions() {
 /// solves for 12 factorizations on the bench grid, against 33 now, for the same solution.
 #[test]
 fn regression_polish_and_refinement_spent_solves_that_changed_nothing() {
-    let (layer, rh) = shirt_case_with(3, InextensibleParams::default().with_active_set(false));
+    // the rounds of the augmented Lagrangian (Newton steps first certify this polish in two
+    // factorizations and two solves, without a round)
+    let mut params = InextensibleParams::default().with_active_set(false);
+    params.polish.newton_first = false;
+    let (layer, rh) = shirt_case_with(3, params);
     let st = layer.forward(&rh).unwrap().stats;
     println!(
         "{} iterations: {} factorizations, {} solves; {} polish rounds: {} factorizations, {} solves",
@@ -770,43 +774,52 @@ fn the_working_set_grown_at_the_probe_resumes_with_its_cones_off_the_boundary() 
     assert!(dx <= 1e-10 * max_abs(&rh), "{dx:e}");
 }
 
-/// A 16 × 15 sheet under the uniform stretch: its polish waits for a tighter interior point
-/// (more than 1 % of the active edges ambiguous at the first tolerance), and from that
-/// iterate Newton steps on the set certify the projection in fewer factorizations than the
-/// augmented Lagrangian's rounds, with the same answer and an exact derivative.
+/// Newton steps on the interior point's set from its iterate and duals certify the polish
+/// in fewer factorizations than the augmented Lagrangian's rounds, with the same answer and
+/// an exact derivative: on a 16 × 15 sheet under the uniform stretch (its polish waits for a
+/// tighter interior point, more than 1 % of the active edges ambiguous at the first
+/// tolerance; the steps alone certify it, without a round) and on a 30 × 29 sheet stretched
+/// by up to 80 %.
 #[test]
-fn after_an_interior_point_tightened_for_an_ambiguous_set_newton_steps_certify_sooner() {
-    let (x, f) = grid(16, 15, 0.55 / 15.0);
-    let rh = coerce_physics::bench::uniform_stretch(&x, 1.15, 0.05, 0.55, 7);
-    let solve = |newton_first: bool| {
-        let mut p = InextensibleParams::default();
-        p.polish.newton_first_when_tightened = newton_first;
-        let layer = InextensibilityLayer::from_rest_mesh(&x, &f, 0.15, p).unwrap();
+fn newton_steps_first_certify_a_polish_in_fewer_factorizations_than_the_rounds() {
+    for n in [16usize, 30] {
+        let (x, f) = grid(n, n - 1, 0.55 / (n - 1) as f64);
+        let rh = match n {
+            16 => coerce_physics::bench::uniform_stretch(&x, 1.15, 0.05, 0.55, 7),
+            _ => smooth_displacement(&x, 0.55, 0.8, 2),
+        };
+        let solve = |newton_first: bool| {
+            let mut p = InextensibleParams::default();
+            p.polish.newton_first = newton_first;
+            let layer = InextensibilityLayer::from_rest_mesh(&x, &f, 0.15, p).unwrap();
+            let sol = layer.forward(&rh).unwrap();
+            let (r, stats) = (sol.r_star.clone(), sol.stats);
+            (layer, r, stats)
+        };
+        let (_, r_al, al) = solve(false);
+        let (layer, r_nt, nt) = solve(true);
+        println!("{n} × {}: rounds first {al:?}\nNewton first {nt:?}", n - 1);
+        assert_eq!(al.status, SolverStatus::Polished);
+        assert_eq!(nt.status, SolverStatus::Polished);
+        // the same interior point, then fewer factorizations of the active pattern
+        assert_eq!(nt.iterations, al.iterations);
+        assert!(
+            nt.polish_factorizations < al.polish_factorizations,
+            "{} polish factorizations against {}",
+            nt.polish_factorizations,
+            al.polish_factorizations
+        );
+        if n == 16 {
+            // the steps alone, without a round of the augmented Lagrangian
+            assert!(al.polish_iterations > 0);
+            assert_eq!(nt.polish_iterations, 0);
+        }
+        let d = max_abs_diff(&r_nt, &r_al);
+        assert!(d <= 1e-12, "the answers differ by {d:.1e}");
         let sol = layer.forward(&rh).unwrap();
-        let (r, stats) = (sol.r_star.clone(), sol.stats);
-        (layer, r, stats)
-    };
-    let (_, r_al, al) = solve(false);
-    let (layer, r_nt, nt) = solve(true);
-    println!("rounds first: {al:?}\nNewton first: {nt:?}");
-    assert_eq!(al.status, SolverStatus::Polished);
-    assert_eq!(nt.status, SolverStatus::Polished);
-    // the same interior point; then Newton steps alone, without a round of the augmented
-    // Lagrangian
-    assert_eq!(nt.iterations, al.iterations);
-    assert!(al.polish_iterations > 0);
-    assert_eq!(nt.polish_iterations, 0);
-    assert!(
-        nt.polish_factorizations < al.polish_factorizations,
-        "{} polish factorizations against {}",
-        nt.polish_factorizations,
-        al.polish_factorizations
-    );
-    let d = max_abs_diff(&r_nt, &r_al);
-    assert!(d <= 1e-12, "the answers differ by {d:.1e}");
-    let sol = layer.forward(&rh).unwrap();
-    let kkt = kkt_residual(&layer, &rh, &sol.r_star, &sol.multipliers());
-    assert!(kkt <= 1e-9, "KKT residual {kkt:.1e}");
-    let worst = check_gradients(&layer, &rh, 3, "16 × 15 sheet, uniform stretch");
-    assert!(worst <= 1e-5, "worst relative error {worst:.2e}");
+        let kkt = kkt_residual(&layer, &rh, &sol.r_star, &sol.multipliers());
+        assert!(kkt <= 1e-9, "KKT residual {kkt:.1e}");
+        let worst = check_gradients(&layer, &rh, 3, &format!("{n} × {} sheet", n - 1));
+        assert!(worst <= 1e-5, "worst relative error {worst:.2e}");
+    }
 }

@@ -240,10 +240,9 @@ impl InextensibilityLayer {
             let retry = !failed.contains(&edges) || tightest;
             if identified && retry && (!unconverged || tightest) {
                 let t_pol = Instant::now();
-                // Newton steps first where the interior point was resumed tighter only
-                // because its set was not identified yet
-                let newton_first =
-                    pp.newton_first_when_tightened && failed.is_empty() && tol < p.tolerance;
+                // Newton steps first, unless a polish failed before (its set's Newton steps
+                // would fail the same way)
+                let newton_first = pp.newton_first && failed.is_empty();
                 let polished = self.polish_checked(xh, &st.x, active, newton_first, work);
                 let ms = t_pol.elapsed().as_secs_f64() * 1e3;
                 match polished {

@@ -202,12 +202,13 @@ pub struct PolishParams {
     /// factorization each); the augmented Lagrangian runs, as in the first attempt, only
     /// where they do not certify. 0: always the augmented Lagrangian. Default 6.
     pub newton_retry_steps: usize,
-    /// The first attempt after an interior point that was resumed tighter because its
-    /// active set was not identified yet (no polish tried before) also starts with those
-    /// Newton steps, from the interior point's iterate and duals: by then the set is nearly
-    /// identified and the steps converge quadratically where the augmented Lagrangian's
-    /// rounds converge linearly. Not after a polish that failed. Default true.
-    pub newton_first_when_tightened: bool,
+    /// The first attempt also starts with those Newton steps, from the interior point's
+    /// iterate and duals, where no polish failed before: once the interior point has
+    /// identified the set they converge quadratically where the augmented Lagrangian's rounds
+    /// converge linearly (the 4× grid stretched by 60 %: 16 → 5 factorizations of the active
+    /// pattern; the SNUG T-shirt under the uniform stretch 10 → 5), and where they do not
+    /// certify, the rounds run as before. Default true.
+    pub newton_first: bool,
     /// Where a round at the largest penalty brings `max |c_e|` to at most this, and below 0.3
     /// times the round before (the augmented Lagrangian converging, but linearly; the
     /// polish's `NEWTON_FINISH_RATE`), the polish tries to finish by the
@@ -388,7 +389,7 @@ impl Default for PolishParams {
             wrong_set_multiplier: 0.05,
             attempts: 4,
             newton_retry_steps: 6,
-            newton_first_when_tightened: true,
+            newton_first: true,
             newton_finish_below: 1e-6,
             refit_below: 1e-5,
             ambiguity_ratio: 10.0,

@@ -14,6 +14,12 @@ const VIOLATION_SLACK: f64 = 1.0 + 1e-13;
 /// How far the first Newton step of [`InextensibilityLayer::newton_polish`] may raise the
 /// KKT residual.
 const FIRST_STEP_GROWTH: f64 = 1e3;
+/// On a first attempt's Newton steps ([`super::super::PolishParams::newton_first`]) each
+/// step after the first must shrink the KKT residual at least this much: once the set is
+/// right they converge quadratically, and where it is not (the 16× grid stretched by 60 %,
+/// whose polish fails) they give way to the augmented Lagrangian after three steps instead
+/// of six.
+const FIRST_ATTEMPT_SHRINK: f64 = 0.1;
 /// A multiplier below minus this fails the check.
 const NEGATIVE_MULTIPLIER: f64 = 1e-12;
 /// The last Newton step's factorization is kept for the backward pass ([`KeptFactor`]) only
@@ -46,8 +52,8 @@ impl InextensibilityLayer {
     /// previous attempt's point they converge quadratically where the augmented Lagrangian,
     /// restarting at its base penalty, needed about 12 rounds (on the SNUG T-shirt under a
     /// uniform stretch 3–4 steps instead of about 18 factorizations per attempt). With
-    /// `newton_first` ([`super::super::PolishParams::newton_first_when_tightened`]) the first
-    /// attempt does too, from `x0` and the duals in `active` (there: 10 → 5 factorizations).
+    /// `newton_first` ([`super::super::PolishParams::newton_first`]) the first attempt does
+    /// too, from `x0` and the duals in `active` (there: 10 → 5 factorizations).
     pub(crate) fn polish_checked(
         &self,
         xh: &[f64],
@@ -64,8 +70,10 @@ impl InextensibilityLayer {
             let Ok(ap) = self.attempt_pattern(&active, pattern.take()) else {
                 return Err(PolishFailure::NotConverged);
             };
-            let retried = if attempt > 0 || newton_first {
-                self.newton_retry(xh, &start, &active, &ap, work)
+            let retried = if attempt > 0 {
+                self.newton_retry(xh, &start, &active, &ap, 1.0, work)
+            } else if newton_first {
+                self.newton_retry(xh, &start, &active, &ap, FIRST_ATTEMPT_SHRINK, work)
             } else {
                 None
             };
@@ -156,22 +164,24 @@ impl InextensibilityLayer {
     }
 
     /// A polish of an adjusted set by Newton steps from the previous attempt's point `x0`
-    /// and the multipliers of `active`, on the pattern `ap`
+    /// (or the interior point's) and the multipliers of `active`, on the pattern `ap`
     /// ([`super::super::PolishParams::newton_retry_steps`]):
     /// the point once its KKT residuals meet the check's tolerances, or `None` where a step
-    /// does not lower them or the steps run out (the augmented Lagrangian then runs).
+    /// after the first does not shrink them to `shrink` times the step before or the steps
+    /// run out (the augmented Lagrangian then runs).
     fn newton_retry(
         &self,
         xh: &[f64],
         x0: &[f64],
         active: &[(usize, f64)],
         ap: &ActivePattern,
+        shrink: f64,
         work: &mut Work,
     ) -> Option<Polished> {
         if self.params.polish.newton_retry_steps == 0 {
             return None;
         }
-        self.newton_polish(xh, x0, active, ap.clone(), 1.0, work)
+        self.newton_polish(xh, x0, active, ap.clone(), shrink, work)
     }
 
     /// Up to [`super::super::PolishParams::newton_retry_steps`] Newton steps on the KKT
