@@ -57,8 +57,7 @@ fn energy_forces_and_hessian_match_finite_differences() {
     let h = 1e-6;
     for s in 0..3 {
         let v = random_vec(xr.len(), 10 + s);
-        let p: Vec<f64> = xr.iter().zip(&v).map(|(a, b)| a + h * b).collect();
-        let m: Vec<f64> = xr.iter().zip(&v).map(|(a, b)| a - h * b).collect();
+        let (p, m) = (along(&xr, &v, h), along(&xr, &v, -h));
         let fd = (e(&p) - e(&m)) / (2.0 * h);
         let an = dot(&g, &v);
         let rel = (fd - an).abs() / an.abs();
@@ -511,6 +510,11 @@ fn adjoint_by_pcg_where_the_forward_pass_left_no_factor_matches_the_factored_one
     );
 }
 
+/// `x + t v`, a point of a central difference along `v`.
+fn along(x: &[f64], v: &[f64], t: f64) -> Vec<f64> {
+    x.iter().zip(v).map(|(a, b)| a + t * b).collect()
+}
+
 /// A target for the loss of the gradient checks: `r` moved by a fixed random offset of about
 /// a centimetre.
 fn target_near(r: &[f64]) -> Vec<f64> {
@@ -561,8 +565,7 @@ fn adjoint_gradients_match_central_finite_differences() {
     for s in 0..3 {
         let v = random_vec(rh.len(), 20 + s);
         let h = 1e-6;
-        let p: Vec<f64> = rh.iter().zip(&v).map(|(a, b)| a + h * b).collect();
-        let m: Vec<f64> = rh.iter().zip(&v).map(|(a, b)| a - h * b).collect();
+        let (p, m) = (along(&rh, &v, h), along(&rh, &v, -h));
         let fd = (loss(&solve(&p, &mu0)) - loss(&solve(&m, &mu0))) / (2.0 * h);
         let an = dot(&grad.r_hat, &v);
         let rel = (fd - an).abs() / an.abs();
@@ -604,8 +607,7 @@ fn adjoint_gradients_match_central_finite_differences() {
     let v = random_vec(rh.len(), 40);
     let jv = sol.jvp(&v, &vec![0.0; n]).unwrap();
     let h = 1e-6;
-    let p: Vec<f64> = rh.iter().zip(&v).map(|(a, b)| a + h * b).collect();
-    let m: Vec<f64> = rh.iter().zip(&v).map(|(a, b)| a - h * b).collect();
+    let (p, m) = (along(&rh, &v, h), along(&rh, &v, -h));
     let (sp, sm) = (solve(&p, &mu0), solve(&m, &mu0));
     let fd: Vec<f64> = sp
         .iter()
@@ -657,8 +659,7 @@ fn adjoint_by_incomplete_cholesky_with_fill_from_the_newton_steps_factor_matches
         for s in 0..2 {
             let v = random_vec(rh.len(), 20 + s);
             let h = 1e-6;
-            let p: Vec<f64> = rh.iter().zip(&v).map(|(a, b)| a + h * b).collect();
-            let m: Vec<f64> = rh.iter().zip(&v).map(|(a, b)| a - h * b).collect();
+            let (p, m) = (along(&rh, &v, h), along(&rh, &v, -h));
             let fd = (loss(&forward_fd(&p, mu)) - loss(&forward_fd(&m, mu))) / (2.0 * h);
             let an = dot(&grad.r_hat, &v);
             let rel = (fd - an).abs() / an.abs();

@@ -125,7 +125,8 @@ pub enum Preconditioner {
     #[serde(rename = "ic0")]
     IncompleteCholesky,
     /// Incomplete Cholesky with one level of fill
-    /// ([`crate::linalg::IncompleteSymbolic::with_level`]): 1.66× IC(0)'s blocks on the `paper` shirt; on ten trained-network outputs' H(r*), CG
+    /// ([`crate::linalg::IncompleteSymbolic::with_level`]): 1.66× IC(0)'s blocks on the
+    /// `paper` shirt; on ten trained-network outputs' H(r*), CG
     /// to 1e-8 in 144 / 403 / 1001 iterations (sums) at μ = 1 / 0.1 / 0.01 against IC(0)'s
     /// 264 / 865 / 2145, each 1.28× as costly, and a factorization about twice IC(0)'s.
     #[serde(rename = "ic1")]
