@@ -1,6 +1,7 @@
 //! `coerce bench factor`: one symbolic analysis (best of 5) and six numeric factorizations
 //! and solves of a mesh's block pattern (the edges, or the edges plus the bending pairs: the
-//! quasistatic Hessian's pattern), with one sparse product each.
+//! quasistatic Hessian's pattern), with one sparse product each (cold: just after the
+//! factorization), then the sparse product in a loop, as conjugate gradients apply it.
 
 use crate::{Progress, Result};
 use coerce_mesh::garment::{tshirt, TShirtPreset};
@@ -60,5 +61,24 @@ pub fn run(grid: bool, bending: bool, progress: &dyn Progress) -> Result<()> {
             t.elapsed().as_secs_f64() * 1e3
         ));
     }
+    // hot products: the median of 20 rounds of 20
+    let x: Vec<f64> = (0..3 * topo.n_vertices)
+        .map(|k| (k as f64 * 0.37).sin())
+        .collect();
+    let mut y = vec![0.0; x.len()];
+    let mut rounds: Vec<f64> = (0..20)
+        .map(|_| {
+            let t = Instant::now();
+            for _ in 0..20 {
+                p.mul(&v, &x, &mut y);
+            }
+            t.elapsed().as_secs_f64() / 20.0
+        })
+        .collect();
+    rounds.sort_by(f64::total_cmp);
+    progress.note(&format!(
+        "product in a loop: {:.1} µs (median of 20 rounds of 20)",
+        rounds[10] * 1e6
+    ));
     Ok(())
 }
