@@ -198,80 +198,129 @@ impl InextensibilityLayer {
         work: &mut Work,
     ) -> Result<Core> {
         let p = &self.params.ipm;
-        let (mut tol, mut gap_tol) = (p.tolerance, p.gap_tolerance);
+        let mut tight = Tightening::new(p.tolerance, p.gap_tolerance);
         let t_ipm = Instant::now();
-        let mut st = self.ipm(xh, tol, gap_tol, start, work)?;
+        let mut st = self.ipm(xh, tight.tol, tight.gap_tol, start, work)?;
         tracing::debug!(
             "ipm on {} edges: {:.1} ms",
             self.edges.len(),
             t_ipm.elapsed().as_secs_f64() * 1e3
         );
-        // the active sets of the polishes that failed, and whether one did not converge
-        let mut failed: Vec<Vec<usize>> = Vec::new();
-        let mut unconverged = false;
         loop {
-            let pp = &self.params.polish;
-            // the polish's set: by Tapia's indicators where the setting says so, else by the
-            // dual-over-margin ratio
-            let active = st.active_set(pp.by_indicators.then_some(pp.indicator_clear_ratio));
-            let edges: Vec<usize> = active.iter().map(|a| a.0).collect();
-            let tightest = tol <= p.tightest_tolerance;
-            // an active set that strict complementarity does not identify yet: tighter first
-            let ambiguous = st.ambiguous_fraction(pp.ambiguity_ratio);
-            let identified = tightest || ambiguous <= pp.max_ambiguous_fraction;
-            if !identified {
-                tracing::debug!(
-                    "polish skipped: {:.1} % of the active edges ambiguous",
-                    100.0 * ambiguous
-                );
-            } else {
-                tracing::debug!(
-                    "polish at tolerance {tol:.0e}: {:.1} % of the active edges ambiguous",
-                    100.0 * ambiguous
-                );
+            if let Some(polished) = self.try_polish(xh, &st, &mut tight, work) {
+                return Ok(Core::polished(polished, st, work));
             }
-            // A set that failed before fails the same way from a nearer start (seen on
-            // degenerate active sets: the same rounds, to the digit): skip it, except at the
-            // tightest tolerance, whose start can bring the constraints within the refit's
-            // reach (the 55 × 53 grid stretched by 20 %: |c| 1.5e-10 from the 1e-10 point,
-            // certified from the 1e-12 one). After a polish that did not converge, the next
-            // waits for the tightest interior point (a tighter one can still certify, as on
-            // the foreign garment under a uniform stretch).
-            let retry = !failed.contains(&edges) || tightest;
-            if identified && retry && (!unconverged || tightest) {
-                let t_pol = Instant::now();
-                // Newton steps first, unless a polish failed before (its set's Newton steps
-                // would fail the same way)
-                let newton_first = pp.newton_first && failed.is_empty();
-                let polished = self.polish_checked(xh, &st.x, active, newton_first, work);
-                let ms = t_pol.elapsed().as_secs_f64() * 1e3;
-                match polished {
-                    Ok(p) => {
-                        tracing::debug!("polish {ms:.1} ms: certified");
-                        return Ok(Core::polished(p, st, work));
-                    }
-                    Err(f) => {
-                        tracing::debug!("polish {ms:.1} ms: {f:?}");
-                        unconverged |= f == PolishFailure::NotConverged;
-                    }
-                }
-                failed.push(edges);
-            }
-            // An answer whose active set no polish has been tried on (not identified yet)
-            // stops at the answer gap, if it is feasible to the tightest tolerance (not a
-            // best iterate kept through a breakdown); after a polish that failed, a tighter
-            // interior point can still certify (the 4× grid stretched by 60 %, at 1e-12).
-            let gap = self.relative_gap(xh, &st);
-            let feasible = st.primal_residual <= p.tightest_tolerance;
-            if tightest || (failed.is_empty() && feasible && gap <= p.answer_gap) {
-                tracing::debug!(
-                    "interior-point answer at tolerance {tol:.0e}: relative gap {gap:.2e}"
-                );
+            if self.interior_answer(xh, &st, &tight) {
                 return Ok(Core::interior(st));
             }
-            tol *= p.tightening;
-            gap_tol *= p.tightening;
-            st = self.ipm(xh, tol, gap_tol, Some(st), work)?;
+            tight.tol *= p.tightening;
+            tight.gap_tol *= p.tightening;
+            st = self.ipm(xh, tight.tol, tight.gap_tol, Some(st), work)?;
+        }
+    }
+
+    /// The polish of the interior point's iterate `st` at the current tolerance, where it is
+    /// worth trying; a failure is recorded in `tight`.
+    fn try_polish(
+        &self,
+        xh: &[f64],
+        st: &IpmState,
+        tight: &mut Tightening,
+        work: &mut Work,
+    ) -> Option<Polished> {
+        let pp = &self.params.polish;
+        // the polish's set: by Tapia's indicators where the setting says so, else by the
+        // dual-over-margin ratio
+        let active = st.active_set(pp.by_indicators.then_some(pp.indicator_clear_ratio));
+        let edges: Vec<usize> = active.iter().map(|a| a.0).collect();
+        let tightest = self.at_tightest(tight);
+        // an active set that strict complementarity does not identify yet: tighter first
+        let ambiguous = st.ambiguous_fraction(pp.ambiguity_ratio);
+        let identified = tightest || ambiguous <= pp.max_ambiguous_fraction;
+        if !identified {
+            tracing::debug!(
+                "polish skipped: {:.1} % of the active edges ambiguous",
+                100.0 * ambiguous
+            );
+            return None;
+        }
+        tracing::debug!(
+            "polish at tolerance {:.0e}: {:.1} % of the active edges ambiguous",
+            tight.tol,
+            100.0 * ambiguous
+        );
+        // A set that failed before fails the same way from a nearer start (seen on
+        // degenerate active sets: the same rounds, to the digit): skip it, except at the
+        // tightest tolerance, whose start can bring the constraints within the refit's
+        // reach (the 55 × 53 grid stretched by 20 %: |c| 1.5e-10 from the 1e-10 point,
+        // certified from the 1e-12 one). After a polish that did not converge, the next
+        // waits for the tightest interior point (a tighter one can still certify, as on
+        // the foreign garment under a uniform stretch).
+        let retry = !tight.failed.contains(&edges) || tightest;
+        if !retry || (tight.unconverged && !tightest) {
+            return None;
+        }
+        let t_pol = Instant::now();
+        // Newton steps first, unless a polish failed before (its set's Newton steps would
+        // fail the same way)
+        let newton_first = pp.newton_first && tight.failed.is_empty();
+        let polished = self.polish_checked(xh, &st.x, active, newton_first, work);
+        let ms = t_pol.elapsed().as_secs_f64() * 1e3;
+        match polished {
+            Ok(p) => {
+                tracing::debug!("polish {ms:.1} ms: certified");
+                return Some(p);
+            }
+            Err(f) => {
+                tracing::debug!("polish {ms:.1} ms: {f:?}");
+                tight.unconverged |= f == PolishFailure::NotConverged;
+            }
+        }
+        tight.failed.push(edges);
+        None
+    }
+
+    /// Whether the interior point's iterate `st` is the answer: at the tightest tolerance,
+    /// or, where no polish has failed (its active set not identified yet), at the answer gap
+    /// if it is feasible to the tightest tolerance (not a best iterate kept through a
+    /// breakdown). After a polish that failed, a tighter interior point can still certify
+    /// (the 4× grid stretched by 60 %, at 1e-12).
+    fn interior_answer(&self, xh: &[f64], st: &IpmState, tight: &Tightening) -> bool {
+        let p = &self.params.ipm;
+        let tightest = self.at_tightest(tight);
+        let gap = self.relative_gap(xh, st);
+        let feasible = st.primal_residual <= p.tightest_tolerance;
+        let answer = tightest || (tight.failed.is_empty() && feasible && gap <= p.answer_gap);
+        if answer {
+            tracing::debug!(
+                "interior-point answer at tolerance {:.0e}: relative gap {gap:.2e}",
+                tight.tol
+            );
+        }
+        answer
+    }
+
+    fn at_tightest(&self, tight: &Tightening) -> bool {
+        tight.tol <= self.params.ipm.tightest_tolerance
+    }
+}
+
+/// Where [`InextensibilityLayer::solve_core`] stands: the interior point's tolerances, the
+/// active sets of the polishes that failed, and whether one did not converge.
+struct Tightening {
+    tol: f64,
+    gap_tol: f64,
+    failed: Vec<Vec<usize>>,
+    unconverged: bool,
+}
+
+impl Tightening {
+    fn new(tol: f64, gap_tol: f64) -> Tightening {
+        Tightening {
+            tol,
+            gap_tol,
+            failed: Vec::new(),
+            unconverged: false,
         }
     }
 }
