@@ -159,7 +159,8 @@ pub enum Bench {
         json: Option<PathBuf>,
     },
     /// One symbolic analysis and six numeric factorizations and solves of the `paper` shirt's
-    /// edge pattern (or the grid's, or with the bending pairs: the quasistatic Hessian's).
+    /// edge pattern (or the grid's, or with the bending pairs: the quasistatic Hessian's), and
+    /// its sparse product, cold and in a loop.
     Factor {
         /// The 110 × 108 grid sheet instead of the shirt.
         #[arg(long)]
