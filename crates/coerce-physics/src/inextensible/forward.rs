@@ -300,6 +300,7 @@ impl InextensibilityLayer {
         answer
     }
 
+    /// Whether the interior point has reached [`super::IpmParams::tightest_tolerance`].
     fn at_tightest(&self, tight: &Tightening) -> bool {
         tight.tol <= self.params.ipm.tightest_tolerance
     }
