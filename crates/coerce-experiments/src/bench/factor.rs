@@ -66,7 +66,7 @@ pub fn run(grid: bool, bending: bool, progress: &dyn Progress) -> Result<()> {
         .map(|k| (k as f64 * 0.37).sin())
         .collect();
     let mut y = vec![0.0; x.len()];
-    let mut rounds: Vec<f64> = (0..20)
+    let rounds: Vec<f64> = (0..20)
         .map(|_| {
             let t = Instant::now();
             for _ in 0..20 {
@@ -75,10 +75,9 @@ pub fn run(grid: bool, bending: bool, progress: &dyn Progress) -> Result<()> {
             t.elapsed().as_secs_f64() / 20.0
         })
         .collect();
-    rounds.sort_by(f64::total_cmp);
     progress.note(&format!(
         "product in a loop: {:.1} µs (median of 20 rounds of 20)",
-        rounds[10] * 1e6
+        super::median(rounds) * 1e6
     ));
     Ok(())
 }
