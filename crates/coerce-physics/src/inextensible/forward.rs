@@ -229,10 +229,6 @@ impl InextensibilityLayer {
         work: &mut Work,
     ) -> Option<Polished> {
         let pp = &self.params.polish;
-        // the polish's set: by Tapia's indicators where the setting says so, else by the
-        // dual-over-margin ratio
-        let active = st.active_set(pp.by_indicators.then_some(pp.indicator_clear_ratio));
-        let edges: Vec<usize> = active.iter().map(|a| a.0).collect();
         let tightest = self.at_tightest(tight);
         // an active set that strict complementarity does not identify yet: tighter first
         let ambiguous = st.ambiguous_fraction(pp.ambiguity_ratio);
@@ -249,6 +245,10 @@ impl InextensibilityLayer {
             tight.tol,
             100.0 * ambiguous
         );
+        // the polish's set: by Tapia's indicators where the setting says so, else by the
+        // dual-over-margin ratio
+        let active = st.active_set(pp.by_indicators.then_some(pp.indicator_clear_ratio));
+        let edges: Vec<usize> = active.iter().map(|a| a.0).collect();
         // A set that failed before fails the same way from a nearer start (seen on
         // degenerate active sets: the same rounds, to the digit): skip it, except at the
         // tightest tolerance, whose start can bring the constraints within the refit's
